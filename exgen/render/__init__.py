@@ -1,0 +1,27 @@
+"""Renderers: one module per output format, none knowing any kind.
+
+`RENDERERS[name].write(pset: ProblemSet, out_dir: Path) -> list[Path]` writes the files of
+that format (atomically, deterministically) and returns their paths. Heavy libraries
+(matplotlib, nbformat) are imported only when a renderer runs. `pdf.write` also accepts
+`jobs=N` to compile in parallel, and raises UserError when no TeX engine is installed
+(`pdf.find_engine()` checks that up front, before anything is written).
+
+Formats: md (problem and solution sheets), tex (LaTeX sources), pdf (the .tex compiled with
+pdflatex), ipynb (a notebook per student), json (the answer key). md, tex and pdf also draw
+the PNG figures they show (`exgen.render.plots`, each figure drawn once).
+"""
+
+from __future__ import annotations
+
+from exgen.render import key, latex, markdown, notebook, pdf, plots  # noqa: F401
+
+RENDERERS = {
+    "md": markdown,
+    "tex": latex,
+    "pdf": pdf,
+    "ipynb": notebook,
+    "json": key,
+}
+FORMATS = tuple(RENDERERS)
+
+__all__ = ["RENDERERS", "FORMATS"]

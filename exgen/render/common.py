@@ -1,0 +1,173 @@
+"""Small helpers shared by the renderers: atomic writes, file names, labels, lookups.
+
+Nothing here knows a kind or a format; everything reads `exgen.variant` data only.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import tempfile
+from pathlib import Path
+
+from exgen.variant import Figure, ProblemSet, Student, Text, Variant
+
+# Words the renderers put around the data, per language ("en" is the fallback).
+LABELS: dict[str, dict[str, str]] = {
+    "pt": {
+        "student": "Aluno(a)",
+        "variants": "Variantes",
+        "exercise": "Exercício",
+        "problems": "Problemas",
+        "solutions": "Soluções",
+        "point": "ponto",
+        "points": "pontos",
+        "answers": "Respostas",
+        "answer": "Resposta",
+        "steps": "Resolução",
+        "verified": "Verificado por",
+        "figure": "Figura",
+        "note": "obs.",
+        "statement": "Enunciado",
+        "question": "Questão",
+        "how_to": (
+            "Escreva cada resposta como texto (entre aspas) na sintaxe do corretor, "
+            "por exemplo `\"7,5\"` ou `\"]0; 5[ U ]7; +∞[\"`."
+        ),
+        "check": "Para conferir uma resposta no terminal:",
+        "your_answer": "sua resposta",
+        "answer_here": "sua resposta aqui, como texto",
+    },
+    "en": {
+        "student": "Student",
+        "variants": "Variants",
+        "exercise": "Exercise",
+        "problems": "Problems",
+        "solutions": "Solutions",
+        "point": "point",
+        "points": "points",
+        "answers": "Answers",
+        "answer": "Answer",
+        "steps": "Worked solution",
+        "verified": "Verified by",
+        "figure": "Figure",
+        "note": "note",
+        "statement": "Statement",
+        "question": "Question",
+        "how_to": (
+            "Write each answer as a string in the grader's syntax, "
+            "for example `\"15/2\"` or `\"(0, 5) U (7, oo)\"`."
+        ),
+        "check": "To check an answer in a terminal:",
+        "your_answer": "your answer",
+        "answer_here": "your answer here, as a string",
+    },
+}
+
+
+def label(lang: str, name: str) -> str:
+    return LABELS.get(lang, LABELS["en"])[name]
+
+
+def pick(text: Text | None, lang: str) -> str:
+    """The text in `lang`; falls back to English, then to the first language present."""
+    if not text:
+        return ""
+    if lang in text:
+        return text[lang]
+    if "en" in text:
+        return text["en"]
+    return text[sorted(text)[0]]
+
+
+def format_points(points: float, lang: str) -> str:
+    """`2 pontos`, `1 ponto`, `1,5 pontos` (pt) / `2 points`, `1.5 points` (en)."""
+    p = float(points)
+    if p.is_integer():
+        number = str(int(p))
+    else:
+        number = repr(p)
+        if lang == "pt":
+            number = number.replace(".", ",")
+    word = label(lang, "point") if p == 1 else label(lang, "points")
+    return f"{number} {word}"
+
+
+def json_number(value: float) -> int | float:
+    """2.0 -> 2 (as the key's examples write points), 1.5 -> 1.5."""
+    f = float(value)
+    return int(f) if f.is_integer() else f
+
+
+_SAFE_STEM = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,79}$")
+
+
+def safe_stem(name: str) -> str:
+    """A file-name stem for a student or exercise id.
+
+    Ids made of letters, digits, `.`, `_` and `-` are used as they are; any other id gets a
+    slug plus a short hash of the id, so two different ids never share a file.
+    """
+    if _SAFE_STEM.match(name) and not name.endswith("."):
+        return name
+    slug = re.sub(r"[^A-Za-z0-9._-]+", "-", name).strip("-.")[:40] or "id"
+    digest = hashlib.sha256(name.encode("utf-8")).hexdigest()[:8]
+    return f"{slug}-{digest}"
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> Path:
+    """Write `data` to `path` through a temporary file in the same folder and os.replace."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
+
+
+def atomic_write_text(path: Path, text: str) -> Path:
+    if not text.endswith("\n"):
+        text += "\n"
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def student_title(student: Student) -> str:
+    """`Ana Souza (s001)` or just `s001`."""
+    return f"{student.name} ({student.id})" if student.name else student.id
+
+
+def statement_figures(variant: Variant) -> tuple[Figure, ...]:
+    """Figures no step names: they belong to the statement."""
+    used = {step.figure for step in variant.steps if step.figure}
+    return tuple(f for f in variant.figures if f.name not in used)
+
+
+def figure_by_name(variant: Variant, name: str) -> Figure | None:
+    for figure in variant.figures:
+        if figure.name == name:
+            return figure
+    return None
+
+
+def question_id(variant: Variant, question) -> str:
+    """The id of a question in the key: `<exercise>.<question>`."""
+    return f"{variant.exercise}.{question.id}"
+
+
+def languages(pset: ProblemSet) -> tuple[str, ...]:
+    return tuple(pset.languages) or ("en",)
+
+
+def question_letter(index: int) -> str:
+    """a, b, ..., z, then 27, 28, ... (questions of one exercise)."""
+    return chr(ord("a") + index) if index < 26 else str(index + 1)

@@ -1,0 +1,192 @@
+"""Markdown: per language, a problem sheet and a solutions sheet per student.
+
+Files: `DIR/<lang>/problems/<student>.md`, `DIR/<lang>/solutions/<student>.md`, and the PNG
+figures they link (`DIR/figures/<student>/...`, see `exgen.render.plots`). Math stays in
+`$...$` / `$$...$$` (GitHub, GitLab, Jupyter and pandoc render it); tables are pipe tables
+with LaTeX cells in `$...$`.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from exgen.errors import UserError
+from exgen.render import plots
+from exgen.render.common import (
+    atomic_write_text,
+    figure_by_name,
+    format_points,
+    label,
+    languages,
+    pick,
+    question_id,
+    question_letter,
+    safe_stem,
+    statement_figures,
+    student_title,
+)
+from exgen.render.richtext import inline_markdown, markdown_cell, to_markdown
+from exgen.variant import Figure, ProblemSet, StudentSheet, Table, Variant
+
+_MD_SPECIALS = re.compile(r"([\\`*_\[\]<>#|$])")
+
+
+def md_escape(text: str) -> str:
+    """Plain text (names, ids, oracle details) safe in Markdown prose."""
+    return _MD_SPECIALS.sub(r"\\\1", " ".join(str(text).split()))
+
+
+def _cell_math(latex: str) -> str:
+    latex = " ".join(latex.split())
+    return f"${latex}$".replace("|", "\\|") if latex else ""
+
+
+def table_markdown(table: Table, lang: str) -> str:
+    """A pipe table: a label column, the cells (padded), and a note column if any row has one."""
+    width = max((len(row.cells) for row in table.rows), default=0)
+    has_notes = any(row.note for row in table.rows)
+    header = list(table.header or ())
+    if len(header) == width + 1:
+        label_head, cell_heads = header[0], header[1:]
+    else:
+        label_head, cell_heads = "", header[:width]
+    cell_heads += [""] * (width - len(cell_heads))
+    head = [_cell_math(label_head)] + [_cell_math(h) for h in cell_heads]
+    if has_notes:
+        head.append(md_escape(label(lang, "note")))
+    lines = []
+    if table.caption:
+        lines += [f"*{inline_markdown(pick(table.caption, lang))}*", ""]
+    lines.append("| " + " | ".join(head) + " |")
+    lines.append("|" + "|".join([" ---: "] + [" :---: "] * width + ([" --- "] if has_notes else [])) + "|")
+    for row in table.rows:
+        cells = [_cell_math(c) for c in row.cells] + [""] * (width - len(row.cells))
+        line = [_cell_math(row.label)] + cells
+        if has_notes:
+            line.append(markdown_cell(pick(row.note, lang)) if row.note else "")
+        lines.append("| " + " | ".join(line) + " |")
+    return "\n".join(lines)
+
+
+def _figure_markdown(sheet: StudentSheet, variant: Variant, figure: Figure, lang: str,
+                     langs: tuple[str, ...]) -> str:
+    rel = plots.figure_relpath(sheet.student, variant, figure, lang, langs)
+    caption = inline_markdown(pick(figure.caption, lang))
+    alt = re.sub(r"[\[\]]", "", caption.replace("$", "")) or figure.name
+    out = f"![{alt}](../../{rel})"
+    if caption:
+        out += f"\n\n*{label(lang, 'figure')}:* {caption}"
+    return out
+
+
+def _prefixed(prefix: str, body: str) -> str:
+    """`**(a)** text`; a body starting with a list gets the prefix on a line of its own."""
+    if not body or body.startswith("- ") or body.startswith("$$"):
+        return f"{prefix}\n\n{body}" if body else prefix
+    return f"{prefix} {body}"
+
+
+def _header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> list[str]:
+    title = inline_markdown(pick(pset.title, lang)) or md_escape(pset.id)
+    keys = ", ".join(f"{md_escape(v.exercise)} `{v.key}`" for v in sheet.variants if v.key)
+    out = [
+        f"# {title} — {label(lang, which)}",
+        "",
+        f"**{label(lang, 'student')}:** {md_escape(student_title(sheet.student))}",
+    ]
+    if keys:
+        out[-1] += "  "
+        out.append(f"**{label(lang, 'variants')}:** {keys}")
+    return out
+
+
+def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[str]:
+    out = [f"## {number}. {inline_markdown(pick(variant.title, lang))}", ""]
+    body = to_markdown(pick(variant.statement, lang))
+    if body:
+        out += [body, ""]
+    for table in variant.tables:
+        out += [table_markdown(table, lang), ""]
+    for figure in statement_figures(variant):
+        out += [_figure_markdown(sheet, variant, figure, lang, langs), ""]
+    return out
+
+
+def _question_tag(variant: Variant, q, index: int) -> str:
+    return f"**({question_letter(index)})**"
+
+
+def _problems(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
+    langs = languages(pset)
+    out = _header(pset, sheet, lang, "problems") + [""]
+    for number, variant in enumerate(sheet.variants, 1):
+        try:
+            out += _statement(sheet, variant, number, lang, langs)
+            for index, q in enumerate(variant.questions):
+                prompt = to_markdown(pick(q.prompt, lang))
+                tail = f"*({format_points(q.points, lang)} · `{question_id(variant, q)}`)*"
+                out += [_prefixed(_question_tag(variant, q, index), prompt) + " " + tail, ""]
+        except UserError as err:
+            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
+    return "\n".join(out).rstrip("\n") + "\n"
+
+
+def _solutions(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
+    langs = languages(pset)
+    out = _header(pset, sheet, lang, "solutions") + [""]
+    for number, variant in enumerate(sheet.variants, 1):
+        try:
+            out += _statement(sheet, variant, number, lang, langs)
+            out += [f"### {label(lang, 'answers')}", ""]
+            for index, q in enumerate(variant.questions):
+                prompt = to_markdown(pick(q.prompt, lang))
+                tail = f"*({format_points(q.points, lang)} · `{question_id(variant, q)}`)*"
+                out += [_prefixed(_question_tag(variant, q, index), prompt) + " " + tail, ""]
+                solution = to_markdown(pick(q.solution, lang))
+                if solution:
+                    out += [_prefixed(f"*{label(lang, 'answer')}:*", solution), ""]
+            if variant.steps:
+                out += [f"### {label(lang, 'steps')}", ""]
+            for step in variant.steps:
+                title = inline_markdown(pick(step.title, lang))
+                if title:
+                    out += [f"#### {title}", ""]
+                body = to_markdown(pick(step.body, lang))
+                if body:
+                    out += [body, ""]
+                if step.table is not None:
+                    out += [table_markdown(step.table, lang), ""]
+                figure = figure_by_name(variant, step.figure) if step.figure else None
+                if figure is not None:
+                    out += [_figure_markdown(sheet, variant, figure, lang, langs), ""]
+            if variant.checks:
+                checks = "; ".join(
+                    f"{md_escape(c.name)} ({md_escape(c.detail)})" if c.detail else md_escape(c.name)
+                    for c in variant.checks
+                )
+                out += [f"*{label(lang, 'verified')}:* {checks}", ""]
+        except UserError as err:
+            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
+    return "\n".join(out).rstrip("\n") + "\n"
+
+
+def render_problems(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
+    return _problems(pset, sheet, lang)
+
+
+def render_solutions(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
+    return _solutions(pset, sheet, lang)
+
+
+def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
+    out_dir = Path(out_dir)
+    written = plots.write(pset, out_dir)
+    for lang in languages(pset):
+        for sheet in pset.sheets:
+            stem = safe_stem(sheet.student.id)
+            written.append(atomic_write_text(out_dir / lang / "problems" / f"{stem}.md",
+                                             _problems(pset, sheet, lang)))
+            written.append(atomic_write_text(out_dir / lang / "solutions" / f"{stem}.md",
+                                             _solutions(pset, sheet, lang)))
+    return written

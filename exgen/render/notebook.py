@@ -1,0 +1,152 @@
+"""Jupyter notebooks: one per student per language (nbformat v4, kernel python3).
+
+File: `DIR/<lang>/notebooks/<student>.ipynb`. Cells: a header (set, student, variants), how
+to answer and check, a setup cell (`answers = {}`), then per exercise a markdown cell with the
+statement (tables as Markdown, statement figures as cell attachments so the notebook travels
+alone) and per question a markdown cell with the prompt and a code cell
+`answers["<exercise>.<question>"] = ""`. Cell ids are derived from the ids of the set, so
+the same ProblemSet gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import base64
+import re
+import shlex
+from pathlib import Path
+
+from exgen.errors import UserError
+from exgen.render import plots
+from exgen.render.common import (
+    atomic_write_text,
+    format_points,
+    label,
+    languages,
+    pick,
+    question_id,
+    question_letter,
+    safe_stem,
+    statement_figures,
+)
+from exgen.render.markdown import _header, table_markdown
+from exgen.render.richtext import inline_markdown, to_markdown
+from exgen.variant import ProblemSet, StudentSheet
+
+NBFORMAT_MINOR = 5
+KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
+
+
+class _Ids:
+    """Unique nbformat cell ids (letters, digits, - and _; at most 64 characters)."""
+
+    def __init__(self):
+        self.seen: set[str] = set()
+
+    def __call__(self, *parts: str) -> str:
+        base = re.sub(r"[^A-Za-z0-9_-]+", "-", "-".join(parts)).strip("-")[:56] or "cell"
+        cid, n = base, 1
+        while cid in self.seen:
+            n += 1
+            cid = f"{base}-{n}"
+        self.seen.add(cid)
+        return cid
+
+
+def _check_command(student_id: str, qid: str, lang: str) -> str:
+    return (f"grader check --key key.json --student {shlex.quote(student_id)} "
+            f"--question {shlex.quote(qid)} \"{label(lang, 'your_answer')}\"")
+
+
+def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None = None):
+    """The nbformat NotebookNode of one student in one language."""
+    import nbformat.v4 as v4
+
+    langs = languages(pset)
+    ids = _Ids()
+    sid = sheet.student.id
+    cells = [
+        v4.new_markdown_cell("\n".join(_header(pset, sheet, lang, "problems")), id=ids("header")),
+    ]
+    first_qid = next(
+        (question_id(v, q) for v in sheet.variants for q in v.questions), "ex1.q1"
+    )
+    how = [
+        label(lang, "how_to"),
+        "",
+        label(lang, "check"),
+        "",
+        "```",
+        _check_command(sid, first_qid, lang),
+        "```",
+    ]
+    cells.append(v4.new_markdown_cell("\n".join(how), id=ids("how-to")))
+    cells.append(v4.new_code_cell("answers = {}", id=ids("setup")))
+    for number, variant in enumerate(sheet.variants, 1):
+        try:
+            parts = [f"## {number}. {inline_markdown(pick(variant.title, lang))}"]
+            body = to_markdown(pick(variant.statement, lang))
+            if body:
+                parts.append(body)
+            for table in variant.tables:
+                parts.append(table_markdown(table, lang))
+            attachments = {}
+            for figure in statement_figures(variant):
+                rel = plots.figure_relpath(sheet.student, variant, figure, lang, langs)
+                name = rel.rsplit("/", 1)[-1]
+                if out_dir is not None and (Path(out_dir) / rel).exists():
+                    png = (Path(out_dir) / rel).read_bytes()
+                    attachments[name] = {"image/png": base64.b64encode(png).decode("ascii")}
+                    link = f"attachment:{name}"
+                else:
+                    link = f"../../{rel}"
+                caption = inline_markdown(pick(figure.caption, lang))
+                parts.append(f"![{figure.name}]({link})" + (f"\n\n*{caption}*" if caption else ""))
+            cell = v4.new_markdown_cell("\n\n".join(parts), id=ids(variant.exercise, "statement"))
+            if attachments:
+                cell["attachments"] = attachments
+            cells.append(cell)
+            for index, q in enumerate(variant.questions):
+                qid = question_id(variant, q)
+                prompt = to_markdown(pick(q.prompt, lang))
+                head = f"**({question_letter(index)})**"
+                text = f"{head}\n\n{prompt}" if prompt.startswith(("- ", "$$")) else f"{head} {prompt}"
+                text += f" *({format_points(q.points, lang)})*"
+                text += f"\n\n`{_check_command(sid, qid, lang)}`"
+                cells.append(v4.new_markdown_cell(text, id=ids(qid, "prompt")))
+                kind = str(q.answer.get("type", "")) if isinstance(q.answer, dict) else ""
+                comment = f"# {label(lang, 'answer_here')}" + (f" ({kind})" if kind else "")
+                code = f'answers["{qid}"] = ""  {comment}'
+                cells.append(v4.new_code_cell(code, id=ids(qid, "answer")))
+        except UserError as err:
+            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
+    nb = v4.new_notebook(cells=cells)
+    nb.nbformat_minor = NBFORMAT_MINOR
+    nb.metadata = {
+        "kernelspec": dict(KERNELSPEC),
+        "language_info": {"name": "python"},
+        "exgen": {"set": pset.id, "student": sid, "language": lang},
+    }
+    return nb
+
+
+def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
+    import nbformat
+
+    out_dir = Path(out_dir)
+    written: list[Path] = []
+    wanted = {
+        (sheet.student.id, v.exercise, f.name)
+        for sheet in pset.sheets
+        for v in sheet.variants
+        for f in statement_figures(v)
+    }
+    if wanted:
+        written += plots.write(pset, out_dir, figures=wanted)
+    for lang in languages(pset):
+        for sheet in pset.sheets:
+            nb = build(pset, sheet, lang, out_dir)
+            nbformat.validate(nb)
+            text = nbformat.writes(nb, version=4)
+            path = out_dir / lang / "notebooks" / f"{safe_stem(sheet.student.id)}.ipynb"
+            written.append(atomic_write_text(path, text))
+    return written

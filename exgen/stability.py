@@ -1,0 +1,668 @@
+"""Exact stability range in one parameter.
+
+For p(s, K) = a0(K) s^n + a1(K) s^(n-1) + ... + an(K) the set of real K with every root in the
+open left half plane is found without solving inequalities:
+
+* the roots move continuously with K, so the number of right-half-plane roots can only change
+  where a root crosses the imaginary axis or escapes to infinity: at s = 0 (an(K) = 0), at a
+  pair +-jw (then two roots sum to zero, and by Orlando's formula
+  Delta_{n-1} = (-1)^(n(n-1)/2) a0^(n-1) prod_{i<j} (r_i + r_j) vanishes), or at infinity
+  (a0(K) = 0);
+* so between consecutive real roots of a0 * an * Delta_{n-1} (and of the denominators of the
+  coefficients, and of their common factor) the polynomial is either Hurwitz for every K or for
+  none: one exact test (regular Routh in Fractions) at one rational point per open interval
+  decides;
+* the critical points themselves are never in the set: an(K*) = 0 puts a root at the origin,
+  Delta_{n-1}(K*) = 0 means two roots sum to zero (they cannot both be in the open LHP).
+
+Policy for the other critical points, documented because it is a choice: a K at which the
+leading coefficient a0 vanishes (the degree drops, a root goes to infinity), at which a
+coefficient's denominator vanishes, or at which every coefficient vanishes is excluded from the
+set (the problem is ill-posed there).
+
+Endpoints are exact: rationals, radicals for factors of degree 2, CRootOf otherwise. Crossing
+frequencies come from the common roots of R and I (p(jw) = R(w) + j I(w)) at K*, computed in
+Q(K*) (exact for any algebraic K*): w = 0 for a root at the origin, w = sqrt(u) where u is a
+positive root of gcd(R2, I2) (R = R2(w^2), I = w I2(w^2)).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import sympy
+from sympy import QQ, Poly, Symbol
+
+from exgen.errors import UserError
+from exgen.routh import RouthTable, is_hurwitz_coeffs, routh_table
+
+__all__ = [
+    "Span",
+    "CriticalPoint",
+    "StabilityResult",
+    "stability_range",
+    "set_from_condition",
+    "format_set",
+]
+
+
+# --------------------------------------------------------------------------------------------
+# Sets of reals
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Span:
+    """An interval with exact SymPy endpoints (-oo / oo allowed), the same fields as
+    grader.parse.Span (lo, hi, lo_closed, hi_closed)."""
+
+    lo: Any
+    hi: Any
+    lo_closed: bool = False
+    hi_closed: bool = False
+
+    def __str__(self) -> str:
+        return f"{'[' if self.lo_closed else '('}{_fmt(self.lo)}, {_fmt(self.hi)}{']' if self.hi_closed else ')'}"
+
+
+def _fmt(x) -> str:
+    try:
+        from grader.text import format_value  # type: ignore
+
+        return format_value(x)
+    except Exception:  # grader.text not there yet, or it refuses the value
+        return "oo" if x == sympy.oo else "-oo" if x == -sympy.oo else sympy.sstr(x)
+
+
+def format_set(spans) -> str:
+    """Interval notation with ' U ' between parts; the empty set is 'EmptySet'."""
+    spans = tuple(spans)
+    if not spans:
+        return "EmptySet"
+    return " U ".join(str(sp) for sp in spans)
+
+
+def to_realset(spans):
+    """The spans as grader.parse.RealSet when that module exists, else a tuple of Span."""
+    try:
+        from grader.parse import RealSet, Span as GSpan  # type: ignore
+    except Exception:
+        return tuple(spans)
+    parts = tuple(GSpan(sp.lo, sp.hi, sp.lo_closed, sp.hi_closed) for sp in spans)
+    try:
+        return RealSet(parts)
+    except TypeError:
+        return RealSet(*parts)
+
+
+# --------------------------------------------------------------------------------------------
+# Exact real roots of a family of polynomials in K, sorted, with rational separators
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class _Root:
+    factor: Poly  # irreducible over QQ, primitive, positive leading coefficient
+    index: int  # among the real roots of factor, ascending
+    lo: Fraction
+    hi: Fraction  # isolating interval [lo, hi] (lo == hi for a rational root)
+    roles: set = field(default_factory=set)
+
+    def value(self):
+        f = self.factor
+        d = f.degree()
+        if d == 1:
+            c1, c0 = f.all_coeffs()
+            return sympy.Rational(-c0, c1)
+        if d == 2:
+            a, b, c = f.all_coeffs()
+            disc = sympy.sqrt(sympy.Integer(b) ** 2 - 4 * a * c)
+            r = [(-b - disc) / (2 * a), (-b + disc) / (2 * a)]  # a > 0: ascending
+            return sympy.radsimp(sympy.expand(r[self.index]))
+        return sympy.CRootOf(f.as_expr(), self.index)
+
+    def mid(self) -> Fraction:
+        return (self.lo + self.hi) / 2
+
+
+def _frac(x) -> Fraction:
+    x = sympy.Rational(x)
+    return Fraction(int(x.p), int(x.q))
+
+
+def _canon(f: Poly) -> Poly:
+    f = f.set_domain(QQ)
+    f = f.monic()
+    _, f = f.clear_denoms()
+    f = f.primitive()[1]
+    if f.LC() < 0:
+        f = -f
+    return f
+
+
+def _real_roots_sorted(factors: dict) -> list[_Root]:
+    """factors: canonical irreducible Poly (in K) -> set of roles. Returns the real roots of all
+    of them, ascending, with pairwise disjoint closed isolating intervals."""
+    roots: list[_Root] = []
+    for f, roles in factors.items():
+        if f.degree() < 1:
+            continue
+        if f.degree() == 1:
+            c1, c0 = f.all_coeffs()
+            r = Fraction(int(-c0), int(c1)) if isinstance(c0, sympy.Integer) else _frac(sympy.Rational(-c0, c1))
+            roots.append(_Root(f, 0, r, r, set(roles)))
+            continue
+        ivs = f.intervals()
+        for i, ((a, b), _m) in enumerate(ivs):
+            roots.append(_Root(f, i, _frac(a), _frac(b), set(roles)))
+    # make the closed intervals pairwise disjoint (roots of distinct irreducibles are distinct)
+    changed = True
+    while changed:
+        changed = False
+        roots.sort(key=lambda r: (r.lo, r.hi))
+        for x, y in zip(roots, roots[1:]):
+            if y.lo <= x.hi:
+                for z in (x, y):
+                    if z.lo != z.hi:
+                        _refine(z)
+                changed = True
+                break
+    return roots
+
+
+def _refine(r: _Root) -> None:
+    """Shrink the isolating interval of an irrational root (at least halve it)."""
+    lo = sympy.Rational(r.lo.numerator, r.lo.denominator)
+    hi = sympy.Rational(r.hi.numerator, r.hi.denominator)
+    a, b = r.factor.refine_root(lo, hi, eps=(hi - lo) / 4)
+    r.lo, r.hi = _frac(a), _frac(b)
+
+
+def _simple_between(a: Fraction, b: Fraction) -> Fraction:
+    """A rational with a small denominator strictly between a < b."""
+    if a >= b:
+        raise ValueError("empty gap")
+    import math
+
+    lo_i = math.floor(a) + 1
+    if lo_i < b:
+        # an integer in (a, b): the one closest to 0
+        hi_i = math.ceil(b) - 1
+        if lo_i <= 0 <= hi_i:
+            return Fraction(0)
+        return Fraction(lo_i if lo_i > 0 else hi_i)
+    q = 2
+    while True:
+        p = math.floor(a * q) + 1
+        if Fraction(p, q) < b:
+            return Fraction(p, q)
+        q *= 2
+
+
+def _gaps(roots: list[_Root]) -> list[tuple]:
+    """[(left root or None, right root or None, rational sample strictly between)]."""
+    if not roots:
+        return [(None, None, Fraction(0))]
+    out = [(None, roots[0], _left_sample(roots[0].lo))]
+    for x, y in zip(roots, roots[1:]):
+        out.append((x, y, _simple_between(x.hi, y.lo)))
+    out.append((roots[-1], None, _right_sample(roots[-1].hi)))
+    return out
+
+
+def _left_sample(a: Fraction) -> Fraction:
+    import math
+
+    return Fraction(math.ceil(a) - 1) if math.ceil(a) - 1 < a else Fraction(math.floor(a) - 1)
+
+
+def _right_sample(b: Fraction) -> Fraction:
+    import math
+
+    return Fraction(math.floor(b) + 1)
+
+
+# --------------------------------------------------------------------------------------------
+# Polynomials in s with coefficients in Q[K]
+# --------------------------------------------------------------------------------------------
+
+
+def _kpoly_eval(c: list[Fraction], x: Fraction) -> Fraction:
+    v = Fraction(0)
+    for ci in c:
+        v = v * x + ci
+    return v
+
+
+def _prepare(poly: Any, s: Symbol, K: Symbol):
+    """Return (coefficient polys in K over QQ (highest power of s first, primitive), excluded
+    factor polys (denominators and common content))."""
+    if isinstance(poly, Poly):
+        expr = poly.as_expr()
+    else:
+        try:
+            expr = sympy.sympify(poly)
+        except (sympy.SympifyError, TypeError) as exc:
+            raise UserError(f"not a polynomial: {poly!r}") from exc
+    if not isinstance(expr, sympy.Expr):
+        raise UserError("not a polynomial expression")
+    if expr.has(sympy.Float):
+        raise UserError("inexact (floating-point) coefficient; write numbers exactly, e.g. 15/2")
+    if expr.has(sympy.I):
+        raise UserError("complex coefficient; the characteristic polynomial must be real")
+    extra = sorted((x for x in expr.free_symbols if x not in (s, K)), key=lambda x: x.name)
+    if extra:
+        names = ", ".join(x.name for x in extra)
+        raise UserError(f"more than one free parameter: {names} besides {K}")
+    num, den = sympy.fraction(sympy.together(expr))
+    if den.has(s):
+        num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
+        if den.has(s):
+            raise UserError(f"not a polynomial in {s}: there is {s} in a denominator")
+    try:
+        P = Poly(num, s, K, domain=QQ)
+        D = Poly(den, K, domain=QQ)
+    except (sympy.PolynomialError, sympy.CoercionFailed) as exc:
+        raise UserError(f"not a polynomial in {s} with coefficients polynomial in {K}") from exc
+    if P.is_zero:
+        raise UserError("the polynomial is zero")
+    n = P.degree(s)
+    if n < 1:
+        raise UserError(f"the polynomial does not depend on {s}: it has no roots")
+    terms: dict = {}
+    for (i, j), c in P.terms():
+        terms.setdefault(i, {})[(j,)] = c
+    coeffs = [Poly.from_dict(terms[i], K, domain=QQ) if i in terms else Poly(0, K, domain=QQ)
+              for i in range(n, -1, -1)]
+    content = Poly(0, K, domain=QQ)
+    for c in coeffs:
+        content = content.gcd(c)
+    excluded = []
+    if D.degree() > 0:
+        excluded.append(("undefined", D))
+    if content.degree() > 0:
+        excluded.append(("vanishes", content))
+        coeffs = [c.quo(content) for c in coeffs]
+    return coeffs, excluded
+
+
+def _hurwitz_det(coeffs: list[Poly], K: Symbol) -> Poly:
+    """Delta_{n-1}(K): the leading principal minor of order n-1 of the Hurwitz matrix."""
+    from sympy.polys.matrices import DomainMatrix
+
+    n = len(coeffs) - 1
+    if n <= 1:
+        return Poly(1, K, domain=QQ)
+    R = QQ[K]
+    a = [R.from_sympy(c.as_expr()) for c in coeffs]
+
+    def A(k):
+        return a[k] if 0 <= k <= n else R.zero
+
+    m = n - 1
+    M = DomainMatrix([[A(2 * j - i) for j in range(1, m + 1)] for i in range(1, m + 1)], (m, m), R)
+    return Poly(R.to_sympy(M.det()), K, domain=QQ)
+
+
+# --------------------------------------------------------------------------------------------
+# Arithmetic in Q(K*) = Q[K]/(f) for the crossing frequencies
+# --------------------------------------------------------------------------------------------
+
+
+class _NumberField:
+    def __init__(self, f: Poly):
+        self.f = f
+
+    def red(self, a: Poly) -> Poly:
+        return a.rem(self.f)
+
+    def inv(self, a: Poly) -> Poly:
+        return a.invert(self.f)
+
+    def poly_gcd(self, A: list[Poly], B: list[Poly]) -> list[Poly]:
+        """Monic gcd of two polynomials (lists of coefficients in Q[K]/(f), highest first)."""
+
+        def strip(P):
+            P = [self.red(c) for c in P]
+            while P and P[0].is_zero:
+                P.pop(0)
+            return P
+
+        A, B = strip(A), strip(B)
+        while B:
+            # A mod B
+            inv_lb = self.inv(B[0])
+            R = list(A)
+            while len(R) >= len(B):
+                q = self.red(R[0] * inv_lb)
+                for i in range(len(B)):
+                    R[i] = self.red(R[i] - q * B[i])
+                R.pop(0)
+                while R and R[0].is_zero:
+                    R.pop(0)
+            A, B = B, R
+        if not A:
+            return []
+        inv_la = self.inv(A[0])
+        return [self.red(c * inv_la) for c in A]
+
+
+def _even_odd_w2(coeffs: list[Poly]):
+    """R2, I2 with p(jw) = R2(w^2) + j w I2(w^2); coefficients lists (in Q[K]) highest first."""
+    n = len(coeffs) - 1
+    R2: dict[int, Poly] = {}
+    I2: dict[int, Poly] = {}
+    for idx, c in enumerate(coeffs):
+        i = n - idx  # power of s
+        if c.is_zero:
+            continue
+        if i % 2 == 0:
+            sign = 1 if i % 4 == 0 else -1
+            R2[i // 2] = sign * c
+        else:
+            sign = 1 if i % 4 == 1 else -1
+            I2[(i - 1) // 2] = sign * c
+
+    def to_list(d):
+        if not d:
+            return []
+        top = max(d)
+        zero = Poly(0, coeffs[0].gens[0], domain=QQ)
+        return [d.get(k, zero) for k in range(top, -1, -1)]
+
+    return to_list(R2), to_list(I2)
+
+
+def _crossing_u(coeffs: list[Poly], f: Poly) -> list[Poly]:
+    """Monic gcd (in u = w^2) of R2 and I2 over Q[K]/(f); coefficients as polys in K."""
+    F = _NumberField(f)
+    R2, I2 = _even_odd_w2(coeffs)
+    if not R2 and not I2:
+        return []
+    if not R2:
+        return F.poly_gcd(I2, [])
+    if not I2:
+        return F.poly_gcd(R2, [])
+    return F.poly_gcd(R2, I2)
+
+
+def _eval_in_field(c: Poly, Kstar) -> sympy.Expr:
+    e = c.as_expr().subs(c.gens[0], Kstar)
+    return sympy.expand(e)
+
+
+def _positive_sqrt_roots(H: list[Poly], f: Poly, Kstar, K: Symbol) -> tuple[list, bool]:
+    """Positive real roots u of H (coefficients in Q(K*)) mapped to w = sqrt(u). Returns
+    (list of w, exact flag)."""
+    deg = len(H) - 1
+    if deg <= 0:
+        return [], True
+    if f.degree() == 1:
+        # K* rational: H has rational coefficients
+        u = Symbol("u")
+        Hq = Poly([_eval_in_field(c, Kstar) for c in H], u, domain=QQ)
+        out = []
+        for g, _m in Hq.factor_list()[1]:
+            if g.degree() <= 2:
+                rs = sympy.roots(g, multiple=True)
+                if len(rs) != g.degree():
+                    rs = g.real_roots()
+            else:
+                rs = g.real_roots()
+            for r in rs:
+                if r.is_real and r.is_positive:
+                    out.append(sympy.sqrt(r))
+        return _sort_exprs(out), True
+    # K* algebraic of degree >= 2
+    if deg == 1:
+        u0 = -H[1]  # H monic
+        val = sympy.radsimp(_eval_in_field(u0, Kstar)) if f.degree() == 2 else _eval_in_field(u0, Kstar)
+        if _positive(val):
+            w = sympy.sqrt(val)
+            if f.degree() == 2:
+                w = sympy.sqrtdenest(w)
+            return [w], True
+        return [], True
+    if deg == 2:
+        b = _eval_in_field(H[1], Kstar)
+        c = _eval_in_field(H[2], Kstar)
+        disc = sympy.expand(b ** 2 - 4 * c)
+        out = []
+        if _positive(disc) or disc == 0:
+            for sgn in (-1, 1):
+                u0 = (-b + sgn * sympy.sqrt(disc)) / 2
+                if _positive(u0):
+                    out.append(sympy.sqrt(u0))
+        return _sort_exprs(out), True
+    # degree >= 3 in u over a non-rational field: not expressed in closed form here
+    return [], False
+
+
+def _positive(x) -> bool:
+    v = sympy.N(x, 50)
+    if v == 0:
+        return False
+    if abs(sympy.im(v)) > 1e-40:
+        return False
+    return bool(sympy.re(v) > 0)
+
+
+def _sort_exprs(xs):
+    return sorted(set(xs), key=lambda e: float(sympy.N(e, 30)))
+
+
+# --------------------------------------------------------------------------------------------
+# Results
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CriticalPoint:
+    """A real K* where the root-count may change.
+
+    `kinds` (sorted) among: "origin" (a root at s = 0), "axis-pair" (a pair +-j w on the axis,
+    w > 0), "symmetric-pair" (two roots summing to zero off the axis: no crossing),
+    "degree-drop" (leading coefficient zero), "undefined" (a denominator is zero),
+    "vanishes" (every coefficient is zero). `omegas`: exact crossing frequencies w >= 0
+    (0 for the origin). `boundary`: K* is an endpoint of the stable set. `exact` is False only
+    when the frequencies could not be written in closed form (see `note`)."""
+
+    K: Any
+    omegas: tuple
+    kinds: tuple
+    boundary: bool
+    exact: bool = True
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class StabilityResult:
+    poly: Any  # the characteristic polynomial (primitive in K), an Expr
+    s: Symbol
+    K: Symbol
+    set: tuple  # of Span: every root in the open LHP
+    critical: tuple  # of CriticalPoint
+    table: RouthTable | None  # Routh table in K
+    lead: Any  # a0(K)
+    constant: Any  # an(K)
+    hurwitz_det: Any  # Delta_{n-1}(K)
+    coefficients: tuple  # a0(K), ..., an(K)
+
+    @property
+    def first_column(self) -> tuple:
+        return self.table.first_column if self.table is not None else ()
+
+    @property
+    def set_text(self) -> str:
+        return format_set(self.set)
+
+    def realset(self):
+        return to_realset(self.set)
+
+    def ignoring_isolated(self) -> tuple:
+        """The set with isolated excluded points filled in ((0, 1) U (1, oo) -> (0, oo)): the
+        answer of someone who overlooks a double root of a first-column factor."""
+        return _merge_touching(self.set)
+
+    def positive_coefficients(self) -> tuple:
+        """{K : every coefficient a_i(K) > 0} (the necessary condition alone: a typical wrong
+        answer for the range)."""
+        return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "all-positive")
+
+    def same_sign_coefficients(self) -> tuple:
+        """{K : all coefficients nonzero with one sign} (the necessary condition)."""
+        return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "same-sign")
+
+    def first_column_positive(self) -> tuple:
+        """{K : every entry of the first column of the table in K is > 0} (entries as rational
+        functions of K, evaluated where defined): what solving the first-column inequalities
+        gives. Empty tuple when the table needed epsilon (no meaningful answer)."""
+        if self.table is None or self.table.has_epsilon:
+            return ()
+        return set_from_condition(list(self.table.first_column), self.K, "all-positive")
+
+
+def _merge_touching(spans) -> tuple:
+    out: list[Span] = []
+    for sp in spans:
+        if out and out[-1].hi == sp.lo and sp.lo not in (sympy.oo, -sympy.oo):
+            out[-1] = Span(out[-1].lo, sp.hi, out[-1].lo_closed, sp.hi_closed)
+        else:
+            out.append(sp)
+    return tuple(out)
+
+
+def _spans_from_gaps(gaps, good) -> tuple:
+    spans = []
+    for (left, right, _x), ok in zip(gaps, good):
+        if ok:
+            lo = left.value() if left is not None else -sympy.oo
+            hi = right.value() if right is not None else sympy.oo
+            spans.append(Span(lo, hi, False, False))
+    return tuple(spans)
+
+
+def set_from_condition(exprs: list, K: Symbol, mode: str) -> tuple:
+    """The open set of K where the rational functions `exprs` of K are all > 0 (mode
+    "all-positive") or all nonzero with one sign ("same-sign"); points where one of them is zero
+    or undefined are excluded."""
+    factors: dict = {}
+    evals = []
+    for e in exprs:
+        num, den = sympy.fraction(sympy.cancel(sympy.together(sympy.sympify(e))))
+        N = Poly(num, K, domain=QQ)
+        Dn = Poly(den, K, domain=QQ)
+        for P in (N, Dn):
+            if P.is_zero:
+                continue
+            for g, _m in P.factor_list()[1]:
+                if g.degree() > 0:
+                    factors.setdefault(_canon(g), set()).add("zero")
+        evals.append(([_frac(c) for c in N.all_coeffs()], [_frac(c) for c in Dn.all_coeffs()], N.is_zero))
+    roots = _real_roots_sorted(factors)
+    gaps = _gaps(roots)
+    good = []
+    for _l, _r, x in gaps:
+        signs = []
+        for nc, dc, zero in evals:
+            if zero:
+                signs.append(0)
+                continue
+            v = _kpoly_eval(nc, x) / _kpoly_eval(dc, x)
+            signs.append((v > 0) - (v < 0))
+        if mode == "all-positive":
+            good.append(all(g > 0 for g in signs))
+        else:
+            good.append(all(g != 0 for g in signs) and len(set(signs)) == 1)
+    return _spans_from_gaps(gaps, good)
+
+
+# --------------------------------------------------------------------------------------------
+# The main entry point
+# --------------------------------------------------------------------------------------------
+
+
+def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> StabilityResult:
+    """Exact set of K for which every root of poly(s, K) is in the open left half plane.
+
+    `poly` is a SymPy expression (or Poly) polynomial in `s` whose coefficients are polynomials
+    or rational functions of `K`. Raises UserError for bad input. `table=False` skips the
+    Routh table in K (display only)."""
+    if not isinstance(s, Symbol) or not isinstance(K, Symbol) or s == K:
+        raise UserError("give two distinct symbols: the variable and the parameter")
+    coeffs, excluded = _prepare(poly, s, K)
+    n = len(coeffs) - 1
+    lead, const = coeffs[0], coeffs[-1]
+    delta = _hurwitz_det(coeffs, K)
+
+    factors: dict = {}
+
+    def add(P: Poly, role: str):
+        if P.is_zero or P.degree() < 1:
+            return
+        for g, _m in P.factor_list()[1]:
+            if g.degree() > 0:
+                factors.setdefault(_canon(g), set()).add(role)
+
+    add(lead, "degree-drop")
+    add(const, "origin")
+    add(delta, "delta")
+    for role, P in excluded:
+        add(P, role)
+    empty = const.is_zero or delta.is_zero
+    roots = _real_roots_sorted(factors)
+    gaps = _gaps(roots)
+    coeff_fr = [[_frac(c) for c in a.all_coeffs()] for a in coeffs]
+    good = []
+    for _l, _r, x in gaps:
+        if empty:
+            good.append(False)
+            continue
+        good.append(is_hurwitz_coeffs([_kpoly_eval(c, x) for c in coeff_fr]))
+    spans = _spans_from_gaps(gaps, good)
+
+    # critical points
+    crit = []
+    for i, r in enumerate(roots):
+        left_ok = good[i]
+        right_ok = good[i + 1]
+        Kstar = r.value()
+        kinds = set()
+        omegas: list = []
+        exact = True
+        note = ""
+        if "degree-drop" in r.roles:
+            kinds.add("degree-drop")
+        if "undefined" in r.roles:
+            kinds.add("undefined")
+        if "vanishes" in r.roles:
+            kinds.add("vanishes")
+        if "origin" in r.roles:
+            kinds.add("origin")
+            omegas.append(sympy.Integer(0))
+        if "delta" in r.roles and not ({"undefined", "vanishes"} & kinds):
+            H = _crossing_u(coeffs, r.factor)
+            ws, exact = _positive_sqrt_roots(H, r.factor, Kstar, K)
+            if not exact:
+                note = ("w^2 is a positive root of " + sympy.sstr(sum(
+                    _eval_in_field(c, Kstar) * Symbol("u") ** (len(H) - 1 - k) for k, c in enumerate(H)))
+                    + " (no closed form computed)")
+            if ws:
+                kinds.add("axis-pair")
+                omegas.extend(ws)
+            elif exact and "origin" not in kinds and "degree-drop" not in kinds:
+                kinds.add("symmetric-pair")
+        crit.append(CriticalPoint(K=Kstar, omegas=tuple(omegas), kinds=tuple(sorted(kinds)),
+                                  boundary=left_ok or right_ok, exact=exact, note=note))
+
+    tab = None
+    P_expr = sympy.expand(sum(c.as_expr() * s ** (n - i) for i, c in enumerate(coeffs)))
+    if table:
+        tab = routh_table(P_expr, s, params=(K,))
+    return StabilityResult(
+        poly=P_expr, s=s, K=K, set=spans, critical=tuple(crit), table=tab,
+        lead=lead.as_expr(), constant=const.as_expr(), hurwitz_det=delta.as_expr(),
+        coefficients=tuple(coeffs),
+    )

@@ -1,0 +1,58 @@
+type: table
+groups:
+  - name: routh-in-K
+    spec:
+      id: ex14.routh
+      type: table
+      expected: [["1", "K - 6"], ["5", "K"], ["(4*K - 30)/5"], ["K"]]
+      names: [K]
+    cases:
+      - {a: "1, K-6; 5, K; (4K-30)/5; K", correct: true, note: correct}
+      - {a: "1, K-6\n5, K\n(4K-30)/5, 0\nK, 0", correct: true, note: correct, why: "trailing zeros"}
+      - {a: "1, K-6; 5, K; 4K-30; K", correct: true, note: correct, why: "row 3 times 5"}
+      - {a: "1, K-6; 1, K/5; (4K-30)/5; K", correct: true, note: correct, why: "row 2 over 5"}
+      - {a: "1, K-6; 5, K; 0.8K-6; K", correct: true, note: correct}
+      - {a: "1, K-6; 5, K; (30-4K)/5; K", correct: false, score: 0.375, note: wrong-rows, feedback_has: "3"}
+      - {a: "1, K-6; 5, K; (4K-6)/5; K", correct: false, score: 0.375, note: wrong-rows}
+      - {a: "1, K+6; 5, K; (4K+30)/5; K", correct: false, score: 0.25, note: wrong-rows}
+      - {a: "1, K-6; 5, K; (4K-30)/5", correct: false, note: wrong-row-count}
+      - {a: "1, K-6; 5, K; (4K-30/5; K", correct: false, note: unparsable}
+      - {a: "", correct: false, note: unparsable}
+  - name: epsilon
+    spec:
+      type: table
+      expected: [["1", "-3"], ["epsilon", "2"], ["-3 - 2/epsilon"], ["2"]]
+    cases:
+      - {a: "1, -3; ε, 2; -3 - 2/ε; 2", correct: true, note: correct}
+      - {a: "1, -3; eps, 2; -3-2/eps; 2", correct: true, note: correct}
+      - {a: "1, -3; epsilon, 2; (-3*epsilon - 2)/epsilon; 2", correct: true, note: correct}
+      - {a: "1, -3; ε, 2; -3ε - 2; 2", correct: true, note: correct, why: "row 3 times ε > 0"}
+      - {a: "1, -3; ε, 2; 3 + 2/ε; 2", correct: false, score: 0.375, note: wrong-rows}
+      - {a: "1, -3; 0, 2; -3 - 2/ε; 2", correct: false, score: 0.375, note: wrong-rows}
+  - name: epsilon-signs
+    spec:
+      type: table
+      compare: signs
+      expected: [["1", "-3"], ["epsilon", "2"], ["-3 - 2/epsilon"], ["2"]]
+    cases:
+      - {a: "1, -3; ε, 2; -3 - 2/ε; 2", correct: true, note: correct}
+      - {a: "1, ε, -2/ε, 2", correct: true, note: correct, why: "the first column alone"}
+      - {a: "1; ε; -3 - 2/ε; 2", correct: true, note: correct}
+      - {a: "2, 1; 3ε, 0; -1, 0; 7, 0", correct: true, note: correct, why: "same signs"}
+      - {a: "1; -ε; -3 - 2/ε; 2", correct: false, note: wrong-signs}
+      - {a: "1, 1, 1, 1", correct: false, note: wrong-signs}
+      - {a: "1, ε, -2/ε", correct: false, note: wrong-row-count}
+  - name: zero-row-known-mistake
+    spec:
+      type: table
+      expected: [["1", "1"], ["2", "2"], ["4"], ["2"]]
+      mistakes:
+        - {expected: [["1", "1"], ["2", "2"], ["epsilon"], ["2"]], note: "mistake:epsilon-for-zero-row",
+           feedback: {en: "The s^1 row is entirely zero: use the derivative of the auxiliary polynomial 2s^2 + 2.",
+                      pt: "A linha s^1 é toda nula: use a derivada do polinômio auxiliar 2s^2 + 2."}}
+    cases:
+      - {a: "1, 1; 2, 2; 4; 2", correct: true, note: correct}
+      - {a: "1, 1; 1, 1; 1; 1", correct: true, note: correct, why: "every row up to a positive factor"}
+      - {a: "1, 1; 2, 2; ε; 2", correct: false, note: "mistake:epsilon-for-zero-row", feedback_has: "auxiliary"}
+      - {a: "1, 1; 2, 2; 0; 2", correct: false, score: 0.375, note: wrong-rows}
+      - {a: "1, 1; 2, 2; -4; 2", correct: false, score: 0.375, note: wrong-rows}
