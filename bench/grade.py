@@ -36,7 +36,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from grader.sandbox import Pool, Timeout, WorkerError  # noqa: E402
+from grader.sandbox import Pool, Timeout  # noqa: E402
 
 TYPES = ("number", "set", "expression", "tf", "polynomial", "assignments")
 SYMBOLIC = ("expression", "tf", "polynomial")
@@ -347,17 +347,29 @@ def main(argv=None) -> int:
     agree = {t: [0, 0] for t in TYPES}       # same verdict, compared
     naive_fail = {t: 0 for t in TYPES}
     naive_timeouts = 0
+    # seconds of each approach on the answers where the naive one gave a verdict
+    worked_naive = worked_ours = 0.0
+    worked = worked_agree = 0
+    naive_label = ours_label = 0  # verdicts equal to the generated label ("right" or not)
     for it, nv, ov in zip(sample, naive, ours_s):
         kind = it["type"]
-        if isinstance(nv, Timeout) or isinstance(nv, WorkerError):
+        if isinstance(nv, BaseException):  # Timeout, WorkerError
             naive_timeouts += 1
             nres = None
         else:
             nres, elapsed = nv
             naive_lat[kind].append(elapsed)
+            if nres is not None and isinstance(ov, tuple):
+                worked += 1
+                worked_naive += elapsed
+                worked_ours += ov[2]
+                worked_agree += int(nres == bool(ov[0]))
         if nres is None:
             naive_fail[kind] += 1
         ocorrect = ov[0] if isinstance(ov, tuple) else False
+        truth = it["label"] == "right"
+        naive_label += int(bool(nres) == truth)
+        ours_label += int(bool(ocorrect) == truth)
         agree[kind][1] += 1
         agree[kind][0] += int(bool(nres) == bool(ocorrect))
 
@@ -397,8 +409,16 @@ def main(argv=None) -> int:
     lines.append(f"| **all symbolic** | {len(sym)} | {pct(sym, 50) * 1e3:.2f} | "
                  f"{pct(sym, 99) * 1e3:.2f} | | | | |")
     lines.append("")
+    if worked:
+        lines.append(f"on the {worked} sample answers where the naive approach gave a verdict: "
+                     f"grader {worked_ours / worked * 1e3:.2f} ms per answer, naive "
+                     f"{worked_naive / worked * 1e3:.2f} ms -> "
+                     f"{worked_naive / max(worked_ours, 1e-9):.1f}x")
     lines.append(f"agreement with the naive verdict: {tot_a / max(1, tot_n):.1%} of {tot_n} "
-                 "(a naive failure counts as 'not correct')")
+                 "(a naive failure counts as 'not correct'); "
+                 f"{worked_agree / max(1, worked):.1%} of the {worked} it could compare")
+    lines.append(f"verdict = the generated label on the sample: grader {ours_label}/{tot_n}, "
+                 f"naive {naive_label}/{tot_n}")
     text = "\n".join(lines)
     print(text)
     if args.readme:

@@ -189,8 +189,14 @@ def parse_yaml(text: str, shown: str) -> Doc:
             mark = exc.problem_mark or exc.context_mark
             problem = exc.problem or exc.context or "invalid YAML"
             where = f"{shown}:{mark.line + 1}:{mark.column + 1}" if mark else f"{shown}:1:1"
-            ctx = f" ({exc.context})" if exc.context and exc.problem else ""
-            raise BankError(f"YAML syntax error: {problem}{ctx}", where) from None
+            quote = _unclosed_quote(text, mark.line if mark else 0)
+            if quote is not None:
+                line, col = quote
+                raise BankError(
+                    f"YAML syntax error: this quote is not closed on its line (YAML then fails at line {mark.line + 1})",
+                    f"{shown}:{line}:{col}",
+                ) from None
+            raise BankError(f"YAML syntax error: {_yaml_problem(problem, exc.context)}", where) from None
         except yaml.reader.ReaderError as exc:
             line = text.count("\n", 0, exc.position) + 1
             col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
@@ -207,6 +213,44 @@ def parse_yaml(text: str, shown: str) -> Doc:
     builder = _Builder(doc)
     doc.data = builder.build(root, ())
     return doc
+
+
+_QUOTED_START = re.compile(r"""^(\s*(?:-\s+)*(?:[^\s#"'][^#"']*?:\s+)?)(["'])""")
+
+
+def _unclosed_quote(text: str, upto: int) -> tuple[int, int] | None:
+    """(line, column) of a quoted value opened but not closed on its line, before line `upto`.
+
+    Quoted values spanning lines are valid YAML but never needed in a bank, and an unclosed
+    quote otherwise shows up as a baffling error several lines further down."""
+    for n, line in enumerate(text.split("\n")[: upto + 1]):
+        m = _QUOTED_START.match(line)
+        if not m:
+            continue
+        q = m.group(2)
+        rest = line[m.end():]
+        if q == '"':
+            rest = rest.replace("\\\\", "").replace('\\"', "")
+            closed = '"' in rest
+        else:
+            closed = "'" in rest.replace("''", "")
+        if not closed:
+            return n + 1, m.end()
+    return None
+
+
+def _yaml_problem(problem: str, context: str | None) -> str:
+    """PyYAML's message, with the usual causes said in plain words first."""
+    raw = f"{problem} ({context})" if context and problem != context else problem
+    if problem.startswith("expected <block end>") and "<block" in problem.split("found", 1)[-1]:
+        return f"bad indentation: this line does not line up with the lines above ({problem})"
+    if "cannot start any token" in problem and ("'\\t'" in problem or "\t" in problem):
+        return "a tab character: indent with spaces"
+    if problem == "mapping values are not allowed here":
+        return "unexpected ':' (put text that contains ': ' in quotes)"
+    if problem.startswith("found duplicate anchor"):
+        return problem
+    return raw
 
 
 class _Builder:
@@ -287,12 +331,12 @@ class _Builder:
 
 def display_path(path: str | os.PathLike) -> str:
     """A path as shown in messages: relative to the working folder when below it."""
-    p = Path(path)
+    p = os.path.normpath(os.path.abspath(path))
     try:
         rel = os.path.relpath(p)
     except ValueError:  # another drive (Windows)
-        return str(p)
-    return str(p) if rel.startswith("..") else rel
+        return p
+    return p if rel.startswith("..") else rel
 
 
 # ----------------------------------------------------------------------------- schemas
@@ -550,10 +594,29 @@ def _schema_error(doc: Doc, error, base: tuple = ()) -> tuple[tuple, BankError]:
     return sort, err
 
 
-def check_schema(doc: Doc, instance, schema: dict, base: tuple = ()) -> None:
-    """Raise the first (in document order) schema error as a one-line BankError."""
+def _jsonschema():
+    """jsonschema, imported without the optional `rfc3987_syntax` format helper.
+
+    When that package is installed, jsonschema imports it, and it compiles grammars at import
+    time (about 2 s, paid by every `exgen` command). Banks use no `format` keyword, so the
+    import is blocked while jsonschema loads (and unblocked right after)."""
+    import sys
+
+    if "jsonschema" not in sys.modules and "rfc3987_syntax" not in sys.modules:
+        sys.modules["rfc3987_syntax"] = None  # type: ignore[assignment]  # makes its import fail
+        try:
+            import jsonschema
+        finally:
+            if "rfc3987_syntax" in sys.modules and sys.modules["rfc3987_syntax"] is None:
+                del sys.modules["rfc3987_syntax"]
     import jsonschema
 
+    return jsonschema
+
+
+def check_schema(doc: Doc, instance, schema: dict, base: tuple = ()) -> None:
+    """Raise the first (in document order) schema error as a one-line BankError."""
+    jsonschema = _jsonschema()
     validator = jsonschema.Draft202012Validator(schema)
     errors = list(validator.iter_errors(instance))
     # An unknown key is usually a misspelt required one: report it, not the missing key.
@@ -612,31 +675,54 @@ def compile_expr(doc: Doc, path: tuple, raw, names, what: str = "expression"):
     parse = _parser()
     names = sorted(set(names))
     try:
-        return parse.parse_expr(raw, names=names)
+        return parse.parse_expr(raw, names=names, imaginary=False)
     except parse.ParseError as exc:
         raise doc.error(path, _parse_problem(exc, names, what), offset=_error_offset(exc)) from None
 
 
+RELATION_OPS = ("<", "<=", ">", ">=", "=", "!=")
+
+
 def compile_relation(doc: Doc, path: tuple, raw: str, names):
+    """A constraint: one comparison (grader.parse.parse_relation) -> a Relation(lhs, op, rhs)."""
     parse = _parser()
     names = sorted(set(names))
     try:
-        rel = parse.parse_relation(raw, names=names)
+        rel = parse.parse_relation(raw, names=names, imaginary=False)
     except parse.ParseError as exc:
-        raise doc.error(path, _parse_problem(exc, names, "relation"), offset=_error_offset(exc)) from None
-    import sympy
-
-    if not isinstance(rel, (sympy.logic.boolalg.Boolean, sympy.core.relational.Relational)):
+        raise doc.error(path, _parse_problem(exc, names, "constraint"), offset=_error_offset(exc)) from None
+    if getattr(rel, "op", None) not in RELATION_OPS:  # pragma: no cover - the parser's contract
         raise doc.error(path, "expected a relation such as 'a != b' or 'a*b < 12'")
     return rel
 
 
+def decide_relation(rel, subs: dict):
+    """True/False for a Relation once the parameters are substituted; None if undecidable."""
+    d = (rel.lhs - rel.rhs).xreplace(subs) if subs else rel.lhs - rel.rhs
+    if d.free_symbols:
+        return None
+    op = rel.op
+    if op in ("=", "!="):
+        zero = d.is_zero
+        if zero is None:
+            return None
+        return zero if op == "=" else not zero
+    sign = {"<": d.is_negative, "<=": d.is_nonpositive, ">": d.is_positive, ">=": d.is_nonnegative}[op]
+    return sign
+
+
+_CHAR_SUFFIX = re.compile(r"\s*\(character \d+\)\s*$")
+
+
 def _parse_problem(exc, names, what) -> str:
     note = getattr(exc, "note", "")
-    msg = parse_error_text(exc)
+    msg = _CHAR_SUFFIX.sub("", parse_error_text(exc))  # the column is in the location already
     if note == "unknown-name":
+        if " (allowed" in msg:
+            head, tail = msg.split(" (allowed", 1)
+            return f"{head} in the {what} (allowed{tail}"
         allowed = ", ".join(names) if names else "none"
-        return f"{msg} in {what} (names allowed here: {allowed})"
+        return f"{msg} in the {what} (allowed: {allowed})"
     return f"cannot parse {what}: {msg}"
 
 
@@ -950,10 +1036,27 @@ def _count_candidates(ps: ParamSpec) -> int | None:
 
 
 def _compile_params(doc: Doc, base: tuple, raw_params: dict) -> tuple[ParamSpec, ...]:
-    import sympy
-
     out: list[ParamSpec] = []
     names: list[str] = []
+    try:
+        _compile_params_into(doc, base, raw_params, out, names)
+    except BankError as exc:
+        # "unknown name 'c'" for a parameter declared further down: say why
+        m = re.search(r"unknown name '([^']+)'", exc.message)
+        if m and m.group(1) in raw_params and m.group(1) not in names:
+            later, current = m.group(1), next(n for n in raw_params if n not in names)
+            head = exc.message.split(": ", 1)[0]
+            raise BankError(
+                f"{head}: '{later}' is declared below '{current}'; a parameter may use only the parameters above it",
+                exc.where,
+            ) from None
+        raise
+    return tuple(out)
+
+
+def _compile_params_into(doc: Doc, base: tuple, raw_params: dict, out: list, names: list) -> None:
+    import sympy
+
     for name, raw in raw_params.items():
         path = base + (name,)
         if name in RESERVED_NAMES:
@@ -1013,7 +1116,6 @@ def _compile_params(doc: Doc, base: tuple, raw_params: dict) -> tuple[ParamSpec,
             raise doc.error(path, "no value left to draw (every value is excluded)")
         out.append(ps)
         names.append(name)
-    return tuple(out)
 
 
 def _compile_exercise(doc: Doc, bank_id: str, langs, index: int, raw: dict, shown: str) -> Exercise:
@@ -1198,7 +1300,7 @@ def _set_from_doc(doc: Doc, file: Path) -> SetRecipe:
         base = ("exercises", i)
         bank_file = _resolve_bank_file(file.parent, raw["bank"])
         if bank_file is None:
-            raise doc.error(base + ("bank",), f"no bank file '{raw['bank']}' next to this set (looked in {display_path(file.parent)})")
+            raise doc.error(base + ("bank",), f"no bank file '{raw['bank']}' (a path relative to this set's folder)")
         bank = _load_bank_cached(bank_file)
         try:
             ex = bank.exercise(raw["exercise"])

@@ -115,7 +115,9 @@ def _simp(e: sympy.Expr) -> sympy.Expr:
         return e
     if e.free_symbols:
         return sympy.factor(sympy.cancel(e)) if e.is_rational_function() else sympy.simplify(e)
-    return sympy.radsimp(e)
+    # algebraic numbers: expanded, no heuristic simplification (radsimp identifies numbers
+    # numerically, which has no place on the exact path)
+    return sympy.expand(e)
 
 
 # --------------------------------------------------------------------------------------------

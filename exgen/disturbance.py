@@ -65,12 +65,21 @@ class DisturbanceResult:
     characteristic: sympy.Poly
     stability: Stability = field(repr=False)
     stable: bool | None
-    conditions: tuple
     amplitudes: dict
     gains: dict | None
     y_ss: sympy.Expr | None
     rejected: tuple
     reasons: dict
+
+    @property
+    def conditions(self) -> tuple:
+        """Routh conditions assumed to hold (symbolic parameters), () when numeric."""
+        return self.stability.conditions
+
+    @property
+    def condition(self):
+        """The exact stability condition on the parameters (SymPy Boolean)."""
+        return self.stability.condition
 
     @cached_property
     def Y_R(self) -> sympy.Expr:
@@ -117,7 +126,7 @@ def _gain_at_zero(T: TF) -> sympy.Expr:
     if m < 0:
         return sympy.Integer(0)
     c = sympy.sympify(T.leading_at_zero())
-    return sympy.factor(sympy.cancel(c)) if c.free_symbols else sympy.radsimp(c)
+    return sympy.factor(sympy.cancel(c)) if c.free_symbols else sympy.expand(c)
 
 
 _REASONS = {
@@ -154,12 +163,12 @@ def disturbance(P: Any, K: Any, r: Any = None, du: Any = None, dy: Any = None,
         raise UserError("1 + P(s)K(s) is identically zero: the loop is ill-posed")
     if delta.degree() < max(open_den.degree(), pk_num.degree()):
         raise UserError("1 + P(s)K(s) vanishes at s = oo: the loop is ill-posed")
-    lc = delta.LC()
-    if getattr(lc, "is_number", False) and lc.is_negative:
-        delta = -delta
     T_r = TF.reduce(pk_num, delta)
     T_du = TF.reduce(p.num * k.den, delta)
     T_dy = TF.reduce(open_den, delta)
+    lc = sympy.sympify(delta.LC())
+    if lc.is_number and lc.is_negative:
+        delta = -delta  # the characteristic polynomial shown with a positive leading coefficient
     T_dn = -T_r
     tfs = {"r": T_r, "du": T_du, "dy": T_dy, "dn": T_dn}
     amps = {"r": _amplitude(r, "r"), "du": _amplitude(du, "du"), "dy": _amplitude(dy, "dy"),
@@ -169,7 +178,7 @@ def disturbance(P: Any, K: Any, r: Any = None, du: Any = None, dy: Any = None,
     if st.verdict in ("unstable", "marginal", "not-stable"):
         reasons["stable"] = _reason(st.verdict)
         reasons["y_ss"] = reasons["stable"]
-        return DisturbanceResult(p, k, tfs, delta, st, st.stable, st.conditions, amps, None,
+        return DisturbanceResult(p, k, tfs, delta, st, st.stable, amps, None,
                                  None, (), reasons)
     reasons["stable"] = _reason("stable" if st.stable else "assumed")
     gains = {name: _gain_at_zero(T) for name, T in tfs.items()}
@@ -179,7 +188,7 @@ def disturbance(P: Any, K: Any, r: Any = None, du: Any = None, dy: Any = None,
         y = sympy.expand(y)
     rejected = tuple(n for n in ("du", "dy", "dn") if gains[n] == 0)
     reasons["y_ss"] = reasons["stable"]
-    return DisturbanceResult(p, k, tfs, delta, st, st.stable, st.conditions, amps, gains, y,
+    return DisturbanceResult(p, k, tfs, delta, st, st.stable, amps, gains, y,
                              rejected, reasons)
 
 

@@ -22,7 +22,7 @@ import unicodedata
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Sequence
 
 from exgen.bank import (
     Bank,
@@ -31,7 +31,6 @@ from exgen.bank import (
     default_set_path,
     display_path,
     load_any,
-    load_bank,
     recipe_from_banks,
     shipped_banks,
     shipped_sets,

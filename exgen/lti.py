@@ -227,13 +227,14 @@ def _unify(a: Poly, b: Poly) -> tuple[Poly, Poly]:
 def _ord0(p: Poly) -> int:
     if p.is_zero:
         raise UserError("zero polynomial")
-    return min(m[0] for m in p.monoms())
+    return p.monoms()[-1][0]
 
 
 def _tc(p: Poly) -> sympy.Expr:
     """Coefficient of the lowest-degree term."""
-    k = _ord0(p)
-    return p.as_expr().coeff(p.gens[0], k) if k else p.as_expr().subs(p.gens[0], 0)
+    if p.is_zero:
+        raise UserError("zero polynomial")
+    return p.terms()[-1][1]
 
 
 def _numeric_expr(e: sympy.Expr) -> bool:
@@ -424,7 +425,7 @@ def _simplify(e: sympy.Expr) -> sympy.Expr:
         return e
     if e.free_symbols:
         return sympy.factor(sympy.cancel(e))
-    return sympy.radsimp(e)
+    return sympy.expand(e)
 
 
 # --------------------------------------------------------------------------------------------
@@ -454,7 +455,8 @@ class Stability:
     stable iff every entry of the Routh first column has the same sign: `conditions` is the
     branch "all entries > 0" in readable form (see `tidy_conditions`), `mirror` the branch
     "all entries < 0" (None when a numeric entry rules it out, e.g. a positive numeric
-    leading coefficient); `condition` is the whole exact condition (a SymPy Boolean)."""
+    leading coefficient; when only the negative branch is possible it is `conditions`);
+    `condition` is the whole exact condition (a SymPy Boolean)."""
 
     poly: Poly
     verdict: str
@@ -462,9 +464,20 @@ class Stability:
     rhp: int | None = None
     jw: int | None = None
     lhp: int | None = None
-    conditions: tuple = ()
-    mirror: tuple | None = None
     first_column: tuple = ()
+    branches: tuple = ()  # signs (+1 / -1) of the possible all-same-sign branches
+
+    @cached_property
+    def _tidy(self) -> tuple:
+        return tuple(tidy_conditions([sg * c for c in self.first_column]) for sg in self.branches)
+
+    @property
+    def conditions(self) -> tuple:
+        return self._tidy[0] if self.branches else ()
+
+    @property
+    def mirror(self) -> tuple | None:
+        return self._tidy[1] if len(self.branches) > 1 else None
 
     @property
     def condition(self):
@@ -481,9 +494,8 @@ def stability(delta: Poly) -> Stability:
 
     Rational coefficients: decided by `exgen.routh.root_counts` (verdict 'stable', 'marginal' or
     'unstable'). Symbolic coefficients: the Routh first column (`exgen.routh.routh_table`) and the
-    conditions ``c > 0`` on its entries (verdict 'conditional', `stable` None): the leading
-    coefficient is taken positive -- when it is symbolic its positivity is the first condition
-    and the mirror case (every entry negative) is left out. When the table shows, for every
+    conditions that its entries all have the same sign (verdict 'conditional', `stable` None;
+    see `Stability`). When the table shows, for every
     value of the parameters, a root at s = 0 or a special case (a zero first element or a zero
     row), the loop can never be stable: verdict 'not-stable', `stable` False. Irrational
     numeric coefficients are refused (UserError): the exact test needs rationals."""
@@ -509,17 +521,15 @@ def stability(delta: Poly) -> Stability:
             "the closed-loop polynomial has coefficients the Routh table cannot handle exactly "
             "(only rational functions of the parameters are supported)"
         ) from None
-    col = tuple(sympy.factor(sympy.cancel(c)) for c in table.first_column)
+    col = tuple(sympy.sympify(c) for c in table.first_column)
     if table.origin_multiplicity or table.special_cases:
         return Stability(delta, "not-stable", False, first_column=col)
     pos_ok = all(c.free_symbols or c.is_positive for c in col)
     neg_ok = all(c.free_symbols or c.is_negative for c in col)
     if not (pos_ok or neg_ok):
         return Stability(delta, "not-stable", False, first_column=col)
-    pos = tidy_conditions(col) if pos_ok else None
-    neg = tidy_conditions([-c for c in col]) if neg_ok else None
-    main, mirror = (pos, neg) if pos is not None else (neg, None)
-    return Stability(delta, "conditional", None, conditions=main, mirror=mirror, first_column=col)
+    branches = tuple(sg for sg, ok in ((1, pos_ok), (-1, neg_ok)) if ok)
+    return Stability(delta, "conditional", None, first_column=col, branches=branches)
 
 
 def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
@@ -638,7 +648,17 @@ class EssResult:
     reasons: dict
     loop: Loop = field(repr=False)
     stability: Stability = field(repr=False)
-    conditions: tuple = ()
+
+    @property
+    def conditions(self) -> tuple:
+        """Routh conditions (symbolic parameters; see `Stability.conditions`), () if numeric."""
+        return self.stability.conditions
+
+    @property
+    def condition(self):
+        """The exact stability condition on the parameters (a SymPy Boolean; true/false when
+        numeric)."""
+        return self.stability.condition
 
     # transfer functions, factored for display
     @cached_property
@@ -791,5 +811,4 @@ def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
         reasons=reasons,
         loop=lp,
         stability=st,
-        conditions=st.conditions,
     )

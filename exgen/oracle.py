@@ -291,15 +291,56 @@ def _alpha_at_mp(coeffs, dco, Kv, dps=40):
             return None, "degree-drop"
         if vals[-1] == 0:
             return _mp.mpf(0), "ok"  # an exact root at the origin
-        roots = _mp_roots(vals, dps)
-        return max(_mp.re(z) / max(1, abs(z)) for z in roots), "ok"
+        scale = big
+        fl = [float(v / scale) for v in vals]
+        roots = _np.roots(fl) if all(_math.isfinite(x) for x in fl) else []
+        n = len(vals) - 1
+        if len(roots) == n and all(abs(z.real) > 1e-3 * max(1.0, abs(z)) for z in roots):
+            # every root far from the axis in float64: the sign of the abscissa is certain
+            return _mp.mpf(max(z.real / max(1.0, abs(z)) for z in roots)), "ok"
+        refined = _roots_refined(vals, dps, roots)
+        return max(_mp.re(z) / max(1, abs(z)) for z in refined), "ok"
+
+
+def _roots_refined(vals, dps, roots=None):
+    """All roots (with multiplicity) of the mpf coefficients `vals` at `dps` digits: numpy
+    roots, clusters refined by Newton on the right derivative and verified, the whole set
+    checked against a1/a0 and an/a0 (Vieta); mpmath.polyroots when any check fails."""
+    n = len(vals) - 1
+    with _mp.workdps(dps):
+        if roots is None:
+            big = max(abs(v) for v in vals)
+            fl = [float(v / big) for v in vals]
+            roots = _np.roots(fl) if all(_math.isfinite(x) for x in fl) else []
+        refined = None
+        if len(roots) == n:
+            refined = []
+            for g in _clusters(list(roots), 1e-4):
+                z = _refine_cluster(vals, complex(sum(g) / len(g)), len(g), dps)
+                if z is None:
+                    refined = None
+                    break
+                refined.extend([z] * len(g))
+            if refined is not None:
+                tol = _mp.mpf(10) ** (-dps + 12)
+                ssum = sum(refined)
+                prod = _mp.fprod(refined)
+                a1 = -vals[1] / vals[0]
+                an = (-1) ** n * vals[-1] / vals[0]
+                mag = max(1, max(abs(z) for z in refined)) ** n
+                if abs(ssum - a1) > tol * n * max(1, abs(a1), *(abs(z) for z in refined)) \
+                        or abs(prod - an) > tol * mag * n:
+                    refined = None
+        if refined is None:
+            refined = _mp_roots(vals, dps)
+        return refined
 
 
 def _alpha_grid(coeffs, Ks):
     """Relative spectral abscissa at many float K at once (batched companion eigenvalues);
     NaN where the leading coefficient vanishes."""
     Ks = _np.asarray(Ks, dtype=float)
-    vals = _np.array([_np.polyval([float(c) for c in cs], Ks) for cs in coeffs])  # (n+1, N)
+    vals = _np.array([_np.polyval(cs, Ks) for cs in coeffs])  # (n+1, N); cs: floats
     n = len(coeffs) - 1
     out = _np.full(Ks.shape, _np.nan)
     lead = vals[0]
@@ -319,21 +360,19 @@ def _alpha_grid(coeffs, Ks):
     return out
 
 
-def _golden(f, a, b, maximize, iters=60):
-    g = (5 ** 0.5 - 1) / 2
-    c, d = b - g * (b - a), a + g * (b - a)
-    fc, fd = f(c), f(d)
+def _zoom(fvec, a, b, maximize, iters=22, k=9):
+    """Local extremum of fvec on [a, b] by repeated grid zooming (vectorized)."""
+    best_x, best_f = a, None
     for _ in range(iters):
-        better = (fc > fd) if maximize else (fc < fd)
-        if better:
-            b, d, fd = d, c, fc
-            c = b - g * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + g * (b - a)
-            fd = f(d)
-    return (c, fc) if ((fc > fd) if maximize else (fc < fd)) else (d, fd)
+        xs = _np.linspace(a, b, k)
+        fs = fvec(xs)
+        fs = _np.where(_np.isnan(fs), -_np.inf if maximize else _np.inf, fs)
+        i = int(_np.argmax(fs) if maximize else _np.argmin(fs))
+        best_x, best_f = xs[i], fs[i]
+        a, b = xs[max(i - 1, 0)], xs[min(i + 1, k - 1)]
+        if b - a <= 1e-13 * max(1.0, abs(best_x)):
+            break
+    return best_x, float(best_f)
 
 
 def _to_mpf(x, dps=60):
@@ -468,9 +507,10 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
                     if float(lo) + 1e-6 * max(1.0, abs(x)) < x < float(hi) - 1e-6 * max(1.0, abs(x)):
                         problems.append(f"K ~ {x:.12g} in the set: the {name} vanishes there")
     if scan:
-        def alpha_f(x):
-            r = _alpha_grid(coeffs, [x])[0]
-            return -1.0 if _np.isnan(r) else float(r)
+        fco = [[float(c) for c in cs] for cs in coeffs]
+
+        def alpha_v(xs):
+            return _alpha_grid(fco, xs)
 
         def scan_interval(lo, hi, inside):
             lo_f, hi_f = float(lo), float(hi)
@@ -491,7 +531,7 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
             xs = xs[(xs > lo_f) & (xs < hi_f)]
             if len(xs) < 3:
                 return
-            al = _alpha_grid(coeffs, xs)
+            al = alpha_v(xs)
             for i in range(1, len(xs) - 1):
                 a0, a1, a2 = al[i - 1], al[i], al[i + 1]
                 if _np.isnan(a0) or _np.isnan(a1) or _np.isnan(a2):
@@ -501,7 +541,7 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
                         problems.append(f"K ~ {xs[i]:.12g} is in the set but a(K) = {a1:.3g} >= 0")
                         continue
                     if a1 > -0.05:
-                        x, fx = _golden(alpha_f, xs[i - 1], xs[i + 1], True)
+                        x, fx = _zoom(alpha_v, xs[i - 1], xs[i + 1], True)
                         if fx > -1e-9:
                             problems.append(f"K ~ {x:.12g} in the set: spectral abscissa reaches {fx:.3g}"
                                             " (an excluded point missed?)")
@@ -510,7 +550,7 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
                         problems.append(f"K ~ {xs[i]:.12g} is outside the set but stable (a = {a1:.3g})")
                         continue
                     if a1 < 0.05:
-                        x, fx = _golden(alpha_f, xs[i - 1], xs[i + 1], False)
+                        x, fx = _zoom(alpha_v, xs[i - 1], xs[i + 1], False)
                         if fx < -1e-9:
                             problems.append(f"K ~ {x:.12g} outside the set but stable (a = {fx:.3g})")
         for lo, hi, _lc, _hc in ends:
@@ -518,6 +558,52 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
         for lo, hi in gaps:
             scan_interval(lo, hi, False)
     return StabilityCheck(ok=not problems, problems=problems, points=npts, inconclusive=inconclusive)
+
+
+def axis_frequencies_numeric(poly, s, K, Kstar, *, dps: int = 80) -> list:
+    """The distinct w >= 0 with p(j w, K*) = 0, from 80-digit roots (a root is on the axis when
+    |Re z| < 1e-40 max(1, |z|)); Kstar is an exact SymPy number. Raises OracleInconclusive for a
+    root neither clearly on nor clearly off the axis."""
+    coeffs, _dco = _numeric_family(poly, s, K)
+    Kv = _to_mpf(Kstar, dps + 30)
+    with _mp.workdps(dps):
+        vals = [_horner([_mp.mpf(c.numerator) / c.denominator for c in cs], Kv) for cs in coeffs]
+        while vals and abs(vals[0]) < _mp.mpf(10) ** (-dps + 20) * max(abs(v) for v in vals):
+            vals.pop(0)
+        ws: list = []
+        k = 0
+        while vals and abs(vals[-1]) < _mp.mpf(10) ** (-dps + 20) * max(abs(v) for v in vals):
+            vals.pop()
+            k += 1
+        if k:
+            ws.append(_mp.mpf(0))
+        if len(vals) >= 2:
+            for g in _clusters(_roots_refined(vals, dps), 1e-12):
+                z = sum(g) / len(g)
+                rel = abs(_mp.re(z)) / max(1, abs(z))
+                if rel < _mp.mpf(10) ** -40:
+                    w = abs(_mp.im(z))
+                    if not any(abs(w - x) < _mp.mpf(10) ** -30 * max(1, w) for x in ws):
+                        ws.append(w)
+                elif rel < _mp.mpf(10) ** -10:
+                    raise OracleInconclusive(f"root {_mp.nstr(z, 20)} at K = {Kstar}")
+        return sorted(ws)
+
+
+def check_crossings(poly, s, K, critical) -> list:
+    """Problems (empty list: agreement) with the claimed crossing frequencies: `critical` holds
+    objects with K, omegas, kinds, exact. Ill-posed points (degree drop, undefined, zero
+    polynomial) are skipped."""
+    problems = []
+    for c in critical:
+        if set(c.kinds) & {"degree-drop", "undefined", "vanishes"} or not c.exact:
+            continue
+        got = axis_frequencies_numeric(poly, s, K, c.K)
+        want = sorted(_to_mpf(w, 60) for w in c.omegas)
+        if len(got) != len(want) or any(abs(a - b) > _mp.mpf(10) ** -25 * max(1, abs(a)) for a, b in zip(got, want)):
+            problems.append(f"K* = {c.K}: axis frequencies {[_mp.nstr(x, 12) for x in got]}, "
+                            f"claimed {[_mp.nstr(x, 12) for x in want]}")
+    return problems
 
 
 # ---- Loop, steady-state error, design and disturbance oracles (python-control) ----------
@@ -720,7 +806,8 @@ def oracle_pd_loop(b, a1, a0, kp, kd, s0: complex = 0.3 + 0.7j) -> dict:
     P = ctl.tf([float(b)], [1.0, float(a1), float(a0)])
     K = ctl.tf([float(kd), float(kp)], [1.0]) if float(kd) != 0 else ctl.tf([float(kp)], [1.0])
     T = ctl.feedback(P * K, 1)
-    poles = sorted(_np.atleast_1d(T.poles()), key=lambda z: (z.imag, z.real))
+    # the poles from Y/Du = P/(1 + PK), whose numerator is never zero (T is 0 when K = 0)
+    poles = sorted(_np.atleast_1d(ctl.feedback(P, K).poles()), key=lambda z: (z.imag, z.real))
     zeros = list(_np.atleast_1d(T.zeros())) if len(T.num_array[0, 0]) > 1 else []
     out = {"poles": poles, "zeros": zeros, "T(s0)": complex(T(s0))}
     if len(poles) == 2:

@@ -104,6 +104,30 @@ def _single_symbol(expr: sympy.Expr, what: str = "polynomial") -> Symbol | None:
     return free[0] if free else None
 
 
+def _check_poly(p: Poly) -> Poly:
+    if p.is_zero:
+        raise UserError("the polynomial is zero")
+    if p.degree() < 1:
+        raise UserError("the polynomial is a constant: it has no roots")
+    return p
+
+
+def _fast_poly(poly: Poly, s: Symbol, params: tuple, numeric: bool) -> Poly | None:
+    """A Poly already in the right shape (univariate in s, domain QQ/ZZ or a polynomial ring /
+    fraction field over QQ in exactly the parameters) is used as it is."""
+    if poly.gens != (s,):
+        return None
+    dom = poly.domain
+    if dom.is_ZZ or dom.is_QQ:
+        return _check_poly(poly.set_domain(QQ))
+    if numeric or not params:
+        return None
+    if (dom.is_PolynomialRing or dom.is_FractionField) and dom.domain.is_QQ | dom.domain.is_ZZ:
+        if set(dom.symbols) <= set(params):
+            return _check_poly(poly.set_domain(QQ.frac_field(*params)))
+    return None
+
+
 def as_poly(poly: Any, s: Symbol | None = None, *, params: tuple = (), numeric: bool = True) -> Poly:
     """Turn a SymPy Poly or expression into a Poly in `s`.
 
@@ -117,6 +141,9 @@ def as_poly(poly: Any, s: Symbol | None = None, *, params: tuple = (), numeric: 
             if len(poly.gens) != 1:
                 raise UserError("the polynomial must be in one variable")
             s = poly.gens[0]
+        fast = _fast_poly(poly, s, params, numeric)
+        if fast is not None:
+            return fast
         expr = poly.as_expr()
     else:
         try:

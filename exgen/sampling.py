@@ -34,7 +34,7 @@ from typing import Any, Callable, Iterable
 
 import sympy
 
-from exgen.bank import BankError, Exercise, compile_template, parse_error_text
+from exgen.bank import BankError, Exercise, compile_template, decide_relation, parse_error_text
 from exgen.errors import UserError
 
 MAX_TRIES = 2000
@@ -120,11 +120,11 @@ def sample_params(ex: Exercise, rng: random.Random) -> dict[str, Any]:
         else:
             lo, hi, step = _ev(p.lo, subs), _ev(p.hi, subs), _ev(p.step, subs)
             if p.kind == "int" and not (lo.is_integer and hi.is_integer and step.is_integer):
-                raise _Rejected(f"parameter {p.name}: the range [{lo}, {hi}] is not of integers")
+                raise _Rejected(f"parameter {p.name}: bounds or step not integers")
             if p.kind == "rational" and not (lo.is_Rational and hi.is_Rational and step.is_Rational):
-                raise _Rejected(f"parameter {p.name}: the range [{lo}, {hi}] is not of rationals")
+                raise _Rejected(f"parameter {p.name}: bounds or step not rational")
             if not step.is_positive:
-                raise _Rejected(f"parameter {p.name}: the step {step} is not positive")
+                raise _Rejected(f"parameter {p.name}: step not positive")
             n = int(sympy.floor((hi - lo) / step)) + 1 if hi >= lo else 0
             excluded = []
             for x in p.exclude:
@@ -134,7 +134,7 @@ def sample_params(ex: Exercise, rng: random.Random) -> dict[str, Any]:
             excluded = sorted(set(excluded))
             m = n - len(excluded)
             if m <= 0:
-                raise _Rejected(f"parameter {p.name}: no value in [{lo}, {hi}]")
+                raise _Rejected(f"parameter {p.name}: empty range")
             k = rng.randrange(m)
             for e in excluded:
                 if e <= k:
@@ -151,16 +151,11 @@ def failed_constraint(ex: Exercise, values: dict) -> str | None:
     """The text of the first constraint the values violate, or None."""
     subs = {sympy.Symbol(k): v for k, v in values.items()}
     for c in ex.constraints:
-        val = c.relation.xreplace(subs)
-        if val is sympy.true:
-            continue
-        if val is sympy.false:
-            return c.text
-        try:
-            truth = bool(val)
-        except TypeError:
-            shown = ", ".join(f"{k} = {canonical(v)}" for k, v in values.items())
-            raise UserError(f"constraint '{c.text}' cannot be decided for {shown}", c.where) from None
+        truth = decide_relation(c.relation, subs)
+        if truth is None:
+            raise UserError(
+                f"{ex.path}: constraint '{c.text}' cannot be decided for {_params_text(values)}", c.where
+            )
         if not truth:
             return c.text
     return None
@@ -304,7 +299,7 @@ class ContextHelpers:
         if parsed is None:
             if isinstance(value, str):
                 try:
-                    parsed = parse.parse_expr(value, names=names)
+                    parsed = parse.parse_expr(value, names=names, imaginary=False)
                 except parse.ParseError as exc:
                     where = self._where(f"setup.{key}")
                     raise BankError(f"{self.exercise.path}.setup.{key}: {parse_error_text(exc)}", where) from None
@@ -350,7 +345,7 @@ class ContextHelpers:
                 if rel is None:
                     raise
                 raise UserError(
-                    f"{self.exercise.path}.{rel}: {exc.message} (kind {ctx.exercise.kind} gives: {', '.join(sorted(values))})",
+                    f"{self.exercise.path}.{rel}: {exc.message} (kind {ctx.exercise.kind} gives: {', '.join(sorted(values)) or 'nothing'})",
                     self._where(rel),
                 ) from None
         return out

@@ -256,7 +256,14 @@ def _prepare(poly: Any, s: Symbol, K: Symbol):
     if extra:
         names = ", ".join(x.name for x in extra)
         raise UserError(f"more than one free parameter: {names} besides {K}")
-    num, den = sympy.fraction(sympy.together(expr))
+    try:
+        P0 = Poly(expr, s, K, domain=QQ)
+    except (sympy.PolynomialError, sympy.CoercionFailed):
+        P0 = None
+    if P0 is not None:
+        num, den = P0.as_expr(), sympy.Integer(1)
+    else:
+        num, den = sympy.fraction(sympy.together(expr))
     if den.has(s):
         num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
         if den.has(s):
@@ -389,68 +396,108 @@ def _crossing_u(coeffs: list[Poly], f: Poly) -> list[Poly]:
 
 
 def _eval_in_field(c: Poly, Kstar) -> sympy.Expr:
+    """c(K*) as a SymPy expression (K* rational, a radical or a CRootOf)."""
+    if isinstance(Kstar, sympy.Rational):
+        return c.eval(Kstar)
     e = c.as_expr().subs(c.gens[0], Kstar)
-    return sympy.expand(e)
+    return sympy.radsimp(sympy.expand(e)) if not Kstar.has(sympy.CRootOf) else e
 
 
-def _positive_sqrt_roots(H: list[Poly], f: Poly, Kstar, K: Symbol) -> tuple[list, bool]:
-    """Positive real roots u of H (coefficients in Q(K*)) mapped to w = sqrt(u). Returns
-    (list of w, exact flag)."""
+def _sgn(v) -> int:
+    return 1 if bool(v > 0) else -1 if bool(v < 0) else 0
+
+
+def _sign_at_root(c: Poly, r: _Root) -> int:
+    """Exact sign of c(K*) where K* is the root r (c already reduced modulo r.factor)."""
+    if c.is_zero:
+        return 0
+    if r.lo == r.hi:
+        v = c.eval(sympy.Rational(r.lo.numerator, r.lo.denominator))
+        return _sgn(v)
+    if c.degree() <= 0:
+        v = c.LC()
+        return _sgn(v)
+    # c(K*) != 0 (f irreducible and deg c < deg f): shrink the interval until c has no root in it
+    lo = sympy.Rational(r.lo.numerator, r.lo.denominator)
+    hi = sympy.Rational(r.hi.numerator, r.hi.denominator)
+    f = r.factor
+    while c.count_roots(lo, hi) > 0:
+        lo, hi = f.refine_root(lo, hi, eps=(hi - lo) / 8)
+    v = c.eval(lo)
+    if v == 0:
+        v = c.eval(hi)
+    return _sgn(v)
+
+
+def _positive_roots_q(Hq: Poly) -> list:
+    """Positive real roots (exact) of a polynomial over QQ, ascending, without multiplicity."""
+    out = []
+    for g, _m in Hq.factor_list()[1]:
+        d = g.degree()
+        if d == 1:
+            c1, c0 = g.all_coeffs()
+            r = sympy.Rational(-c0, c1)
+            if r > 0:
+                out.append((r, r))
+            continue
+        ivs = g.intervals()
+        for i, ((a, b), _mult) in enumerate(ivs):
+            a, b = sympy.Rational(a), sympy.Rational(b)
+            while a < 0 < b:
+                a, b = g.refine_root(a, b, eps=(b - a) / 8)
+            if a >= 0 and b > 0:
+                if d == 2:
+                    A, B, C = g.all_coeffs()
+                    disc = sympy.sqrt(B ** 2 - 4 * A * C)
+                    rs = sorted([(-B - disc) / (2 * A), (-B + disc) / (2 * A)], key=lambda e: sympy.N(e, 30))
+                    val = sympy.radsimp(rs[i])
+                else:
+                    val = sympy.CRootOf(g.as_expr(), i)
+                out.append((val, a))
+    out.sort(key=lambda t: t[1])
+    return [v for v, _ in out]
+
+
+def _positive_sqrt_roots(H: list[Poly], r: _Root, Kstar) -> tuple[list, bool]:
+    """w = sqrt(u) for the positive real roots u of the monic H (coefficients in Q(K*), as
+    polynomials in K reduced modulo r.factor). Returns (list of w ascending, exact flag)."""
     deg = len(H) - 1
+    f = r.factor
     if deg <= 0:
         return [], True
     if f.degree() == 1:
-        # K* rational: H has rational coefficients
         u = Symbol("u")
-        Hq = Poly([_eval_in_field(c, Kstar) for c in H], u, domain=QQ)
-        out = []
-        for g, _m in Hq.factor_list()[1]:
-            if g.degree() <= 2:
-                rs = sympy.roots(g, multiple=True)
-                if len(rs) != g.degree():
-                    rs = g.real_roots()
-            else:
-                rs = g.real_roots()
-            for r in rs:
-                if r.is_real and r.is_positive:
-                    out.append(sympy.sqrt(r))
-        return _sort_exprs(out), True
-    # K* algebraic of degree >= 2
+        Hq = Poly([c.eval(Kstar) for c in H], u, domain=QQ)
+        return [sympy.sqrt(v) for v in _positive_roots_q(Hq)], True
+    F = _NumberField(f)
     if deg == 1:
-        u0 = -H[1]  # H monic
-        val = sympy.radsimp(_eval_in_field(u0, Kstar)) if f.degree() == 2 else _eval_in_field(u0, Kstar)
-        if _positive(val):
-            w = sympy.sqrt(val)
+        u0 = F.red(-H[1])
+        if _sign_at_root(u0, r) > 0:
+            w = sympy.sqrt(_eval_in_field(u0, Kstar))
             if f.degree() == 2:
                 w = sympy.sqrtdenest(w)
             return [w], True
         return [], True
     if deg == 2:
-        b = _eval_in_field(H[1], Kstar)
-        c = _eval_in_field(H[2], Kstar)
-        disc = sympy.expand(b ** 2 - 4 * c)
+        b, c = H[1], H[2]
+        disc = F.red(b * b - 4 * c)
+        sd = _sign_at_root(disc, r)
+        if sd < 0:
+            return [], True
+        sb, sc = _sign_at_root(b, r), _sign_at_root(c, r)
+        be, ce = _eval_in_field(b, Kstar), _eval_in_field(c, Kstar)
+        de = _eval_in_field(disc, Kstar)
         out = []
-        if _positive(disc) or disc == 0:
-            for sgn in (-1, 1):
-                u0 = (-b + sgn * sympy.sqrt(disc)) / 2
-                if _positive(u0):
-                    out.append(sympy.sqrt(u0))
-        return _sort_exprs(out), True
-    # degree >= 3 in u over a non-rational field: not expressed in closed form here
+        # u = (-b - sqrt(disc))/2 > 0  iff  b < 0 and c > 0 ;  u = (-b + sqrt(disc))/2 > 0  iff  b < 0 or c < 0
+        if sb < 0 and sc > 0:
+            out.append(sympy.sqrt((-be - sympy.sqrt(de)) / 2))
+        if sb < 0 or sc < 0:
+            out.append(sympy.sqrt((-be + sympy.sqrt(de)) / 2))
+        if sd == 0:
+            out = out[:1]
+        return out, True
+    # degree >= 3 in u over a field of degree >= 2: no closed form attempted
     return [], False
-
-
-def _positive(x) -> bool:
-    v = sympy.N(x, 50)
-    if v == 0:
-        return False
-    if abs(sympy.im(v)) > 1e-40:
-        return False
-    return bool(sympy.re(v) > 0)
-
-
-def _sort_exprs(xs):
-    return sorted(set(xs), key=lambda e: float(sympy.N(e, 30)))
 
 
 # --------------------------------------------------------------------------------------------
@@ -633,18 +680,18 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
         omegas: list = []
         exact = True
         note = ""
-        if "degree-drop" in r.roles:
-            kinds.add("degree-drop")
-        if "undefined" in r.roles:
-            kinds.add("undefined")
-        if "vanishes" in r.roles:
-            kinds.add("vanishes")
-        if "origin" in r.roles:
-            kinds.add("origin")
-            omegas.append(sympy.Integer(0))
-        if "delta" in r.roles and not ({"undefined", "vanishes"} & kinds):
+        ill = {"undefined", "vanishes"} & r.roles
+        if ill:
+            kinds |= ill
+        else:
+            if "degree-drop" in r.roles:
+                kinds.add("degree-drop")
+            F = _NumberField(r.factor)
+            if const.is_zero or F.red(const).is_zero:
+                kinds.add("origin")
+                omegas.append(sympy.Integer(0))
             H = _crossing_u(coeffs, r.factor)
-            ws, exact = _positive_sqrt_roots(H, r.factor, Kstar, K)
+            ws, exact = _positive_sqrt_roots(H, r, Kstar)
             if not exact:
                 note = ("w^2 is a positive root of " + sympy.sstr(sum(
                     _eval_in_field(c, Kstar) * Symbol("u") ** (len(H) - 1 - k) for k, c in enumerate(H)))
@@ -652,15 +699,19 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
             if ws:
                 kinds.add("axis-pair")
                 omegas.extend(ws)
-            elif exact and "origin" not in kinds and "degree-drop" not in kinds:
-                kinds.add("symmetric-pair")
+            elif exact and "delta" in r.roles:
+                double_origin = "origin" in kinds and (coeffs[-2].is_zero or F.red(coeffs[-2]).is_zero)
+                if not double_origin:
+                    kinds.add("symmetric-pair")
         crit.append(CriticalPoint(K=Kstar, omegas=tuple(omegas), kinds=tuple(sorted(kinds)),
                                   boundary=left_ok or right_ok, exact=exact, note=note))
 
     tab = None
-    P_expr = sympy.expand(sum(c.as_expr() * s ** (n - i) for i, c in enumerate(coeffs)))
+    FK = QQ.frac_field(K)
+    P_s = Poly.new(sympy.polys.polyclasses.DMP([FK.from_sympy(c.as_expr()) for c in coeffs], FK), s)
+    P_expr = sympy.expand(P_s.as_expr())
     if table:
-        tab = routh_table(P_expr, s, params=(K,))
+        tab = routh_table(P_s, s, params=(K,))
     return StabilityResult(
         poly=P_expr, s=s, K=K, set=spans, critical=tuple(crit), table=tab,
         lead=lead.as_expr(), constant=const.as_expr(), hurwitz_det=delta.as_expr(),

@@ -15,13 +15,12 @@ from __future__ import annotations
 
 import json
 import sys
-from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-from exgen.bank import Bank, Exercise, SetRecipe, display_path, load_any, shipped_banks
+from exgen.bank import Bank, Exercise, SetRecipe, load_any, shipped_banks
 from exgen.errors import UserError
 from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_variant
 

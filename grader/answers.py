@@ -31,6 +31,8 @@ import unicodedata
 from dataclasses import dataclass, field
 
 import sympy as sp
+from sympy.polys.fields import sfield
+from sympy.polys.rings import sring
 
 from grader import messages as M
 from grader import parse as P
@@ -168,6 +170,36 @@ def _unit(seed: str, *parts) -> float:
 
 def _human(value, lang: str, **kw) -> str:
     return T.format_human(value, lang=lang, **kw)
+
+
+def _plain_rational(e) -> bool:
+    """Only symbols, rational numbers, + * and integer powers (no sqrt(2), no pi)."""
+    for node in sp.preorder_traversal(e):
+        if node.is_Symbol or node.is_Rational or node.is_Add or node.is_Mul:
+            continue
+        if node.is_Pow and node.exp.is_Integer:
+            continue
+        return False
+    return True
+
+
+def _same_rational(a, b) -> bool:
+    """``cancel(together(a - b)) == 0`` for two rational functions, decided in a field of
+    rational functions (SymPy's ``sfield``: both reduced to lowest terms, then compared), which
+    is several times faster; with algebraic numbers in the coefficients a "different" is
+    confirmed by ``cancel(together(a - b))``."""
+    if a == b:
+        return True
+    try:
+        _field, (fa, fb) = sfield([a, b])
+        if fa == fb:
+            return True
+        if _plain_rational(a) and _plain_rational(b):
+            return False
+    except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, ValueError,
+            TypeError, NotImplementedError):
+        pass
+    return sp.cancel(sp.together(a - b)) == 0
 
 
 def _exact_zero(e) -> bool:
@@ -420,9 +452,13 @@ class NumberType(AnswerType):
         if expr.free_symbols:
             raise _SpecValue(f"not a number (names {sorted(s.name for s in expr.free_symbols)})")
         try:
-            return self._check(_to_num(expr), p)
+            value = _to_num(expr)
         except Unreadable:
             raise _SpecValue("not a number") from None
+        try:
+            return self._check(value, p)
+        except Unreadable:
+            raise _SpecValue("not a real number (use the type 'complex')") from None
 
     def _check(self, value: Num, p) -> Num:
         if value.z is not None and abs(value.z.imag) > p.atol + p.rtol * abs(value.z):
@@ -600,7 +636,24 @@ _POINTS = 6
 _TRIES = 24
 
 
+def _ratio_at(a, b, env):
+    """a/b at a point where floating point overflows (exp(K^10)): with SymPy's arbitrary
+    range floats. None where either is undefined or b is 0."""
+    sub = {s: sp.Float(v.real, 20) + sp.I * sp.Float(v.imag, 20) for s, v in env.items()}
+    try:
+        va, vb = a.xreplace(sub).evalf(25), b.xreplace(sub).evalf(25)
+        if vb == 0 or not (va.is_number and vb.is_number) or va.has(sp.zoo, sp.nan, sp.oo) \
+                or vb.has(sp.zoo, sp.nan, sp.oo):
+            return None
+        r = complex((va / vb).evalf(25))
+    except (TypeError, ValueError, OverflowError, ZeroDivisionError):
+        return None
+    return r if math.isfinite(r.real) and math.isfinite(r.imag) else None
+
+
 def _compare_functions(a, b, p: Prepared, complex_syms=frozenset()) -> _Compared:
+    if a == b:
+        return _Compared(True, True, 1)
     syms = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
     rational = a.is_rational_function(*syms) and b.is_rational_function(*syms)
     values = []
@@ -609,13 +662,16 @@ def _compare_functions(a, b, p: Prepared, complex_syms=frozenset()) -> _Compared
         try:
             values.append((_num(a, env), _num(b, env)))
         except _NotFinite:
-            continue
+            ratio = _ratio_at(a, b, env)
+            if ratio is None:
+                continue
+            values.append((ratio, 1 + 0j))
         if len(values) == _POINTS or not syms:
             break
     if len(values) < min(3, _POINTS) and syms or not values:
         # too few points where both are defined: decide exactly if possible, else "different"
         if rational:
-            exact = _exact_zero(a - b)
+            exact = _same_rational(a, b)
             return _Compared(exact, exact)
         return _Compared(False, False)
     numeric_equal = all(_close(va, vb, p.rtol, p.atol) for va, vb in values)
@@ -628,26 +684,29 @@ def _compare_functions(a, b, p: Prepared, complex_syms=frozenset()) -> _Compared
         elif not syms and values[0][1] != 0:
             ratio = values[0][0] / values[0][1]
         return _Compared(False, False, ratio)
-    if a == b:
-        return _Compared(True, True, 1)
     if rational:
-        return _Compared(True, _exact_zero(a - b), 1)
-    # not rational: identical as functions if equal to 40 digits at two points
-    exact = True
+        return _Compared(True, _same_rational(a, b), 1)
+    return _Compared(True, _same_to_40_digits(a, b, p, syms, complex_syms), 1)
+
+
+def _same_to_40_digits(a, b, p: Prepared, syms, complex_syms) -> bool:
+    """Not rational, equal within the tolerance: identical as functions if they agree to 40
+    digits at two exact rational points (a decimal approximation does not)."""
     for i in range(2):
-        sub = {s: (sp.Rational(int(p.point(s, i, "real").real * 10 ** 6), 10 ** 6)
-                   + (sp.I * sp.Rational(int(p.point(s, i, "complex").imag * 10 ** 6), 10 ** 6)
-                      if s.name in complex_syms else 0)) for s in syms}
+        sub = {}
+        for s in syms:
+            z = p.point(s, i, "complex" if s.name in complex_syms else "real")
+            sub[s] = sp.Rational(round(z.real * 10 ** 6), 10 ** 6) + \
+                sp.I * sp.Rational(round(z.imag * 10 ** 6), 10 ** 6)
         try:
-            diff = complex((a - b).xreplace(sub).evalf(45))
-            scale = max(1.0, abs(complex(b.xreplace(sub).evalf(20))))
-        except (TypeError, ValueError):
-            exact = False
-            break
-        if abs(diff) > 1e-35 * scale:
-            exact = False
-            break
-    return _Compared(True, exact, 1)
+            vb = b.xreplace(sub).evalf(45)
+            d = (a - b).xreplace(sub).evalf(45)
+            rel = abs(complex((d / vb if abs(vb) > 1 else d).evalf(20)))
+        except (TypeError, ValueError, OverflowError, ZeroDivisionError):
+            return False
+        if not rel < 1e-35:
+            return False
+    return True
 
 
 def _ratio_outcome(cmp: _Compared, p: Prepared) -> Outcome:
@@ -696,15 +755,57 @@ class ExpressionType(AnswerType):
 
 
 def _common_factor(expr, var):
-    """The common factor (in ``var``) of the numerator and denominator of ``expr`` as written:
-    (degree in var, factor) or (0, None)."""
-    num, den = sp.fraction(sp.together(expr))
-    if not (num.is_polynomial(var) and den.is_polynomial(var)) or not den.has(var):
-        return 0, None
-    g = sp.gcd(num, den)
-    if not g.has(var):
-        return 0, None
+    """The common factor (in ``var``) of the numerator and denominator of ``expr`` as written
+    (over the least common denominator, as ``together`` writes it): (degree in var, factor) or
+    (0, None). ``as_numer_denom`` first, which is faster and has every common factor
+    ``together`` has (and maybe more): when it finds none, there is none."""
+    for split in (lambda e: e.as_numer_denom(), lambda e: sp.fraction(sp.together(e))):
+        num, den = split(expr)
+        if not (num.is_polynomial(var) and den.is_polynomial(var)) or not den.has(var):
+            return 0, None
+        try:
+            _ring, (pn, pd) = sring([num, den])
+            g = pn.gcd(pd).as_expr()
+        except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, ValueError,
+                TypeError, NotImplementedError):
+            g = sp.gcd(num, den)
+        if not g.has(var):
+            return 0, None
     return sp.degree(g, var), g
+
+
+def _coefficients_close(a, b, var, p: Prepared) -> bool:
+    """Two rational functions of ``var`` with numeric coefficients whose reduced forms,
+    scaled to the same leading denominator coefficient, agree coefficient by coefficient within
+    the tolerance (``1/(s^2 + 3s + 2.001)`` for ``1/(s^2 + 3s + 2)``: the values differ most
+    near the poles, the coefficients do not)."""
+    if (a.free_symbols | b.free_symbols) - {var}:
+        return False
+    if not (a.is_rational_function(var) and b.is_rational_function(var)):
+        return False
+    vectors = []
+    for e in (a, b):
+        try:
+            field, element = sfield(e)
+            if tuple(field.symbols) != (var,):
+                raise ValueError("not a field over one symbol")
+            num, den = element.numer.as_expr(), element.denom.as_expr()
+        except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, ValueError,
+                TypeError, NotImplementedError):
+            num, den = sp.fraction(sp.cancel(sp.together(e)))
+        pn, pd = sp.Poly(num, var), sp.Poly(den, var)
+        lead = pd.LC()
+        if lead == 0:
+            return False
+        try:
+            vectors.append(([_num(c / lead, {}) for c in pn.all_coeffs()],
+                            [_num(c / lead, {}) for c in pd.all_coeffs()]))
+        except _NotFinite:
+            return False
+    (na, da), (nb, db) = vectors
+    if len(na) != len(nb) or len(da) != len(db):
+        return False
+    return PolynomialType._vec_close(na, nb, p) and PolynomialType._vec_close(da, db, p)
 
 
 class TFType(ExpressionType):
@@ -723,12 +824,15 @@ class TFType(ExpressionType):
             if target.expr.is_rational_function(var) and \
                     not value.expr.is_rational_function(var):
                 return _wrong("not-rational", "not-rational", var=p.variable)
-            return _ratio_outcome(cmp, p)
+            if cmp.ratio is None and _coefficients_close(value.expr, target.expr, var, p):
+                cmp = _Compared(True, False)
+            else:
+                return _ratio_outcome(cmp, p)
         deg_v, factor_v = _common_factor(value.expr, var)
         deg_t, _factor_t = _common_factor(target.expr, var)
         forbid = p.opts["cancellation"] == "forbid"
         if deg_v > deg_t:
-            factor = _human(sp.factor(factor_v), "en")
+            factor = ("value", sp.factor(factor_v))
             if forbid:
                 return _wrong("cancelled-pole-zero", "cancelled-pole-zero-forbidden",
                               p.weight("cancellation"), factor=factor)
@@ -740,6 +844,12 @@ class TFType(ExpressionType):
         if deg_v < deg_t and forbid:
             return _wrong("missing-pole-zero", "missing-pole-zero", p.weight("cancellation"))
         return self._accept(value, target, p, cmp)
+
+
+@functools.lru_cache(maxsize=512)
+def _poly(expr, var):
+    """A key's polynomial (the same few for every student's answer)."""
+    return sp.Poly(expr, var)
 
 
 class PolynomialType(ExpressionType):
@@ -773,9 +883,11 @@ class PolynomialType(ExpressionType):
                 return _wrong("not-polynomial", "not-polynomial", var=p.variable)
         if expr == 0:
             return _wrong()
-        pa, pb = sp.Poly(expr, var), sp.Poly(target.expr, var)
+        pa, pb = sp.Poly(expr, var), _poly(target.expr, var)
         if pa.degree() != pb.degree():
             return _wrong("wrong-degree", "wrong-degree")
+        if pa == pb:
+            return _ok()
         ca, cb = pa.all_coeffs(), pb.all_coeffs()
         numeric = not any(c.free_symbols for c in ca + cb)
         if numeric:
@@ -788,9 +900,11 @@ class PolynomialType(ExpressionType):
             cmps = [_compare_functions(x, y, p) for x, y in zip(ca, cb)]
             equal = all(c.equal for c in cmps)
             exact = all(c.exact for c in cmps)
-            q = sp.cancel(sp.together(expr / target.expr))
-            proportional = not q.has(var) and q != 0
-            ratio = complex(-1) if proportional and q == -1 else None
+            ratio = None
+            q = sp.cancel(ca[0] / cb[0])
+            proportional = not q.free_symbols and q != 0 and pa * cb[0] == pb * ca[0]
+            if proportional:
+                ratio = _num(q, {})
         if equal:
             return self._accept(value, target, p, _Compared(True, exact))
         if proportional:
@@ -877,13 +991,15 @@ class SetType(AnswerType):
         S, E = value.spans, target.spans
         if not E or not S:
             return _ok() if not E and not S else _wrong()
+        if all(self._is_point(s) for s in S) and not all(self._is_point(e) for e in E):
+            return _wrong("not-a-range", "not-a-range")
         if len(S) == len(E) and all(self._same_span(s, e, p, types=False) for s, e in zip(S, E)):
             for s, e in zip(S, E):
                 for a, b in ((s[0], e[0]), (s[1], e[1])):
                     if a.closed != b.closed:
                         key = "endpoint-closed" if a.closed else "endpoint-open"
                         return _wrong(key, key, p.weight("endpoints"),
-                                      value=self._show_x(b, p))
+                                      value=self._show_x(a, p))
             exact = all(a.expr == b.expr or (not math.isinf(a.x) and _exact_zero(a.expr - b.expr))
                         for s, e in zip(S, E) for a, b in zip(s, e))
             if exact:
@@ -914,6 +1030,10 @@ class SetType(AnswerType):
         return _wrong()
 
     @staticmethod
+    def _is_point(span) -> bool:
+        return span[0].closed and span[1].closed and span[0].x == span[1].x
+
+    @staticmethod
     def _merge_points(spans):
         """Join parts that touch at one excluded point: (0, 1) U (1, oo) -> (0, oo)."""
         out = []
@@ -927,9 +1047,7 @@ class SetType(AnswerType):
     def _bounds(self, s, e, p) -> Outcome:
         """One interval against one: which bound is right, which is missing or wrong."""
         lo_ok, hi_ok = self._same_x(s[0], e[0], p), self._same_x(s[1], e[1], p)
-        if lo_ok == hi_ok:
-            if lo_ok:  # values right, endpoint types not (handled before): defensive
-                return _wrong()
+        if lo_ok == hi_ok:  # both wrong (both right is handled by the caller)
             return _wrong()
         right, wrong_side = (0, 1) if lo_ok else (1, 0)
         good = s[right]
@@ -939,7 +1057,9 @@ class SetType(AnswerType):
         side_key = "upper" if wrong_side == 1 else "lower"
         if math.isinf(mine.x) and not math.isinf(theirs.x):
             key = f"missing-{side_key}-bound"
-            return _wrong(key, key, score if good_is_finite else 0.0)
+            if not good_is_finite:  # "R" for (7.5, oo): no bound of it is right
+                return _wrong(key, f"{key}-only")
+            return _wrong(key, key, score)
         if not math.isinf(mine.x) and math.isinf(theirs.x):
             return _wrong("extra-bound", "extra-bound", score, value=self._show_x(mine, p))
         if good_is_finite:
@@ -993,10 +1113,7 @@ class AssignmentsType(AnswerType):
             if len(p.expected.values) != 1 or "=" in text:
                 raise
             (only,) = p.expected.values
-            try:
-                values = {only: P.parse_expr(text, names=p.names, aliases=p.aliases, lang=lang)}
-            except P.ParseError:
-                raise
+            values = {only: P.parse_expr(text, names=p.names, aliases=p.aliases, lang=lang)}
         return Assign(dict(values))
 
     def _same(self, a, b, p) -> bool:
@@ -1074,6 +1191,12 @@ class ChoiceType(AnswerType):
                              r"[(\[]?\s*([^\s()\[\]]+?)\s*[)\].:]?", w)
             if m:
                 found = p.opts["table"].get(m.group(1))
+        if found is None:  # "(b) unstable", "b - unstable": an id and its label, agreeing
+            m = re.fullmatch(r"[(\[]?\s*([^\s()\[\]]+?)\s*[)\].:\-–]\s*(.+)", w)
+            if m:
+                ids, labels = p.opts["table"].get(m.group(1)), p.opts["table"].get(m.group(2))
+                if ids and labels:
+                    found = ids & labels
         if not found or len(found) != 1:
             ids = [oid for oid, _ in p.opts["options"]]
             raise Unreadable("choice-unknown", options=ids)

@@ -1176,7 +1176,7 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
                     table = st["mistakes"] if note.startswith("mistake:") else st["notes"]
                     table[note] = table.get(note, 0) + 1
             grade_rows.append([_csv_safe(sid), _csv_safe(key.students[sid]["name"]), *row_cells,
-                               _fmt(total), _fmt(maxi), "; ".join(issues)])
+                               _fmt(total), _fmt(maxi), _csv_safe("; ".join(issues))])
         else:
             info = plan.unknown_students[sid]
             seen_lines = sorted(set(info["lines"]))
@@ -1185,7 +1185,7 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
                              + ", ".join(str(x) for x in seen_lines) + ")")
             answers_out = {k: dict(v) for k, v in sorted(info["answers"].items())}
             grade_rows.append([_csv_safe(sid), "", *[""] * len(key.questions), "", "",
-                               "; ".join(issues)])
+                               _csv_safe("; ".join(issues))])
         students_out.append({"id": sid, "known": known,
                              "name": key.students[sid]["name"] if known else "",
                              "feedback_file": f"feedback/{names[sid]}",
@@ -1272,6 +1272,20 @@ def _count(items) -> dict:
     return dict(sorted(out.items()))
 
 
+def _understood_line(text: str, labels: dict, lang: str) -> str:
+    """The grader's "understood" text, which may already carry its label ("Entendi: ...")."""
+    text = _md_text(text)
+    prefixes = [f"{labels['understood']}:"]
+    try:
+        from grader import messages
+        prefixes.append(messages.text("understood", lang, value="").strip())
+    except Exception:
+        pass
+    if any(p and text.startswith(p) for p in prefixes):
+        return text
+    return f"{labels['understood']}: {text}"
+
+
 def _feedback_md(st: dict, key: _Key, labels: dict, lang: str) -> str:
     head = st["id"] + (f" — {st['name']}" if st["name"] else "")
     lines = [f"# {labels['feedback']}: {_md_text(head)}", ""]
@@ -1294,7 +1308,7 @@ def _feedback_md(st: dict, key: _Key, labels: dict, lang: str) -> str:
             continue
         lines.append(f"- {labels['answer']}: {_md_code(a.get('answer', ''))}")
         if a.get("understood"):
-            lines.append(f"- {labels['understood']}: {_md_text(a['understood'])}")
+            lines.append(f"- {_understood_line(a['understood'], labels, lang)}")
         lines.append(f"- {labels['verdict']}: {_verdict_label(cat, a, labels)}")
         if a.get("feedback"):
             lines.append(f"- {labels['comment']}: {_md_text(a['feedback'])}")
@@ -1317,7 +1331,8 @@ _SUMMARY = {
            "in their key, a missing answer counting 0 and an answer that could not be graded "
            "left out; 1 = full marks.",
            "students": "students in the key", "unknown": "unknown students",
-           "graded": "answers graded", "records": "records", "lang": "language"},
+           "graded": "answers graded", "records": "records", "lang": "language",
+           "failures": "Answers that could not be graded (not timeouts)"},
     "pt": {"title": "Resumo", "file": "Respostas", "questions": "Questões",
            "question": "questão", "points": "pontos", "mean": "nota média",
            "answers": "respostas",
@@ -1330,7 +1345,8 @@ _SUMMARY = {
            "mean_def": "Nota média: entre os alunos que têm a questão no gabarito, resposta em "
            "branco conta 0 e resposta não corrigida fica de fora; 1 = nota máxima.",
            "students": "alunos no gabarito", "unknown": "alunos desconhecidos",
-           "graded": "respostas corrigidas", "records": "registros", "lang": "idioma"},
+           "graded": "respostas corrigidas", "records": "registros", "lang": "idioma",
+           "failures": "Respostas que não puderam ser corrigidas (sem ser por tempo)"},
 }
 
 
@@ -1375,6 +1391,16 @@ def _summary_md(report: dict, key: _Key, labels: dict, lang: str) -> str:
             lines.append("")
         if not q["mistakes"] and not q["notes"]:
             lines += [t["none"], ""]
+    failures = [(s["id"], qid, a) for s in report["students"] if s["known"]
+                for qid, a in s["answers"].items()
+                if a.get("category") == "timeout" and a.get("note") != "timeout"]
+    if failures:
+        lines += [f"## {t['failures']}", "", f"| {t['student']} | {t['question']} | "
+                  f"{t['note']} | {t['detail']} |", "|---|---|---|---|"]
+        for sid, qid, a in failures:
+            lines.append(f"| {_md_cell(sid)} | {_md_cell(qid)} | {_md_cell(a['note'])} | "
+                         f"{_md_cell(a.get('detail', ''))} |")
+        lines.append("")
     lines += [f"## {t['reported']}", ""]
     if not report["reported"]:
         lines += [t["none"]]

@@ -69,9 +69,30 @@ def _build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+# options whose value may start with "-" (``--expected -2+3*I``, ``--expected "-1, -2"``)
+_VALUE_OPTIONS = {"--expected", "--variable", "--names", "--alias", "--option"}
+
+
+def _join_values(argv: list) -> list:
+    out, i = [], 0
+    while i < len(argv):
+        arg = argv[i]
+        if arg == "--":
+            out.extend(argv[i:])
+            break
+        if arg in _VALUE_OPTIONS and i + 1 < len(argv):
+            out.append(f"{arg}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(arg)
+        i += 1
+    return out
+
+
 def main(argv=None) -> int:
     parser = _build_parser()
-    args, extra = parser.parse_known_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args, extra = parser.parse_known_args(_join_values(argv))
     if extra:
         # an answer such as "-2+3j" looks like an option to argparse: take it as the answer
         if args.command == "check" and args.answer is None and len(extra) == 1:

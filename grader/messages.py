@@ -90,6 +90,10 @@ _TEXTS: dict[str, dict[str, str]] = {
                             "pt": "O limite superior está certo, mas falta um limite inferior."},
     "missing-upper-bound": {"en": "The lower bound is right, but an upper bound is missing.",
                             "pt": "O limite inferior está certo, mas falta um limite superior."},
+    "missing-lower-bound-only": {"en": "Not correct: a lower bound is missing.",
+                                 "pt": "Incorreto: falta um limite inferior."},
+    "missing-upper-bound-only": {"en": "Not correct: an upper bound is missing.",
+                                 "pt": "Incorreto: falta um limite superior."},
     "extra-bound": {"en": "Not correct: the set has a bound at {value} where it should go on "
                           "without bound.",
                     "pt": "Incorreto: o conjunto tem um limite em {value} onde deveria ser "
@@ -109,6 +113,10 @@ _TEXTS: dict[str, dict[str, str]] = {
                                    "incluir."},
     "extra-part": {"en": "Not correct: the set has a part it should not have.",
                    "pt": "Incorreto: o conjunto tem uma parte que não deveria ter."},
+    "not-a-range": {"en": "Not correct: that is a single value; the answer is a set of values "
+                          "(an interval, or a union of intervals).",
+                    "pt": "Incorreto: isso é um só valor; a resposta é um conjunto de valores "
+                          "(um intervalo, ou uma união de intervalos)."},
     "empty-set": {"en": "Not correct: the set is not empty.",
                   "pt": "Incorreto: o conjunto não é vazio."},
     "not-empty-set": {"en": "Not correct: the set is empty.",

@@ -122,7 +122,7 @@ def test_wrong_answer_feedback_does_not_reveal_the_expected_value():
 
 def test_correct_decimal_shows_exact_value():
     v = evaluate({"type": "number", "expected": "sqrt(5)/2 + 3/2"}, "2.618")
-    assert v.correct and "Exact value" in v.feedback and "sqrt" in v.feedback or "√" in v.feedback
+    assert v.correct and v.feedback == "Correct. Exact value: √(5)/2 + 1.5.", v.feedback
     v = evaluate({"type": "number", "expected": "sqrt(5)/2 + 3/2"}, "2,618", lang="pt")
     assert v.correct and "Valor exato" in v.feedback
 
@@ -131,9 +131,10 @@ def test_unparsable_feedback_says_what_and_where():
     v = evaluate({"type": "number", "expected": "1"}, "2 +* 3")
     assert v.note == "unparsable" and not v.correct and v.score == 0
     detail = v.feedback.split(":", 1)[1].strip()
-    assert detail
+    assert detail and "character" in detail  # what, and where
     v_pt = evaluate({"type": "number", "expected": "1"}, "2 +* 3", lang="pt")
     assert v_pt.feedback.startswith("Não foi possível ler a resposta")
+    assert "caractere" in v_pt.feedback
 
 
 def test_unknown_name_is_unparsable_not_wrong():

@@ -613,7 +613,7 @@ def test_cli_success_is_exit_0_with_one_line(tmp_path, capsys, monkeypatch):
 
 
 def test_with_the_real_evaluate(tmp_path):
-    pytest.importorskip("grader.answers")
+    pytest.importorskip("grader.answers", exc_type=ImportError)  # until parse/text land
     key = {"format": "exgen-key", "version": 1, "set": "real", "languages": ["pt", "en"],
            "questions": [{"id": q, "points": 1} for q in ("n", "r", "g", "y", "t")],
            "students": {"s1": {"name": "A", "answers": {

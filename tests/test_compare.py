@@ -8,6 +8,8 @@ import subprocess
 import sys
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import grader
 from grader import SpecError, Verdict, check, evaluate
@@ -223,3 +225,32 @@ def test_grader_never_imports_control_or_exgen():
             " or m == 'exgen' or m.startswith('exgen.')]\n"
             "assert not bad, bad\n")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+# --- anything a student types gives a verdict, never an exception -------------------------
+
+FUZZ_SPECS = [
+    {"type": "number", "expected": "15/2"},
+    {"type": "integer", "expected": "2"},
+    {"type": "complex", "expected": "-2 + 3*I"},
+    {"type": "list", "expected": "-1, -2 + 3*I, -2 - 3*I"},
+    {"type": "expression", "expected": "K/(1 + K)", "names": ["K"]},
+    {"type": "tf", "expected": "K/(s*(s + 2) + K)", "names": ["K", "s"]},
+    {"type": "polynomial", "expected": "s^3 + 2*s^2 + s + 2"},
+    {"type": "set", "expected": "(0, 1) U (1, oo)", "variable": "K"},
+    {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"}},
+    {"type": "choice", "expected": "b", "options": {"a": "stable", "b": "unstable"}},
+    {"type": "yesno", "expected": "no"},
+    {"type": "table", "expected": [["1", "-3"], ["epsilon", "2"], ["-3 - 2/epsilon"], ["2"]]},
+]
+ALPHABET = "0123456789+-*/^()[]{},.;:<>=!|% \nKsεejiUR∞√²_PDabn∪≤≥"
+
+
+@settings(max_examples=400, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(FUZZ_SPECS), st.text(ALPHABET, max_size=40), st.sampled_from(["en", "pt"]))
+def test_any_text_gives_a_verdict(spec, text, lang):
+    v = evaluate(spec, text, lang=lang)
+    assert isinstance(v, Verdict)
+    assert 0.0 <= v.score <= 1.0 and isinstance(v.correct, bool)
+    assert v.feedback and isinstance(v.note, str) and v.note
+    assert (v.note == "unparsable") == (v.understood == "")

@@ -216,8 +216,7 @@ def test_ess_symbolic_gain_vs_oracle():
             if r.stable is False:
                 ok = o["verdict"] != "stable"
             else:
-                holds = all(bool(c.subs(K, sp.Rational(k.numerator, k.denominator)))
-                            for c in r.conditions)
+                holds = bool(r.condition.subs(K, sp.Rational(k.numerator, k.denominator)))
                 ok = holds == (o["verdict"] == "stable")
             split[o["verdict"]] += 1
             if not ok:

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from exgen.errors import UserError
-from exgen.render import RENDERERS, key, latex, markdown, notebook, pdf, plots, richtext
+from exgen.render import RENDERERS, key, latex, markdown, pdf, plots, richtext
 from exgen.variant import (
     Figure,
     OracleCheck,
@@ -224,8 +224,8 @@ def rendered(tmp_path_factory, pset):
 
 needs_tex = pytest.mark.skipif(
     shutil.which("pdflatex") is None or shutil.which("pdftotext") is None,
-    reason="pdflatex/pdftotext not installed (CI installs texlive-latex-base, "
-    "texlive-latex-recommended, lmodern, poppler-utils)",
+    reason="pdflatex/pdftotext not installed (CI installs texlive-latex-base, lmodern, "
+    "poppler-utils)",
 )
 
 
@@ -537,3 +537,27 @@ def test_a_figure_does_not_depend_on_the_figures_drawn_before_it(tmp_path, pset)
     for name in ("ex2-step.png", "ex3-pz.png"):
         assert (tmp_path / "alone/figures/s002" / name).read_bytes() == \
             (tmp_path / "all/figures/s002" / name).read_bytes()
+
+
+def test_a_figure_no_step_names_belongs_to_the_statement(tmp_path):
+    import nbformat
+
+    base = _ess(3)
+    plain = Variant(**{**base.__dict__, "steps": base.steps[:1]})  # no step shows "step"
+    ps = ProblemSet("w", {"pt": "t", "en": "t"}, ("pt", "en"),
+                    (StudentSheet(Student("s7"), (plain,)),))
+    markdown.write(ps, tmp_path)
+    assert "](../../figures/s7/ex2-step.png)" in (tmp_path / "pt/problems/s7.md").read_text("utf-8")
+    RENDERERS["ipynb"].write(ps, tmp_path)
+    nb = nbformat.read(tmp_path / "en/notebooks/s7.ipynb", as_version=4)
+    statement = next(c for c in nb.cells if c.id == "ex2-statement")
+    assert "![step](attachment:ex2-step.png)" in statement.source
+    assert set(statement.attachments["ex2-step.png"]) == {"image/png"}
+
+
+def test_a_step_naming_a_missing_figure_is_a_bug_not_a_silent_gap(tmp_path):
+    base = _ess(3)
+    broken = Variant(**{**base.__dict__, "figures": ()})
+    ps = ProblemSet("w", {"en": "t"}, ("en",), (StudentSheet(Student("s7"), (broken,)),))
+    with pytest.raises(ValueError, match="figure 'step'"):
+        markdown.write(ps, tmp_path)

@@ -152,11 +152,13 @@ def statement_figures(variant: Variant) -> tuple[Figure, ...]:
     return tuple(f for f in variant.figures if f.name not in used)
 
 
-def figure_by_name(variant: Variant, name: str) -> Figure | None:
+def figure_by_name(variant: Variant, name: str) -> Figure:
+    """The figure a step names; a name the variant lacks is a bug of the kind."""
     for figure in variant.figures:
         if figure.name == name:
             return figure
-    return None
+    raise ValueError(f"a step of exercise {variant.exercise!r} shows figure {name!r}, "
+                     f"which the variant does not have")
 
 
 def question_id(variant: Variant, question) -> str:

@@ -4,7 +4,7 @@ Files: `DIR/<lang>/tex/<student>-problems.tex` and `DIR/<lang>/tex/<student>-sol
 (compiled by `exgen.render.pdf` next to them), and the PNG figures they include
 (`DIR/figures/...`, relative paths, so compile from the tex folder).
 
-Written for pdflatex with packages of texlive-latex-base/-recommended and lmodern (inputenc,
+Written for pdflatex with packages of texlive-latex-base and lmodern (inputenc,
 fontenc, lmodern, amsmath, amssymb, array, graphicx, geometry; babel brazilian for Portuguese
 only when its file is installed). The reproducibility primitives (`\\pdftrailerid{}`,
 `\\pdfinfoomitdate`, `\\pdfsuppressptexinfo`) are guarded, so the files also compile with

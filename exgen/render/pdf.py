@@ -28,7 +28,7 @@ from exgen.render import latex
 from exgen.variant import ProblemSet
 
 ENGINE = "pdflatex"
-APT_PACKAGES = "texlive-latex-base texlive-latex-recommended texlive-fonts-recommended lmodern"
+APT_PACKAGES = "texlive-latex-base lmodern"
 TIMEOUT_S = 180
 MAX_RUNS = 3
 

@@ -347,7 +347,11 @@ def to_latex(text: str) -> str:
         if kind == "para":
             out.append(_tex_nodes(parse_inline(value)))
         else:
-            items = [r"\item " + _tex_nodes(parse_inline(item)) for item in value]
+            items = []
+            for item in value:
+                body = _tex_nodes(parse_inline(item))
+                # `\item [x]` would read `[x]` as the item's label
+                items.append(r"\item " + ("{}" if body.startswith("[") else "") + body)
             out.append("\\begin{itemize}\n" + "\n".join(items) + "\n\\end{itemize}")
     return "\n\n".join(out)
 

@@ -23,6 +23,8 @@ groups:
       - {a: "opção b", lang: pt, correct: true, note: correct, understood: "Entendi: (b) marginalmente estável"}
       - {a: "option b", correct: true, note: correct}
       - {a: "marginally stable", correct: true, note: correct}
+      - {a: "(b) marginally stable", correct: true, note: correct}
+      - {a: "(a) marginally stable", correct: false, note: unparsable, why: "id and label disagree"}
       - {a: "Marginalmente estável", lang: pt, correct: true, note: correct}
       - {a: "marginalmente estavel", lang: pt, correct: true, note: correct}
       - {a: "a", correct: false, note: "mistake:epsilon-as-stable", feedback_has: "imaginary axis"}

@@ -16,7 +16,7 @@ groups:
       - {a: "2+3j", correct: false, note: wrong}
       - {a: "-2", correct: false, note: wrong}
       - {a: "3j", correct: false, note: wrong}
-      - {a: "-2+3jj", correct: false, note: unparsable}
+      - {a: "-2+3j)", correct: false, note: unparsable}
       - {a: "abc", correct: false, note: unparsable}
       - {a: "", correct: false, note: unparsable}
   - name: real-value
@@ -25,3 +25,16 @@ groups:
       - {a: "-5", correct: true, note: correct}
       - {a: "-5+0j", correct: true, note: correct}
       - {a: "5", correct: false, note: wrong-sign}
+  - name: known-mistake
+    spec:
+      type: complex
+      expected: "-1 + 2*I"
+      mistakes:
+        - {expected: "1 + 2*I", note: "mistake:sign-of-real-part",
+           feedback: {en: "A pole of a stable system has a negative real part.",
+                      pt: "Um polo de um sistema estável tem parte real negativa."}}
+    cases:
+      - {a: "-1+2j", correct: true, note: correct}
+      - {a: "1+2j", correct: false, note: "mistake:sign-of-real-part", feedback_has: "negative real part"}
+      - {a: "1+2i", lang: pt, correct: false, note: "mistake:sign-of-real-part", feedback_has: "parte real negativa"}
+      - {a: "-1-2j", correct: false, note: conjugate}

@@ -30,7 +30,7 @@ groups:
       - {a: "exp(-zeta*pi/sqrt(1-zeta^2))", correct: true, note: correct}
       - {a: "e^(-pi*zeta/sqrt(1-zeta**2))", correct: true, note: correct}
       - {a: "exp(-ζ*pi/sqrt(1-ζ²))", correct: true, note: correct}
-      - {a: "exp(-zeta*pi*(1-zeta^2)^(-1/2))", correct: true, note: correct}
+      - {a: "exp(-zeta*pi/(1-zeta^2)^(1/2))", correct: true, note: correct}
       - {a: "1/exp(zeta*pi/sqrt(1-zeta^2))", correct: true, note: correct}
       - {a: "exp(-zeta*pi/sqrt(1-zeta))", correct: false, note: wrong}
       - {a: "exp(zeta*pi/sqrt(1-zeta^2))", correct: false, note: wrong}

@@ -5,7 +5,7 @@ groups:
   - name: fraction-or-decimal
     spec: {id: ex1.ess, type: number, expected: "15/2"}
     cases:
-      - {a: "7.5", correct: true, note: correct, understood: "Understood: 15/2"}
+      - {a: "7.5", correct: true, note: correct, understood: "Understood: 7.5"}
       - {a: "15/2", correct: true, note: correct}
       - {a: "7,5", lang: pt, correct: true, note: correct}
       - {a: "30/4", correct: true, note: correct}

@@ -35,3 +35,17 @@ groups:
       - {a: "-(s+2)(s^2+1)", correct: true, note: correct}
       - {a: "0.5s^3+s^2+0.5s+1", correct: true, note: correct}
       - {a: "s^3+2s^2+s+3", correct: false, note: wrong}
+  - name: known-mistake
+    spec:
+      type: polynomial
+      expected: "s^2 + 3*s + 2 + K"
+      names: [K]
+      mistakes:
+        - {expected: "s^2 + 3*s + 2", note: "mistake:open-loop-denominator",
+           feedback: {en: "That is the open-loop denominator; the closed loop adds K.",
+                      pt: "Esse é o denominador de malha aberta; a malha fechada soma K."}}
+    cases:
+      - {a: "s^2+3s+2+K", correct: true, note: correct}
+      - {a: "(s+1)(s+2) + K", correct: true, note: correct}
+      - {a: "(s+1)(s+2)", correct: false, note: "mistake:open-loop-denominator", feedback_has: "closed loop adds K"}
+      - {a: "s^2+3s+2-K", correct: false, note: wrong}

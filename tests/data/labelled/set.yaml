@@ -13,7 +13,7 @@ groups:
                       pt: "K > 0 deixa todos os coeficientes positivos, o que é necessário mas não suficiente: use a linha s^1."}}
         - {expected: "(6, oo)", note: "mistake:coefficient-of-s"}
     cases:
-      - {a: "K > 7.5", correct: true, note: correct, understood: "Understood: K ∈ (15/2, ∞)"}
+      - {a: "K > 7.5", correct: true, note: correct, understood: "Understood: K ∈ (7.5, ∞)"}
       - {a: "K > 15/2", correct: true, note: correct}
       - {a: "(7.5, oo)", correct: true, note: correct}
       - {a: "(7.5, ∞)", correct: true, note: correct}
@@ -36,13 +36,15 @@ groups:
       - {a: "K < 7.5", correct: false, note: wrong}
       - {a: "K > 7.5 and K != 10", correct: false, note: extra-excluded-point}
       - {a: "K > 7.5 or K < -1", correct: false, note: extra-part}
-      - {a: "R", correct: false, note: wrong-endpoint}
+      - {a: "R", correct: false, note: missing-lower-bound, why: "no bound of R is right: no credit"}
       - {a: "{}", correct: false, note: wrong}
       - {a: "", correct: false, note: unparsable}
       - {a: "K >", correct: false, note: unparsable}
       - {a: "x > 7.5", correct: false, note: unparsable}
       - {a: "K > 7.5 U", correct: false, note: unparsable}
       - {a: "7.5", correct: false, note: unparsable}
+      - {a: "K = 7.5", correct: false, note: not-a-range, why: "the critical gain, not the range"}
+      - {a: "{7.5}", correct: false, note: not-a-range}
   - name: bounded-interval
     spec: {id: ex10.range, type: set, expected: "(0, 20)", variable: K}
     cases:

@@ -1,0 +1,3 @@
+# expect: missing-exercises.yaml:2:1: top level: missing required key 'exercises'
+bank: bad
+title: {pt: B, en: B}

@@ -1,0 +1,15 @@
+# expect: setup-unknown-name.yaml:10:15: exercises[0].setup.p: unknown name 'k' in the expression (allowed: a, s)
+bank: bad
+exercises:
+  - id: ex1
+    kind: toy
+    title: {pt: Título, en: Title}
+    params:
+      a: {int: [1, 9]}
+    setup:
+      p: "s + k"
+    questions:
+      root: 1
+    statement:
+      pt: "$p(s) = {{ p }}$"
+      en: "$p(s) = {{ p }}$"

@@ -1,0 +1,128 @@
+"""`exgen solve`: the JSON contract of DESIGN.md, the notes' examples through the CLI, and
+bad input as one line with exit code 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from exgen.cli import main
+from grader.parse import parse_expr, parse_set
+
+
+def run_json(capsys, *argv) -> dict:
+    assert main(["solve", *argv, "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+ROUTH_KEYS = {"first_column", "rhp", "jw", "lhp", "stable", "marginal", "special_cases"}
+
+
+def test_routh_contract_keys_and_notes_case_I(capsys):
+    out = run_json(capsys, "routh", "s^3-3s+2")
+    assert ROUTH_KEYS <= out.keys()
+    assert (out["rhp"], out["jw"], out["lhp"]) == (2, 0, 1)
+    assert out["stable"] is False and out["marginal"] is False
+    assert [c["kind"] for c in out["special_cases"]] == ["I"]
+    eps = parse_expr("epsilon")
+    col = [parse_expr(x) for x in out["first_column"]]
+    assert col[1] == eps and col[0] == 1 and col[3] == 2
+
+
+def test_routh_one_element_zero_row_is_case_II_marginal(capsys):
+    out = run_json(capsys, "routh", "s^3+2s^2+s+2")
+    assert [c["kind"] for c in out["special_cases"]] == ["II"]
+    assert (out["rhp"], out["jw"], out["lhp"]) == (0, 2, 1)
+    assert out["stable"] is False and out["marginal"] is True
+    assert parse_expr(out["special_cases"][0]["aux"], names={"s"}) == parse_expr("2s^2+2", names={"s"})
+
+
+def test_routh_case_II_notes_fifth_degree(capsys):
+    out = run_json(capsys, "routh", "s^5+2s^4+24s^3+48s^2-25s-50")
+    assert (out["rhp"], out["jw"], out["lhp"]) == (1, 2, 2)
+    case = out["special_cases"][0]
+    assert parse_expr(case["aux"], names={"s"}) == parse_expr("2s^4+48s^2-50", names={"s"})
+    assert parse_expr(case["derivative"], names={"s"}) == parse_expr("8s^3+96s", names={"s"})
+
+
+def test_routh_roots_at_origin_counted_on_axis(capsys):
+    out = run_json(capsys, "routh", "s^2(s+1)")
+    assert (out["rhp"], out["jw"], out["lhp"]) == (0, 2, 1)
+    assert out["marginal"] is False  # a double root at the origin is not simple
+
+
+def test_routh_param_notes_example(capsys):
+    out = run_json(capsys, "routh", "s^3 + 5s^2 + (K-6)s + K", "--param", "K")
+    assert ROUTH_KEYS | {"stable_range", "critical"} <= out.keys()
+    assert out["stable_range"] == "(15/2, oo)"
+    assert parse_set(out["stable_range"], variable="K") == parse_set("K > 7.5", variable="K")
+    crit = {c["K"]: c["omega"] for c in out["critical"]}
+    assert crit == {"0": "0", "15/2": "sqrt(6)/2"}
+
+
+def test_routh_param_isolated_point_union(capsys):
+    # (K-1)^2 in the constant term: a double root at s = 0 for K = 1 only
+    out = run_json(capsys, "routh", "s^2 + 2s + K(K-1)^2 + (K-1)^2", "--param", "K")
+    assert out["stable_range"] == "(-1, 1) U (1, oo)"
+
+
+def test_ess_contract_and_sensor_example(capsys):
+    out = run_json(capsys, "ess", "--G", "5/(s+1)", "--H", "(s+1)/(s(s+50))", "--input", "ramp")
+    assert {"type", "Kp", "Kv", "Ka", "e_ss", "e_y_ss", "stable"} <= out.keys()
+    assert out["type"] == 1 and out["Kv"] == "1/10" and out["e_ss"] == "10"
+    assert out["y_ss"] == "50" and out["e_y_ss"] == "oo" and out["stable"] is True
+    withF = run_json(capsys, "ess", "--G", "5/(s+1)", "--H", "(s+1)/(s(s+50))",
+                     "--F", "(s+1)/(s(s+50))", "--input", "ramp")
+    assert withF["e_y_ss"] == "10"
+
+
+def test_ess_unstable_loop_has_no_steady_state(capsys):
+    out = run_json(capsys, "ess", "--G", "1/(s-2)", "--input", "step")
+    assert out["stable"] is False and out["e_ss"] is None
+    assert out["reasons"]["e_ss"]["code"]
+
+
+def test_pd_contract_notes_formulas(capsys):
+    out = run_json(capsys, "pd", "--plant", "1/(s^2+s)", "--zeta", "1/2", "--wn", "4")
+    assert {"KP", "KD", "zero", "zeta", "wn"} <= out.keys()
+    assert (out["KP"], out["KD"], out["zero"]) == ("16", "3", "-16/3")  # wn^2, 2 zeta wn - 1, -KP/KD
+    back = run_json(capsys, "pd", "--plant", "1/(s^2+s)", "--KP", "16", "--KD", "3")
+    assert (back["zeta"], back["wn"]) == ("1/2", "4")
+
+
+def test_disturbance_contract_PI_rejects_du_dy(capsys):
+    out = run_json(capsys, "disturbance", "--plant", "K0/(T s + 1)", "--controller", "K_P + K_I/s")
+    assert {"y_ss", "rejected", "Y_R", "Y_Du", "Y_Dy", "Y_Dn"} <= out.keys()
+    assert sorted(out["rejected"]) == ["du", "dy"]
+    assert parse_expr(out["y_ss"]) == parse_expr("r - d_n")
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["routh", "s^3 + (("], "POLY"),
+    (["routh", "s^3 + __import__('os')"], "POLY"),
+    (["routh", "0"], "zero"),
+    (["routh", "1/s + 1"], "polynomial"),
+    (["routh", "s^2 + a s + b"], "parameter"),
+    (["routh", "s^2 + a s + b", "--param", "a"], "b"),
+    (["ess", "--G", "s^2/(s+1)", "--input", "step"], "improper"),
+    (["ess", "--G", "1/(s+1)", "--input", "jerk"], "invalid choice"),
+    (["pd", "--plant", "1/(s^2+s)", "--zeta", "1/2"], "--zeta and --wn"),
+])
+def test_bad_input_one_line_exit_2(argv, fragment):
+    proc = subprocess.run([sys.executable, "-m", "exgen.cli", "solve", *argv],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert fragment.lower() in lines[0].lower()
+    assert proc.stdout == ""
+
+
+def test_text_report_in_portuguese(capsys):
+    assert main(["solve", "routh", "s^3+2s^2+s+2", "--lang", "pt"]) == 0
+    text = capsys.readouterr().out
+    assert "Tabela de Routh" in text and "marginalmente estável" in text
+    assert "polinômio auxiliar" in text.lower()
