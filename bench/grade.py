@@ -292,11 +292,14 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=2024)
     ap.add_argument("--timeout", type=float, default=2.0, help="grader, seconds per answer")
     ap.add_argument("--naive-timeout", type=float, default=10.0)
+    ap.add_argument("--repeat", type=int, default=2,
+                    help="runs of each approach on the sample; the best is kept (default 2)")
     ap.add_argument("--readme", action="store_true", help="rewrite bench/README.md 'grade'")
     args = ap.parse_args(argv)
 
     import grader.answers  # noqa: F401 - imported before the pool forks: warm workers
 
+    load_start = os.getloadavg()[0]
     items = corpus(args.n, args.seed)
     tasks = [(it["spec"], it["answer"], it["lang"]) for it in items]
     cold, single, mapped = measure_pool(args.jobs)
@@ -336,12 +339,19 @@ def main(argv=None) -> int:
         sample += rng.sample(pool_items, min(per_type, len(pool_items)))
     naive_tasks = [(it["naive_expected"], it["answer"]) for it in sample]
     ours_tasks = [(it["spec"], it["answer"], it["lang"]) for it in sample]
-    with Pool(workers=args.jobs, timeout=args.naive_timeout) as pool:
-        run(pool, naive_timed, naive_tasks[:30], args.naive_timeout)
-        naive, naive_wall = run(pool, naive_timed, naive_tasks, args.naive_timeout)
-    with Pool(workers=args.jobs, timeout=args.timeout, preload=("grader.answers",)) as pool:
-        run(pool, grade_timed, ours_tasks[:30], args.timeout)
-        ours_s, ours_s_wall = run(pool, grade_timed, ours_tasks, args.timeout)
+    # best of `--repeat` runs of each, alternating, each in a fresh pool (a worker keeps the
+    # specs it prepared: a second pass over the same specs would flatter the grader)
+    best = {}
+    for _ in range(args.repeat):
+        for name, func, work, limit, preload in (
+                ("ours", grade_timed, ours_tasks, args.timeout, ("grader.answers",)),
+                ("naive", naive_timed, naive_tasks, args.naive_timeout, ())):
+            with Pool(workers=args.jobs, timeout=limit, preload=preload) as pool:
+                pool.map(noop, range(2 * args.jobs))
+                out, elapsed = run(pool, func, work, limit)
+            if name not in best or elapsed < best[name][1]:
+                best[name] = (out, elapsed)
+    (ours_s, ours_s_wall), (naive, naive_wall) = best["ours"], best["naive"]
 
     naive_lat = {t: [] for t in TYPES}
     agree = {t: [0, 0] for t in TYPES}       # same verdict, compared
@@ -378,8 +388,9 @@ def main(argv=None) -> int:
     rate_s = len(sample) / ours_s_wall
     naive_rate = len(sample) / naive_wall
     lines = []
+    load = f"{load_start:.1f} at the start, {os.getloadavg()[0]:.1f} at the end"
     lines.append(f"corpus: {len(items)} answers (seed {args.seed}), {args.jobs} workers, "
-                 f"timeout {args.timeout:g} s; CPU count {os.cpu_count()}")
+                 f"timeout {args.timeout:g} s; {os.cpu_count()} CPUs, load average {load}")
     lines.append(f"grader: {rate:,.0f} answers/s over the corpus ({wall:.1f} s); "
                  f"timeouts {timeouts}, errors {errors}; verdict = generated label on "
                  f"{label_ok}/{graded} ({label_ok / max(1, graded):.1%})")
@@ -389,9 +400,9 @@ def main(argv=None) -> int:
     lines.append(f"hostile answers: {len(hostile_lat)}, p50 {pct(hostile_lat, 50) * 1e3:.2f} ms,"
                  f" p99 {pct(hostile_lat, 99) * 1e3:.2f} ms, max {worst * 1e3:.1f} ms")
     lines.append("")
-    lines.append(f"same {len(sample)}-answer non-hostile sample: grader {rate_s:,.0f} answers/s, "
-                 f"naive {naive_rate:,.1f} answers/s -> {rate_s / naive_rate:.1f}x; "
-                 f"naive timeouts {naive_timeouts}")
+    lines.append(f"same {len(sample)}-answer non-hostile sample (best of {args.repeat}, fresh "
+                 f"pools): grader {rate_s:,.0f} answers/s, naive {naive_rate:,.1f} answers/s "
+                 f"-> {rate_s / naive_rate:.1f}x; naive timeouts {naive_timeouts}")
     lines.append("")
     head = (f"| type | answers | grader p50 ms | grader p99 ms | naive p50 ms | naive p99 ms | "
             f"naive could not compare | agreement |")
@@ -419,6 +430,12 @@ def main(argv=None) -> int:
                  f"{worked_agree / max(1, worked):.1%} of the {worked} it could compare")
     lines.append(f"verdict = the generated label on the sample: grader {ours_label}/{tot_n}, "
                  f"naive {naive_label}/{tot_n}")
+    p99 = pct(sym, 99) * 1e3
+    ratio = rate_s / naive_rate
+    lines.append("")
+    lines.append(f"target p99 < 20 ms per symbolic answer: {'met' if p99 < 20 else 'NOT met'} "
+                 f"({p99:.1f} ms); target >= 5x the naive throughput: "
+                 f"{'met' if ratio >= 5 else 'NOT met'} ({ratio:.1f}x on the sample)")
     text = "\n".join(lines)
     print(text)
     if args.readme:
@@ -433,9 +450,45 @@ def write_readme(text: str, args) -> None:
     import tempfile
 
     path = ROOT / "bench" / "README.md"
-    section = (f"{BEGIN}\n## grade\n\n`python bench/grade.py --n {args.n} --naive {args.naive} "
-               f"--jobs {args.jobs}` (figures of the last run, machine-dependent):\n\n"
-               f"```\n{text}\n```\n{END}")
+    section = f"""{BEGIN}
+## grade
+
+`python bench/grade.py` grades {args.n:,} generated answers (six types: number, set,
+expression, tf, polynomial, assignments; right in several equivalent forms, some in Portuguese
+with a decimal comma; wrong; a known mistake of the spec; malformed; hostile) with
+`grader.evaluate` in a persistent `grader.sandbox.Pool` of {args.jobs} workers, as `grader grade`
+does, then compares with the naive approach (`sympify` both texts, `simplify(a - b) == 0`) on a
+stratified {args.naive:,}-answer sample of the non-hostile answers, in the same kind of pool.
+The naive approach calls `eval`: the script runs it only on text it generated itself.
+
+How to read the figures:
+
+- latencies are measured around `evaluate` inside the worker; the pool's own cost per task is
+  the `pool` line (a pickle round trip through a pipe), the cold start is forking a worker from
+  a process that already imported SymPy;
+- "naive could not compare": `sympify` raised (implicit multiplication `2s`, `K > 7.5`,
+  interval notation, `K_P = 9, K_D = 2`, a decimal comma) — the naive approach then counts the
+  answer as not correct, which is where most disagreements come from; where it could compare,
+  the two agree on nearly every answer, and the remaining differences are the naive side's
+  (the generated label says which verdict is right);
+- the naive approach is fast exactly where it fails at once, and 10–100x slower where it does
+  symbolic work (`simplify` on trigonometric or rational expressions): the line "where the
+  naive approach gave a verdict" compares the two on equal work;
+- throughput on the sample is measured in fresh pools (a worker keeps the specs it prepared, so
+  a second pass over the same specs would flatter the grader); a fresh worker also pays its
+  first-touch copy-on-write pages and cold SymPy caches, so a short batch runs slower per answer
+  than the 10,000-answer corpus;
+- the machine here has 2 cores shared with other jobs; the load average is printed with the
+  figures, and a loaded machine inflates every wall-clock latency (p99 most).
+
+Targets (issue 4): p99 under 20 ms per symbolic answer; at least 5x the naive throughput.
+
+Figures of the last run (`python bench/grade.py --readme` rewrites this section):
+
+```
+{text}
+```
+{END}"""
     old = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n"
     if BEGIN in old and END in old:
         new = old[:old.index(BEGIN)] + section + old[old.index(END) + len(END):]

@@ -35,7 +35,7 @@ import sympy
 from sympy import Poly, Symbol, exp, log, pi, sqrt
 
 from exgen.errors import UserError
-from exgen.lti import S, Reason, _input_tf, as_tf, closed_loop, error_constants, final_value
+from exgen.lti import S, TF, Reason, as_tf, error_constants, final_value
 from exgen.routh import is_hurwitz
 
 __all__ = [
@@ -114,7 +114,7 @@ def _simp(e: sympy.Expr) -> sympy.Expr:
     if e.is_Rational:
         return e
     if e.free_symbols:
-        return sympy.factor(sympy.cancel(e)) if e.is_rational_function() else sympy.simplify(e)
+        return sympy.factor(e) if e.is_rational_function() else sympy.simplify(e)
     # algebraic numbers: expanded, no heuristic simplification (radsimp identifies numbers
     # numerically, which has no place on the exact path)
     return sympy.expand(e)
@@ -294,7 +294,7 @@ def peak_time(zeta: Any, wn: Any) -> sympy.Expr:
     wn = _exact(wn, "wn")
     _check_open_unit(zeta, "zeta")
     _check_positive(wn, "wn")
-    return _simp(pi / (wn * sqrt(1 - zeta**2)))
+    return pi / (wn * sqrt(1 - zeta**2))
 
 
 def settling_time(zeta: Any, wn: Any) -> sympy.Expr:
@@ -303,7 +303,7 @@ def settling_time(zeta: Any, wn: Any) -> sympy.Expr:
     wn = _exact(wn, "wn")
     _check_open_unit(zeta, "zeta")
     _check_positive(wn, "wn")
-    return _simp(4 / (zeta * wn))
+    return 4 / (zeta * wn)
 
 
 @dataclass(frozen=True)
@@ -341,7 +341,7 @@ def wn_from_peak_time(tp: Any, zeta: Any) -> sympy.Expr:
     zeta = _exact(zeta, "zeta")
     _check_positive(tp, "tp")
     _check_open_unit(zeta, "zeta")
-    return _simp(pi / (tp * sqrt(1 - zeta**2)))
+    return pi / (tp * sqrt(1 - zeta**2))
 
 
 def wn_from_settling_time(ts: Any, zeta: Any) -> sympy.Expr:
@@ -350,7 +350,7 @@ def wn_from_settling_time(ts: Any, zeta: Any) -> sympy.Expr:
     zeta = _exact(zeta, "zeta")
     _check_positive(ts, "ts")
     _check_open_unit(zeta, "zeta")
-    return _simp(4 / (zeta * ts))
+    return 4 / (zeta * ts)
 
 
 # --------------------------------------------------------------------------------------------
@@ -388,11 +388,9 @@ def _condition(expr: sympy.Expr):
     if not expr.free_symbols:
         return sympy.sympify(_truth(expr > 0))
     # divide by the positive numeric content for a tidier inequality
-    c, prim = sympy.factor_terms(expr).as_coeff_Mul()
-    if c.is_number and c.is_positive:
-        expr = sympy.expand(expr / c)
-    elif c.is_number and c.is_negative:
-        return sympy.StrictLessThan(sympy.expand(expr / c), 0)
+    c, prim = expr.as_content_primitive()
+    if c.is_positive:
+        expr = prim
     return sympy.StrictGreaterThan(expr, 0)
 
 
@@ -405,13 +403,16 @@ def pid_analysis(plant: Any = None, *, b: Any = 1, a1: Any = 1, a0: Any = 0, kp:
     kp = _exact(kp, "K_P")
     ki = _exact(ki, "K_I")
     kd = _exact(kd, "K_D")
+    if ki == 0:
+        raise UserError("K_I = 0 is a PD controller (the PID cubic would have a root at s = 0); "
+                        "use the PD design")
     s = S
     c2 = sympy.expand(pc.a1 + pc.b * kd)
     c1 = sympy.expand(pc.a0 + pc.b * kp)
     c0 = sympy.expand(pc.b * ki)
     char = Poly(s**3 + c2 * s**2 + c1 * s + c0, s)
     h = sympy.expand(c2 * c1 - c0)
-    first = (sympy.Integer(1), c2, _simp(h / c2) if c2 != 0 else sympy.Integer(0), c0)
+    first = (sympy.Integer(1), c2, h / c2 if c2 != 0 else sympy.Integer(0), c0)
     conds = []
     numeric = True
     for e in (c2, h, c0):
@@ -429,14 +430,16 @@ def pid_analysis(plant: Any = None, *, b: Any = 1, a1: Any = 1, a0: Any = 0, kp:
             exact = is_hurwitz(char)
             if exact != stable:  # pragma: no cover - two exact computations disagree
                 raise AssertionError(f"PID Routh conditions disagree with is_hurwitz on {char}")
-    G = pc.b * (kd * s**2 + kp * s + ki) / (s * (s**2 + pc.a1 * s + pc.a0))
-    T = pc.b * (kd * s**2 + kp * s + ki) / char.as_expr()
+    num = Poly(pc.b * (kd * s**2 + kp * s + ki), s)
+    open_den = Poly(s * (s**2 + pc.a1 * s + pc.a0), s)
+    T = num.as_expr() / char.as_expr()
     e_step = e_ramp = None
-    lp = closed_loop(G)
-    Kv = error_constants(lp.L)[2]
+    # limits at s = 0 only need the lowest-order terms: no cancellation required
+    Kv = error_constants(TF(num, open_den))[2]
     if stable is not False:
-        e_step = final_value((lp.E_R * _input_tf("step", s)).shift(1))[0]
-        e_ramp = final_value((lp.E_R * _input_tf("ramp", s)).shift(1))[0]
+        # E/R = 1/(1 + G) = s (s^2 + a1 s + a0) / char; s E R = E (step), E / s (ramp)
+        e_step = final_value(TF(open_den, char))[0]
+        e_ramp = final_value(TF(open_den, char * Poly(s, s)))[0]
     return PIDAnalysis(
         plant=pc, KP=kp, KI=ki, KD=kd, characteristic=char, first_column=first,
         conditions=tuple(conds), stable=stable, T=T, e_ss_step=e_step, e_ss_ramp=e_ramp, Kv=Kv,

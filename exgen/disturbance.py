@@ -126,7 +126,7 @@ def _gain_at_zero(T: TF) -> sympy.Expr:
     if m < 0:
         return sympy.Integer(0)
     c = sympy.sympify(T.leading_at_zero())
-    return sympy.factor(sympy.cancel(c)) if c.free_symbols else sympy.expand(c)
+    return sympy.factor(c) if c.free_symbols else sympy.expand(c)
 
 
 _REASONS = {

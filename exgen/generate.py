@@ -216,6 +216,19 @@ def _worker_chunk(entry: int, student_ids: list[str], course_seed: str):
     return _draw_chunk(_WORKER["recipe"], entry, student_ids, course_seed)
 
 
+def _distinct_pass(recipe: SetRecipe, entry: int, ids: list[str], keys: dict[str, str], course_seed: str):
+    ex = recipe.entries[entry].exercise
+
+    def redraw(sid, avoid):
+        return draw_variant(ex, course_seed=course_seed, set_id=recipe.id, student_id=sid, attempt=1, avoid=avoid)
+
+    return assign_distinct(ex, ids, keys, redraw)
+
+
+def _worker_distinct(entry: int, ids: list[str], keys: dict[str, str], course_seed: str):
+    return _distinct_pass(_WORKER["recipe"], entry, ids, keys, course_seed)
+
+
 def _progress(total: int, desc: str, enabled: bool | None):
     from tqdm import tqdm
 
@@ -224,29 +237,40 @@ def _progress(total: int, desc: str, enabled: bool | None):
     return tqdm(total=total, desc=desc, unit="variant", file=sys.stderr, disable=not enabled, leave=False)
 
 
-def run_chunks(recipe: SetRecipe, tasks: list[tuple[int, list[str]]], course_seed: str, jobs: int, bar) -> list:
-    """Results of `_draw_chunk` for each task, in task order (whatever `jobs` is)."""
-    from exgen import kinds
+class _Runner:
+    """Runs tasks in this process (jobs=1) or in a pool; results always in task order."""
 
-    results = []
-    if jobs <= 1 or len(tasks) <= 1:
-        for entry, ids in tasks:
-            results.append(_draw_chunk(recipe, entry, ids, course_seed))
-            bar.update(len(ids))
-        return results
-    pool = ProcessPoolExecutor(
-        max_workers=jobs, initializer=_init_worker, initargs=(recipe, dict(kinds.KIND_MODULES))
-    )
-    try:
-        futures = [pool.submit(_worker_chunk, entry, ids, course_seed) for entry, ids in tasks]
-        for fut, (_, ids) in zip(futures, tasks):
+    def __init__(self, recipe: SetRecipe, jobs: int):
+        from exgen import kinds
+
+        self.recipe = recipe
+        self.pool = None
+        for entry in recipe.entries:  # imported once here: forked workers inherit them
+            kinds.get_kind(entry.exercise.kind)
+        if jobs > 1:
+            self.pool = ProcessPoolExecutor(
+                max_workers=jobs, initializer=_init_worker, initargs=(recipe, dict(kinds.KIND_MODULES))
+            )
+
+    def map(self, local, remote, tasks: list[tuple], done=None) -> list:
+        results = []
+        if self.pool is None or len(tasks) <= 1:
+            for task in tasks:
+                results.append(local(self.recipe, *task))
+                if done:
+                    done(task)
+            return results
+        futures = [self.pool.submit(remote, *task) for task in tasks]
+        for fut, task in zip(futures, tasks):
             results.append(fut.result())
-            bar.update(len(ids))
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True)
-    return results
+            if done:
+                done(task)
+        return results
+
+    def close(self, cancel: bool = False) -> None:
+        if self.pool is not None:
+            self.pool.shutdown(wait=True, cancel_futures=cancel)
+            self.pool = None
 
 
 def draw_all(
@@ -256,33 +280,43 @@ def draw_all(
     jobs: int = 1,
     progress: bool | None = None,
 ) -> tuple[dict[tuple[int, str], Draw], list[Distinctness]]:
-    """Every student's draw of every exercise of the recipe, kept distinct per exercise."""
+    """Every student's draw of every exercise of the recipe, kept distinct per exercise.
+
+    Phase 1: every (exercise, student) attempt-0 draw, in chunks. Phase 2: for each exercise
+    where two students got the same variant, the sequential distinct pass (sampling.
+    assign_distinct); exercises are independent, so these run in parallel too."""
     ids = sorted(s.id for s in students)
     jobs = max(1, int(jobs or 1))
     n = len(ids)
     chunk = max(1, math.ceil(n / (jobs * 4))) if jobs > 1 else n
-    tasks = [(e, ids[i : i + chunk]) for e in range(len(recipe.entries)) for i in range(0, n, chunk)]
+    tasks = [(e, ids[i : i + chunk], course_seed) for e in range(len(recipe.entries)) for i in range(0, n, chunk)]
     bar = _progress(len(recipe.entries) * n, "drawing", progress)
+    runner = _Runner(recipe, jobs)
     try:
-        chunks = run_chunks(recipe, tasks, course_seed, jobs, bar)
+        chunks = runner.map(_draw_chunk, _worker_chunk, tasks, done=lambda t: bar.update(len(t[1])))
+        first: dict[int, dict[str, Draw]] = {e: {} for e in range(len(recipe.entries))}
+        for (entry, _, _), result in zip(tasks, chunks):
+            for sid, d in result:
+                first[entry][sid] = d
+        colliding = [e for e in range(len(recipe.entries)) if len({d.key for d in first[e].values()}) < n]
+        passes = [(e, ids, {sid: d.key for sid, d in first[e].items()}, course_seed) for e in colliding]
+        outcomes = dict(zip(colliding, runner.map(_distinct_pass, _worker_distinct, passes)))
+    except BaseException:
+        runner.close(cancel=True)
+        raise
     finally:
         bar.close()
-    first: dict[int, dict[str, Draw]] = {e: {} for e in range(len(recipe.entries))}
-    for (entry, _), result in zip(tasks, chunks):
-        for sid, d in result:
-            first[entry][sid] = d
+    runner.close()
     draws: dict[tuple[int, str], Draw] = {}
     reports = []
     for e, entry in enumerate(recipe.entries):
-        ex = entry.exercise
-
-        def redraw(sid, avoid, ex=ex):
-            return draw_variant(ex, course_seed=course_seed, set_id=recipe.id, student_id=sid, attempt=1, avoid=avoid)
-
-        assigned, report = assign_distinct(ex, ids, first[e], redraw)
+        replaced, report = outcomes.get(e, ({}, None))
+        if report is None:
+            report = Distinctness(exercise=entry.exercise.id, students=n, distinct=n,
+                                  max_variants=entry.exercise.max_variants)
         reports.append(report)
-        for sid, d in assigned.items():
-            draws[(e, sid)] = d
+        for sid in ids:
+            draws[(e, sid)] = replaced.get(sid, first[e][sid])
     return draws, reports
 
 

@@ -79,9 +79,11 @@ _INPUT_NAMES = {
 
 
 def _poly(expr: sympy.Expr, s: Symbol = S) -> Poly:
-    if expr.free_symbols - {s}:
-        return Poly(expr, s)
-    return Poly(expr, s, extension=True)
+    p = Poly(expr, s)
+    if p.domain.is_EX and not (expr.free_symbols - {s}):
+        # algebraic numbers: an algebraic field, so that gcds (cancellation) are exact
+        return Poly(expr, s, extension=True)
+    return p
 
 
 def _is_numeric(p: Poly) -> bool:
@@ -156,10 +158,6 @@ class TF:
         return _is_numeric(self.num) and _is_numeric(self.den)
 
     @property
-    def relative_degree(self) -> int:
-        return self.den.degree() - (self.num.degree() if not self.num.is_zero else -10**9)
-
-    @property
     def expr(self) -> sympy.Expr:
         """num/den as one SymPy expression (lowest terms, expanded polynomials)."""
         return self.num.as_expr() / self.den.as_expr()
@@ -205,13 +203,11 @@ def display_poly(p: Poly) -> sympy.Expr:
     k = _ord0(p)
     content = sympy.Integer(1)
     try:
-        c, q = p.primitive()
-        c = sympy.sympify(c)
-        if c != 1 and c.free_symbols or (c.is_number and c != 1):
-            content, p = c, q
+        c, q = p.primitive()  # content: gcd of the coefficients (may involve the parameters)
+        content, p = sympy.sympify(c), q
     except (sympy.PolynomialError, NotImplementedError):  # pragma: no cover - exotic domains
         pass
-    if p.LC().could_extract_minus_sign() if hasattr(p.LC(), "could_extract_minus_sign") else False:
+    if sympy.sympify(p.LC()).could_extract_minus_sign():
         content, p = -content, -p
     terms = [sympy.factor(c) * s ** (i - k) for (i,), c in p.terms()]
     return content * s**k * sympy.Add(*terms)
@@ -294,7 +290,7 @@ def as_tf(
         bad = [x.name for x in extra if x not in allowed]
         if bad:
             raise UserError(f"{label} has the unknown symbol {', '.join(bad)}")
-    n, d = sympy.fraction(sympy.together(e))
+    n, d = e.as_numer_denom()
     n = sympy.expand(n)
     d = sympy.expand(d)
     if d == 0:
@@ -424,7 +420,7 @@ def _simplify(e: sympy.Expr) -> sympy.Expr:
     if e.is_Rational:
         return e
     if e.free_symbols:
-        return sympy.factor(sympy.cancel(e))
+        return sympy.factor(e)
     return sympy.expand(e)
 
 
@@ -543,7 +539,7 @@ def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
     known: list[sympy.Expr] = []
     out = []
     for c in column:
-        c = sympy.factor(sympy.cancel(sympy.sympify(c)))
+        c = sympy.factor(sympy.sympify(c))
         if not c.free_symbols:
             continue
         n, d = sympy.fraction(c)
@@ -598,11 +594,14 @@ def _is_product(e: sympy.Expr) -> bool:
 # --------------------------------------------------------------------------------------------
 
 
-def final_value(sX: TF) -> tuple[sympy.Expr, str]:
+def final_value(sX: TF, known_positive: Iterable[sympy.Expr] = ()) -> tuple[sympy.Expr, str]:
     """lim_{t->oo} x(t) from s X(s), for a signal whose poles other than s = 0 are all in the
-    open left half plane (the caller has checked that): ('final-value', value) when s X(s)
+    open left half plane (the caller has checked that): (value, 'final-value') when s X(s)
     has no pole at 0, otherwise (+-oo, 'unbounded'): x(t) ~ c t^k / k! with c the leading
-    Laurent coefficient."""
+    Laurent coefficient, whose sign gives the sign of the infinity. With symbolic parameters
+    (taken real) the sign is decided from the factors of c: squares are positive, and so are
+    the expressions in `known_positive` (the Routh conditions assumed to hold); when it cannot
+    be decided the value is ``oo*sign(c)``."""
     m = sX.order_at_zero()
     if m < 0:
         return sympy.Integer(0), "final-value"
@@ -610,11 +609,33 @@ def final_value(sX: TF) -> tuple[sympy.Expr, str]:
     if m == 0:
         return _simplify(c), "final-value"
     c = _simplify(c)
-    if c.is_positive:
-        return oo, "unbounded"
-    if c.is_negative:
-        return -oo, "unbounded"
-    return oo * sympy.sign(c), "unbounded"
+    sg = _sign_of(c, list(known_positive))
+    if sg is None:
+        return oo * sympy.sign(c), "unbounded"
+    return (oo if sg > 0 else -oo), "unbounded"
+
+
+def _sign_of(c: sympy.Expr, known: list) -> int | None:
+    if not c.free_symbols:
+        return 1 if c.is_positive else -1 if c.is_negative else None
+    sg = 1
+    for part in sympy.fraction(sympy.factor(c)):
+        try:
+            coeff, factors = sympy.factor_list(part)
+        except sympy.PolynomialError:  # pragma: no cover - not a rational function
+            return None
+        if not coeff.is_positive:
+            if not coeff.is_negative:
+                return None
+            sg = -sg
+        for f, m in factors:
+            if m % 2 == 0:
+                continue
+            h = _known_sign(f, known)
+            if h is None:
+                return None
+            sg *= h
+    return sg
 
 
 def _input_tf(kind: str, s: Symbol) -> TF:
@@ -785,6 +806,10 @@ def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
     reasons: dict[str, Reason] = {"stable": _stability_reason(st)}
     values: dict[str, Any] = {}
     f_ok = _prefilter_ok(lp.F)
+    # with symbolic parameters, the signs the Routh conditions fix (single branch only)
+    known = []
+    if st.verdict == "conditional" and st.mirror is None:
+        known = [c.lhs - c.rhs for c in st.conditions if isinstance(c, sympy.StrictGreaterThan)]
     for name, T in (("e_ss", lp.E_R), ("e_y_ss", lp.Ehat_Rhat), ("y_ss", lp.Y_Rhat)):
         if st.verdict in ("unstable", "marginal", "not-stable"):
             values[name] = None
@@ -795,7 +820,7 @@ def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
             reasons[name] = _value_reason(name, "prefilter", None, input, st)
             continue
         sX = (T * Rk).shift(1)
-        v, code = final_value(sX)
+        v, code = final_value(sX, known)
         values[name] = v
         reasons[name] = _value_reason(name, code, v, input, st)
     return EssResult(

@@ -536,23 +536,21 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
                 a0, a1, a2 = al[i - 1], al[i], al[i + 1]
                 if _np.isnan(a0) or _np.isnan(a1) or _np.isnan(a2):
                     continue
-                if inside and a1 >= a0 and a1 >= a2:
-                    if a1 >= 0:
-                        problems.append(f"K ~ {xs[i]:.12g} is in the set but a(K) = {a1:.3g} >= 0")
-                        continue
-                    if a1 > -0.05:
-                        x, fx = _zoom(alpha_v, xs[i - 1], xs[i + 1], True)
-                        if fx > -1e-9:
-                            problems.append(f"K ~ {x:.12g} in the set: spectral abscissa reaches {fx:.3g}"
-                                            " (an excluded point missed?)")
-                if not inside and a1 <= a0 and a1 <= a2:
-                    if a1 < -1e-9:
-                        problems.append(f"K ~ {xs[i]:.12g} is outside the set but stable (a = {a1:.3g})")
-                        continue
-                    if a1 < 0.05:
-                        x, fx = _zoom(alpha_v, xs[i - 1], xs[i + 1], False)
-                        if fx < -1e-9:
-                            problems.append(f"K ~ {x:.12g} outside the set but stable (a = {fx:.3g})")
+                # float64 suspicions are confirmed at 40 digits before being reported (near a
+                # double root float64 roots are off by ~1e-8)
+                if inside and a1 >= a0 and a1 >= a2 and a1 > -0.05:
+                    x, fx = (xs[i], a1) if a1 >= 0 else _zoom(alpha_v, xs[i - 1], xs[i + 1], True)
+                    if fx > -1e-9:
+                        am, st = _alpha_at_mp(coeffs, dco, _mp.mpf(x))
+                        if st != "ok" or am > -_mp.mpf(10) ** -12:
+                            problems.append(f"K ~ {x:.12g} in the set: spectral abscissa reaches "
+                                            f"{_mp.nstr(am, 3) if am is not None else st} (an excluded point missed?)")
+                if not inside and a1 <= a0 and a1 <= a2 and a1 < 0.05:
+                    x, fx = (xs[i], a1) if a1 < -1e-9 else _zoom(alpha_v, xs[i - 1], xs[i + 1], False)
+                    if fx < -1e-9:
+                        am, st = _alpha_at_mp(coeffs, dco, _mp.mpf(x))
+                        if st == "ok" and am < -_mp.mpf(10) ** -30:
+                            problems.append(f"K ~ {x:.12g} outside the set but stable (a = {_mp.nstr(am, 3)})")
         for lo, hi, _lc, _hc in ends:
             scan_interval(lo, hi, True)
         for lo, hi in gaps:

@@ -136,6 +136,16 @@ def as_poly(poly: Any, s: Symbol | None = None, *, params: tuple = (), numeric: 
     Raises UserError (one line) for a zero polynomial, a non-polynomial, inexact (float)
     coefficients, unexpected free symbols, or a constant.
     """
+    if isinstance(poly, (list, tuple)):
+        if not poly:
+            raise UserError("the polynomial is zero")
+        if all(sympy.sympify(c) == 0 for c in poly):
+            raise UserError("the polynomial is zero")
+        if sympy.sympify(poly[0]) == 0:
+            raise UserError("the leading coefficient is zero: drop it or give the true degree")
+        s = s or _s_default
+        n = len(poly) - 1
+        poly = sympy.Add(*[sympy.sympify(c) * s ** (n - i) for i, c in enumerate(poly)])
     if isinstance(poly, Poly):
         if s is None:
             if len(poly.gens) != 1:
@@ -241,8 +251,6 @@ def is_hurwitz_coeffs(coeffs) -> bool:
 
 def is_hurwitz(poly: Any, s: Symbol | None = None) -> bool:
     """True iff every root of the rational polynomial lies in the open left half plane."""
-    if isinstance(poly, (list, tuple)):
-        return is_hurwitz_coeffs(poly)
     p = as_poly(poly, s)
     return is_hurwitz_coeffs(p.all_coeffs())
 
@@ -527,6 +535,8 @@ def routh_table(poly: Any, s: Symbol | None = None, params: tuple | None = None)
     `params` are symbols allowed in the coefficients (e.g. (K,)); by default any free symbol
     other than `s` is a parameter when `s` is given, none otherwise. Raises UserError for bad
     input (zero, constant, non-polynomial)."""
+    if isinstance(poly, (list, tuple)):
+        poly = as_poly(poly, s, params=tuple(params or ()), numeric=not params)
     if s is None and isinstance(poly, Poly):
         s = poly.gens[0]
     if s is None:
@@ -680,9 +690,20 @@ def routh_table(poly: Any, s: Symbol | None = None, params: tuple | None = None)
             sc.append(CaseI(power=rows_raw[idx][0]))
     auxes = aux_info
 
+    conv_cache: dict = {}
+
+    def conv(x):
+        try:
+            return conv_cache[x]
+        except KeyError:
+            e = conv_cache[x] = cur.to_sympy(x)
+            return e
+        except TypeError:  # unhashable: convert directly
+            return cur.to_sympy(x)
+
     rows = tuple(
-        RouthRow(power=r[0], entries=tuple(cur.to_sympy(x) for x in r[1]), how=r[2],
-                 computed=tuple(cur.to_sympy(x) for x in r[3]))
+        RouthRow(power=r[0], entries=tuple(conv(x) for x in r[1]), how=r[2],
+                 computed=tuple(conv(x) for x in r[3]))
         for r in rows_raw
     )
     first = tuple(r.entries[0] for r in rows)

@@ -29,6 +29,7 @@ from __future__ import annotations
 import hashlib
 import random
 from collections import Counter
+from fractions import Fraction
 from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Iterable
 
@@ -60,6 +61,8 @@ def seed_fingerprint(course_seed: str) -> str:
 
 def canonical(value) -> str:
     """An exact value as stable text (for keys): integers and p/q exactly, else SymPy's str."""
+    if isinstance(value, Fraction):
+        return str(value.numerator) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
     if isinstance(value, sympy.Integer):
         return str(int(value))
     if isinstance(value, sympy.Rational):
@@ -90,11 +93,95 @@ class _Rejected(Exception):
         self.reason = reason
 
 
-def _ev(expr, subs):
-    return expr.xreplace(subs) if subs and expr.free_symbols else expr
+# Exact arithmetic on rationals with fractions.Fraction (about 20x faster than SymPy for the
+# bounds, steps and constraints of a draw); anything else (sqrt(2), pi) goes through SymPy.
+# Both give the same exact values, so the draws do not depend on which path was taken.
+
+_FAST: dict[Any, Any] = {}
+_NOT_FAST = object()
+
+
+def _compile_fast(expr):
+    """A function env -> Fraction for a rational expression in symbols, or None."""
+    if expr.is_Integer:
+        value = Fraction(int(expr))
+        return lambda env: value
+    if expr.is_Rational:
+        value = Fraction(int(expr.p), int(expr.q))
+        return lambda env: value
+    if expr.is_Symbol:
+        name = expr.name
+        return lambda env: env[name]
+    if expr.is_Add or expr.is_Mul:
+        parts = [_compile_fast(a) for a in expr.args]
+        if any(p is None for p in parts):
+            return None
+        if expr.is_Add:
+            def add(env, parts=parts):
+                total = parts[0](env)
+                for q in parts[1:]:
+                    total = total + q(env)
+                return total
+            return add
+
+        def mul(env, parts=parts):
+            total = parts[0](env)
+            for q in parts[1:]:
+                total = total * q(env)
+            return total
+        return mul
+    if expr.is_Pow and expr.exp.is_Integer and abs(int(expr.exp)) <= 64:
+        base = _compile_fast(expr.base)
+        if base is None:
+            return None
+        k = int(expr.exp)
+        return lambda env: base(env) ** k
+    return None
+
+
+def _fast(expr):
+    f = _FAST.get(expr, None)
+    if f is None:
+        f = _compile_fast(expr) or _NOT_FAST
+        if len(_FAST) < 50000:
+            _FAST[expr] = f
+    return None if f is _NOT_FAST else f
+
+
+def _to_sympy(v):
+    if isinstance(v, Fraction):
+        return sympy.Integer(v.numerator) if v.denominator == 1 else sympy.Rational(v.numerator, v.denominator)
+    return v
+
+
+def _evaluate(expr, values: dict):
+    """The exact value of `expr` for the parameter values drawn so far (Fraction or SymPy)."""
+    f = _fast(expr)
+    if f is not None:
+        try:
+            out = f(values)
+            if isinstance(out, Fraction):
+                return out
+        except (KeyError, ZeroDivisionError, TypeError):
+            pass
+    if not expr.free_symbols:
+        return expr
+    subs = {sympy.Symbol(n): _to_sympy(v) for n, v in values.items()}
+    return expr.xreplace(subs)
+
+
+def _is_int(x) -> bool:
+    return x.denominator == 1 if isinstance(x, Fraction) else bool(x.is_integer)
+
+
+def _is_rational(x) -> bool:
+    return isinstance(x, Fraction) or bool(x.is_Rational)
 
 
 def _same(a, b) -> bool:
+    if isinstance(a, Fraction) and isinstance(b, Fraction):
+        return a == b
+    a, b = _to_sympy(a), _to_sympy(b)
     if a == b:
         return True
     if a.is_Rational and b.is_Rational:
@@ -102,56 +189,88 @@ def _same(a, b) -> bool:
     return bool((a - b).is_zero)
 
 
-def sample_params(ex: Exercise, rng: random.Random) -> dict[str, Any]:
-    """One draw of every parameter, in the bank's order. Raises _Rejected for an empty range."""
+def _draw_values(ex: Exercise, rng: random.Random) -> dict[str, Any]:
+    """One draw of every parameter (values as Fraction where rational, else SymPy)."""
     values: dict[str, Any] = {}
-    subs: dict[sympy.Symbol, Any] = {}
     for p in ex.params:
         if p.kind == "value":
-            v = _ev(p.value, subs)
+            v = _evaluate(p.value, values)
         elif p.kind == "choice":
-            cands = [_ev(c, subs) for c in p.choices]
+            cands = [_evaluate(c, values) for c in p.choices]
             if p.exclude:
-                excl = [_ev(x, subs) for x in p.exclude]
+                excl = [_evaluate(x, values) for x in p.exclude]
                 cands = [c for c in cands if not any(_same(c, x) for x in excl)]
             if not cands:
                 raise _Rejected(f"parameter {p.name}: every choice is excluded")
             v = cands[rng.randrange(len(cands))]
         else:
-            lo, hi, step = _ev(p.lo, subs), _ev(p.hi, subs), _ev(p.step, subs)
-            if p.kind == "int" and not (lo.is_integer and hi.is_integer and step.is_integer):
+            lo, hi, step = (_evaluate(e, values) for e in (p.lo, p.hi, p.step))
+            if p.kind == "int" and not (_is_int(lo) and _is_int(hi) and _is_int(step)):
                 raise _Rejected(f"parameter {p.name}: bounds or step not integers")
-            if p.kind == "rational" and not (lo.is_Rational and hi.is_Rational and step.is_Rational):
+            if p.kind == "rational" and not (_is_rational(lo) and _is_rational(hi) and _is_rational(step)):
                 raise _Rejected(f"parameter {p.name}: bounds or step not rational")
-            if not step.is_positive:
+            lo, hi, step = (_to_fraction(x) for x in (lo, hi, step))
+            if not step > 0:
                 raise _Rejected(f"parameter {p.name}: step not positive")
-            n = int(sympy.floor((hi - lo) / step)) + 1 if hi >= lo else 0
-            excluded = []
+            n = int((hi - lo) // step) + 1 if hi >= lo else 0
+            excluded = set()
             for x in p.exclude:
-                k = (_ev(x, subs) - lo) / step
-                if k.is_integer and 0 <= k < n:
-                    excluded.append(int(k))
-            excluded = sorted(set(excluded))
+                xv = _evaluate(x, values)
+                if not _is_rational(xv):
+                    continue
+                k = (_to_fraction(xv) - lo) / step
+                if k.denominator == 1 and 0 <= k < n:
+                    excluded.add(int(k))
             m = n - len(excluded)
             if m <= 0:
                 raise _Rejected(f"parameter {p.name}: empty range")
             k = rng.randrange(m)
-            for e in excluded:
+            for e in sorted(excluded):
                 if e <= k:
                     k += 1
                 else:
                     break
             v = lo + k * step
         values[p.name] = v
-        subs[sympy.Symbol(p.name)] = v
     return values
+
+
+def _to_fraction(x) -> Fraction:
+    if isinstance(x, Fraction):
+        return x
+    return Fraction(int(x.p), int(x.q))
+
+
+def sample_params(ex: Exercise, rng: random.Random) -> dict[str, Any]:
+    """One draw of every parameter, in the bank's order, as exact SymPy values.
+    Raises _Rejected for an empty range."""
+    return {n: _to_sympy(v) for n, v in _draw_values(ex, rng).items()}
+
+
+_FAST_REL: dict[Any, Any] = {}
+
+
+def _decide(rel, values: dict):
+    f = _FAST_REL.get(rel, _NOT_FAST)
+    if f is _NOT_FAST:
+        f = _fast(rel.lhs - rel.rhs)
+        if len(_FAST_REL) < 10000:
+            _FAST_REL[rel] = f
+    if f is not None:
+        try:
+            d = f(values)
+        except (KeyError, ZeroDivisionError, TypeError):
+            d = None
+        if isinstance(d, Fraction):
+            return {"<": d < 0, "<=": d <= 0, ">": d > 0, ">=": d >= 0, "=": d == 0, "!=": d != 0}[rel.op]
+    subs = {sympy.Symbol(n): _to_sympy(v) for n, v in values.items()}
+    return decide_relation(rel, subs)
 
 
 def failed_constraint(ex: Exercise, values: dict) -> str | None:
     """The text of the first constraint the values violate, or None."""
-    subs = {sympy.Symbol(k): v for k, v in values.items()}
     for c in ex.constraints:
-        truth = decide_relation(c.relation, subs)
+        truth = _decide(c.relation, values)
         if truth is None:
             raise UserError(
                 f"{ex.path}: constraint '{c.text}' cannot be decided for {_params_text(values)}", c.where
@@ -170,7 +289,7 @@ def _numbers(answer: dict) -> list:
 
     typ = answer.get("type")
     expected = answer.get("expected")
-    names = answer.get("names")
+    names = None  # only the numbers matter here: any identifier may appear
 
     def one(text, imaginary=False):
         if isinstance(text, (int, float)) and not isinstance(text, bool):
@@ -208,7 +327,7 @@ def _symbolic_numbers(answer: dict) -> list:
 
     if answer.get("type") not in ("expression", "tf", "polynomial"):
         return []
-    expr = parse.parse_expr(str(answer.get("expected")), names=answer.get("names"))
+    expr = parse.parse_expr(str(answer.get("expected")), names=None)
     return sorted(expr.atoms(sympy.Rational), key=canonical)
 
 
@@ -275,6 +394,7 @@ class ContextHelpers:
 
     def __init__(self, exercise: Exercise):
         self.exercise = exercise
+        self._latex: tuple[tuple, dict] | None = None
 
     def _where(self, rel: str) -> str:
         spec = self.exercise.spec
@@ -313,7 +433,11 @@ class ContextHelpers:
         return parsed.xreplace(subs) if subs else parsed
 
     def latex_params(self, ctx) -> dict[str, str]:
-        return {n: sympy.latex(v) for n, v in ctx.params.items()}
+        """Parameter name -> LaTeX of its value (computed once per draw)."""
+        ident = tuple((n, canonical(v)) for n, v in ctx.params.items())
+        if self._latex is None or self._latex[0] != ident:
+            self._latex = (ident, {n: sympy.latex(v) for n, v in ctx.params.items()})
+        return dict(self._latex[1])
 
     def _template_location(self, ctx, templates, lang) -> str | None:
         spec = ctx.exercise
@@ -456,18 +580,19 @@ def draw_variant(
         for t in range(1, max_tries + 1):
             local.tries += 1
             try:
-                values = sample_params(ex, rng)
+                raw = _draw_values(ex, rng)
             except _Rejected as r:
                 reasons[r.reason] += 1
                 continue
-            bad = failed_constraint(ex, values)
-            if bad is not None:
-                reasons[f"constraint '{bad}'"] += 1
-                continue
-            key = variant_key(ex.id, values)
+            key = variant_key(ex.id, raw)
             if key in avoid:
                 reasons["a variant already given to another student"] += 1
                 continue
+            bad = failed_constraint(ex, raw)
+            if bad is not None:
+                reasons[f"constraint '{bad}'"] += 1
+                continue
+            values = {n: _to_sympy(v) for n, v in raw.items()}
             ctx = BuildContext(exercise=ex.spec, params=dict(values), languages=ex.spec.languages, helpers=helpers)
             try:
                 variant = kind.build(ctx)
@@ -549,33 +674,37 @@ class Distinctness:
 def assign_distinct(
     ex: Exercise,
     student_ids: Iterable[str],
-    first: dict[str, Draw],
+    first: dict[str, Any],
     redraw: Callable[[str, frozenset], Draw],
 ) -> tuple[dict[str, Draw], Distinctness]:
     """Keep variants distinct across students (see the module docstring).
 
-    ``first``: each student's attempt-0 draw; ``redraw(student_id, avoid)``: the attempt-1 draw
-    skipping the keys in `avoid` (raises Unsatisfiable when none is found).
+    ``first``: each student's attempt-0 draw (a Draw, or just its key);
+    ``redraw(student_id, avoid)``: the attempt-1 draw skipping the keys in `avoid` (raises
+    Unsatisfiable when none is found). Returns the draws that replace a first draw, and the
+    report.
     """
     used: dict[str, str] = {}
-    out: dict[str, Draw] = {}
+    replaced: dict[str, Draw] = {}
     ids = sorted(student_ids)
     report = Distinctness(exercise=ex.id, students=len(ids), distinct=0, max_variants=ex.max_variants)
     for sid in ids:
-        d = first[sid]
-        if d.key in used and not report.exhausted:
+        key = getattr(first[sid], "key", first[sid])
+        if key in used and not report.exhausted:
             if ex.max_variants is not None and len(used) >= ex.max_variants:
                 report.exhausted = True
             else:
                 try:
                     d = redraw(sid, frozenset(used))
-                    report.redrawn += 1
                 except Unsatisfiable:
                     report.exhausted = True
-        used.setdefault(d.key, sid)
-        out[sid] = d
+                else:
+                    replaced[sid] = d
+                    report.redrawn += 1
+                    key = d.key
+        used.setdefault(key, sid)
     report.distinct = len(used)
-    return out, report
+    return replaced, report
 
 
 __all__ = [

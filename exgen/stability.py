@@ -295,22 +295,74 @@ def _prepare(poly: Any, s: Symbol, K: Symbol):
     return coeffs, excluded
 
 
-def _hurwitz_det(coeffs: list[Poly], K: Symbol) -> Poly:
-    """Delta_{n-1}(K): the leading principal minor of order n-1 of the Hurwitz matrix."""
-    from sympy.polys.matrices import DomainMatrix
+def _det_fraction(M: list[list[Fraction]]) -> Fraction:
+    """Determinant by Gaussian elimination in exact Fractions."""
+    M = [row[:] for row in M]
+    m = len(M)
+    det = Fraction(1)
+    for c in range(m):
+        piv = next((r for r in range(c, m) if M[r][c] != 0), None)
+        if piv is None:
+            return Fraction(0)
+        if piv != c:
+            M[c], M[piv] = M[piv], M[c]
+            det = -det
+        pc = M[c][c]
+        det *= pc
+        for r in range(c + 1, m):
+            f = M[r][c]
+            if f:
+                f = f / pc
+                Mr, Mc = M[r], M[c]
+                for k in range(c + 1, m):
+                    Mr[k] -= f * Mc[k]
+    return det
 
+
+def _hurwitz_det(coeffs: list[Poly], K: Symbol) -> Poly:
+    """Delta_{n-1}(K): the leading principal minor of order n-1 of the Hurwitz matrix.
+
+    Exact: its degree in K is at most (n-1) * max deg a_i, so it is interpolated from its values
+    at that many + 1 integer points, each an exact Fraction determinant."""
     n = len(coeffs) - 1
     if n <= 1:
         return Poly(1, K, domain=QQ)
-    R = QQ[K]
-    a = [R.from_sympy(c.as_expr()) for c in coeffs]
-
-    def A(k):
-        return a[k] if 0 <= k <= n else R.zero
-
     m = n - 1
-    M = DomainMatrix([[A(2 * j - i) for j in range(1, m + 1)] for i in range(1, m + 1)], (m, m), R)
-    return Poly(R.to_sympy(M.det()), K, domain=QQ)
+    dK = max(c.degree() for c in coeffs if not c.is_zero)
+    D = m * max(dK, 0)
+    cf = [[_frac(x) for x in c.all_coeffs()] for c in coeffs]
+    xs = list(range(-(D // 2), D - D // 2 + 1))
+    ys = []
+    for x in xs:
+        X = Fraction(x)
+        a = [_kpoly_eval(c, X) for c in cf]
+
+        def A(k):
+            return a[k] if 0 <= k <= n else Fraction(0)
+
+        ys.append(_det_fraction([[A(2 * j - i) for j in range(1, m + 1)] for i in range(1, m + 1)]))
+    return _interpolate(xs, ys, K)
+
+
+def _interpolate(xs: list[int], ys: list[Fraction], K: Symbol) -> Poly:
+    """The polynomial of degree < len(xs) through the points (Newton divided differences)."""
+    n = len(xs)
+    c = list(ys)
+    for j in range(1, n):
+        for i in range(n - 1, j - 1, -1):
+            c[i] = (c[i] - c[i - 1]) / (xs[i] - xs[i - j])
+    # Horner on the Newton form, in dense coefficient lists (highest first)
+    poly = [c[-1]]
+    for i in range(n - 2, -1, -1):
+        # poly = poly * (K - xs[i]) + c[i]
+        new = poly + [Fraction(0)]
+        for k in range(len(poly)):
+            new[k + 1] -= xs[i] * poly[k]
+        new[-1] += c[i]
+        poly = new
+    while len(poly) > 1 and poly[0] == 0:
+        poly.pop(0)
+    return Poly([sympy.Rational(v.numerator, v.denominator) for v in poly], K, domain=QQ)
 
 
 # --------------------------------------------------------------------------------------------
@@ -672,6 +724,7 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
 
     # critical points
     crit = []
+    h_cache: dict = {}
     for i, r in enumerate(roots):
         left_ok = good[i]
         right_ok = good[i + 1]
@@ -690,7 +743,10 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
             if const.is_zero or F.red(const).is_zero:
                 kinds.add("origin")
                 omegas.append(sympy.Integer(0))
-            H = _crossing_u(coeffs, r.factor)
+            key = tuple(r.factor.all_coeffs())
+            if key not in h_cache:
+                h_cache[key] = _crossing_u(coeffs, r.factor)
+            H = h_cache[key]
             ws, exact = _positive_sqrt_roots(H, r, Kstar)
             if not exact:
                 note = ("w^2 is a positive root of " + sympy.sstr(sum(

@@ -22,7 +22,7 @@ from typing import Any, Sequence
 
 from exgen.bank import Bank, Exercise, SetRecipe, load_any, shipped_banks
 from exgen.errors import UserError
-from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_variant
+from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_variant, value_text
 
 VALIDATION_SEED = "validate"
 DEFAULT_SAMPLES = 200
@@ -160,6 +160,15 @@ def _float(v) -> float:
         return float("nan")
 
 
+def _shown(v, f: float) -> str:
+    """The exact value in grader syntax when short, else about 4 significant digits."""
+    try:
+        text = value_text(v)
+    except Exception:  # pragma: no cover - display only
+        text = canonical(v)
+    return text if len(text) <= 16 else f"~{f:.4g}"
+
+
 def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int) -> dict:
     """Samples start..stop-1 of one exercise: stats, keys, answers (plain, picklable)."""
     stats = DrawStats()
@@ -183,10 +192,12 @@ def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int) -
                     nums = []
                 for v in nums:
                     f = _float(v)
+                    if f != f:  # nan: cannot be ordered
+                        continue
                     if a["low"] is None or f < a["low"][0]:
-                        a["low"] = (f, canonical(v))
+                        a["low"] = (f, _shown(v, f))
                     if a["high"] is None or f > a["high"][0]:
-                        a["high"] = (f, canonical(v))
+                        a["high"] = (f, _shown(v, f))
     return {"stats": stats, "keys": keys, "answers": answers, "unsat": unsat}
 
 

@@ -101,7 +101,7 @@ class Summary:
     answers_graded: int     # answers sent to the grader
     could_not_grade: int    # timeouts and dead workers among them
     reported: int           # records listed as reported in summary.md
-    files: list             # files written, relative to out_dir, sorted
+    files: list = dataclasses.field(repr=False)  # written, relative to out_dir, sorted
 
 
 # --------------------------------------------------------------------------------------------
@@ -402,6 +402,7 @@ class _Layout:
         self.kind = ""              # "wide" or "long"
         self.has_header = True
         self.width = 0
+        self.min_width = 0          # without trailing empty header cells
         self.student_col = None
         self.question_col = None    # long
         self.answer_col = None      # long
@@ -507,6 +508,7 @@ def _detect_layout(records: list, matcher: _Matcher) -> _Layout:
     header = [_strip_cell(f) for f in first.fields]
     norm = [_norm(h) for h in header]
     layout.width = len(header)
+    layout.min_width = max((i + 1 for i, h in enumerate(header) if h), default=0)
     students = _find(norm, _STUDENT_HEADERS)
     questions = _find(norm, _QUESTION_HEADERS)
     answers = _find(norm, _ANSWER_HEADERS)
@@ -537,16 +539,17 @@ def _detect_layout(records: list, matcher: _Matcher) -> _Layout:
             raise GradeInputError("long layout (question and answer columns) but no student "
                                   "column (id, student, aluno, matricula, email, username…)")
         layout.student_col = pick_student(students)
+    elif not students and len(header) == 3 and matcher.question(header[1]) is not None \
+            and matcher.question(header[0]) is None:
+        # a headerless long file: student, question, answer
+        layout.kind, layout.has_header = "long", False
+        layout.student_col, layout.question_col, layout.answer_col = 0, 1, 2
+        layout.notes.append("no header: columns read as student, question, answer")
+        return layout
     else:
         mapped = {i: matcher.question(h) for i, h in enumerate(header)}
         mapped = {i: q for i, q in mapped.items() if q is not None and i not in students}
         if not mapped:
-            # a headerless long file: student, question, answer
-            if len(header) == 3 and matcher.question(header[1]) is not None:
-                layout.kind, layout.has_header = "long", False
-                layout.student_col, layout.question_col, layout.answer_col = 0, 1, 2
-                layout.notes.append("no header: columns read as student, question, answer")
-                return layout
             raise GradeInputError(
                 "cannot tell the layout: the header has no column for a question of the key "
                 "and no question/answer columns (first line: "
@@ -701,6 +704,21 @@ class _Plan:
         self.student_issues.setdefault(student, []).append(text)
 
 
+def _fit(fields: list, layout: _Layout):
+    """The row's fields padded to the header's width, or None when the row does not fit.
+
+    Tolerated, as spreadsheets write them: a row missing only cells under trailing empty header
+    cells, and a row with extra cells that are all empty (a trailing delimiter)."""
+    n = len(fields)
+    if n == layout.width:
+        return fields
+    if layout.min_width <= n < layout.width:
+        return fields + [""] * (layout.width - n)
+    if n > layout.width and not any(f.strip() for f in fields[layout.width:]):
+        return fields[:layout.width]
+    return None
+
+
 def _plan(records: list, layout: _Layout, matcher: _Matcher, lang: str) -> _Plan:
     plan = _Plan()
     data = records
@@ -727,7 +745,8 @@ def _plan(records: list, layout: _Layout, matcher: _Matcher, lang: str) -> _Plan
             continue
         sid_raw = fields[layout.student_col] if layout.student_col < len(fields) else ""
         known_id, report_id = matcher.student(sid_raw) if sid_raw.strip() else (None, "")
-        if len(fields) != layout.width:
+        fitted = _fit(fields, layout)
+        if fitted is None:
             detail = f"{len(fields)} fields, expected {layout.width}: not graded"
             plan.row(rec, "malformed", student=report_id or None, detail=detail)
             if report_id:
@@ -740,6 +759,7 @@ def _plan(records: list, layout: _Layout, matcher: _Matcher, lang: str) -> _Plan
         if not report_id:
             plan.row(rec, "malformed", detail="empty student id: not graded")
             continue
+        fields = fitted
         stamp_text = fields[layout.timestamp_col] if layout.timestamp_col is not None else ""
         if layout.kind == "wide":
             answers = {qid: fields[i] for i, qid in layout.question_cols.items()}

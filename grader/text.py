@@ -16,7 +16,7 @@ from sympy import S
 from sympy.printing.str import StrPrinter
 
 from grader.parse import (
-    FUNCTIONS,
+    DEFAULT_LIMITS,
     GREEK,
     RESERVED_NAMES,
     RealSet,
@@ -68,12 +68,35 @@ def _check(expr: sympy.Basic) -> None:
                          "grader's syntax")
 
 
+_LONG_DIGITS = re.compile(r"[0-9]{%d,}" % (DEFAULT_LIMITS.max_literal_digits + 1))
+_CHUNK = 36
+
+
+def _chunked(match: re.Match) -> str:
+    """A literal longer than the parser accepts, as an exact sum: (c0*10**72 + c1*10**36 + c2)."""
+    digits = match.group()
+    parts = []
+    while digits:
+        digits, chunk = digits[:-_CHUNK], digits[-_CHUNK:]
+        parts.append(chunk)
+    terms = []
+    for k in range(len(parts) - 1, -1, -1):
+        c = int(parts[k])
+        if c:
+            terms.append(f"{c}*10**{k * _CHUNK}" if k else str(c))
+    return "(" + " + ".join(terms) + ")"
+
+
 def format_value(value) -> str:
     """An exact SymPy value in the grader's syntax: ``"15/2"``, ``"sqrt(5)/2 + 3/2"``,
-    ``"oo"``, ``"-oo"``, ``"3 + 2*I"``, ``"CRootOf(x**5 - x - 1, 0)"``."""
+    ``"oo"``, ``"-oo"``, ``"3 + 2*I"``, ``"CRootOf(x**5 - x - 1, 0)"``. Integers longer than
+    the parser's literal limit are written as exact sums of powers of ten."""
     expr = _exact(value)
     _check(expr)
-    return sympy.sstr(expr)
+    text = sympy.sstr(expr)
+    if len(text) > DEFAULT_LIMITS.max_literal_digits:
+        text = _LONG_DIGITS.sub(_chunked, text)
+    return text
 
 
 def _spans(value) -> tuple[Span, ...]:

@@ -458,3 +458,35 @@ def test_readme_examples_are_valid_banks(tmp_path, monkeypatch):
             if "is not available" in str(exc):
                 pytest.skip(f"a kind of the README is not written yet: {exc}")
             raise
+
+
+# ----------------------------------------------------------------------------- any typo
+
+
+def test_any_small_typo_loads_or_gives_one_located_line(toy, tmp_path_factory):
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    source = (DATA / "banks" / "toy.yaml").read_text(encoding="utf-8")
+    folder = tmp_path_factory.mktemp("typo")
+    chars = st.sampled_from(list(" \n:-[]{}'\"#*&!|>%@,0123456789abcsKxyz/+()^$\t.\\") + ["{{", "}}", "{%", "params."])
+
+    @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(st.lists(st.tuples(st.integers(0, len(source) - 1), st.integers(0, 2), chars), min_size=1, max_size=3))
+    def check(edits):
+        text = source
+        for pos, op, ch in edits:
+            pos = min(pos, len(text) - 1)
+            text = (text[:pos] + text[pos + 1:], text[:pos] + ch + text[pos:], text[:pos] + ch + text[pos + 1:])[op]
+        path = folder / "typo.yaml"
+        path.write_text(text, encoding="utf-8")
+        try:
+            bank.load_any(path)
+        except UserError as exc:
+            message = str(exc)
+            assert "\n" not in message
+            where = message.split(": ", 1)[0]
+            file, line, col = where.rsplit(":", 2)
+            assert file.endswith("typo.yaml") and line.isdigit() and col.isdigit()
+
+    check()

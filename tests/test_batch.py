@@ -152,8 +152,9 @@ def write_key(path, key):
 def gen_brazilian_class(tmp_path, n=300, seed=7):
     """A Google-Forms-like wide export: ';', Latin-1, decimal commas, and every kind of trouble.
 
-    Returns (key_path, csv_path, expected) where expected maps each record's first line to its
-    status, plus the expected categories of some answers.
+    Returns (key_path, csv_path, status, expect, key, kinds): status maps each record's first
+    line to its status; expect maps (student, question) to the category the fake grader gives;
+    kinds maps it to the kind of answer generated (right, wrong, mistake, ...).
     """
     rng = random.Random(seed)
     ids = [f"s{i:03d}" for i in range(1, n + 1)]
@@ -161,7 +162,8 @@ def gen_brazilian_class(tmp_path, n=300, seed=7):
     header = ["Carimbo de data/hora", "Nome", "Matrícula", *QIDS]
     lines = [";".join(header)]
     status = {}           # first line of the record -> status
-    expect = {}           # (sid, qid) -> category for the winning rows
+    expect = {}           # (sid, qid) -> category for the winning rows (fake grader)
+    generated = {}        # (sid, qid) -> kind of answer generated
     line_no = 1
 
     def emit(text, st):
@@ -189,6 +191,7 @@ def gen_brazilian_class(tmp_path, n=300, seed=7):
             text, cat = answer_for(specs[q], kind, "pt")
             answers.append(text)
             cats[q] = cat
+            generated[(sid, q)] = kind
         shown_id = sid.upper() if i == 5 else sid  # case differs from the key: still matched
         stamp = f"{day:02d}/03/2024 10:{i % 60:02d}:00"
         if sid in duplicated:
@@ -223,7 +226,7 @@ def gen_brazilian_class(tmp_path, n=300, seed=7):
     key_path = write_key(tmp_path / "key.json", key)
     csv_path = tmp_path / "respostas.csv"
     csv_path.write_bytes(text.encode("latin-1"))
-    return key_path, csv_path, status, expect, key
+    return key_path, csv_path, status, expect, key, generated
 
 
 def read_grades(out):
@@ -242,7 +245,7 @@ def snapshot(out):
 @pytest.fixture(scope="module")
 def brazilian(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("br")
-    key_path, csv_path, status, expect, key = gen_brazilian_class(tmp)
+    key_path, csv_path, status, expect, key, _kinds = gen_brazilian_class(tmp)
     out = tmp / "out"
     summary = grade_file(key_path, csv_path, out, jobs=2, timeout=2.0, evaluate=fake_evaluate)
     report = json.loads((out / "report.json").read_text(encoding="utf-8"))
@@ -391,6 +394,33 @@ def test_long_format_utf8_bom_comma(tmp_path):
     assert not st["zed"]["known"] and st["zed"]["answers"]["q1.k"]["answer"] == "3"
     md = (out / "feedback" / "ana.md").read_text(encoding="utf-8")
     assert md.startswith("# Feedback: ana") and "Answer (as typed)" in md
+
+
+def test_long_format_without_header(tmp_path):
+    key = make_key(["ana", "bia"], languages=("en",))
+    spec = key["students"]["ana"]["answers"]["q1.k"]
+    path = tmp_path / "plain.csv"
+    path.write_text(f"ana;q1.k;{right_answer(spec, 'en')}\nbia;q1.k;0\nana;q2.range;\n",
+                    encoding="utf-8")
+    out = tmp_path / "out"
+    s = grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    assert (s.layout, s.delimiter, s.records) == ("long", ";", 3)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert [r["status"] for r in report["rows"]] == ["graded"] * 3
+    st = {x["id"]: x["answers"] for x in report["students"]}
+    assert st["ana"]["q1.k"]["category"] == "right" and st["bia"]["q1.k"]["category"] == "wrong"
+    assert st["ana"]["q2.range"]["category"] == "missing"
+
+
+def test_trailing_delimiters_are_not_malformed(tmp_path):
+    key = make_key(["ana", "bia", "caio"], languages=("en",))
+    path = tmp_path / "r.csv"
+    path.write_text("id;q1.k;q5.stable;\nana;1;yes;\nbia;2;no\ncaio;3;no;;;\nana;1;2;3;4\n",
+                    encoding="utf-8")
+    out = tmp_path / "out"
+    grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert [r["status"] for r in report["rows"]] == ["graded"] * 3 + ["malformed"]
 
 
 def test_google_forms_wide_with_titles_and_emails(tmp_path):
@@ -653,3 +683,41 @@ def test_with_the_real_evaluate(tmp_path):
     assert st["s2"]["n"]["category"] == "wrong"
     assert st["s2"]["r"]["note"] == "mistake:positive-coefficients"
     assert st["s2"]["y"]["category"] == "wrong"
+
+
+def test_brazilian_class_with_the_real_grader(tmp_path):
+    """The acceptance case end to end: 300 students, ';', Latin-1, decimal commas."""
+    pytest.importorskip("grader.answers", exc_type=ImportError)
+    key_path, csv_path, status, _expect, _key, kinds = gen_brazilian_class(tmp_path)
+    out = tmp_path / "out"
+    s = grade_file(key_path, csv_path, out, jobs=2, timeout=5.0)
+    assert (s.lang, s.could_not_grade) == ("pt", 0)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert {r["line"]: r["status"] for r in report["rows"]} == status
+    answers = {x["id"]: x["answers"] for x in report["students"] if x["known"]}
+    for (sid, qid), kind in kinds.items():
+        a = answers[sid][qid]
+        if kind == "right":
+            assert a["category"] == "right", (sid, qid, a)
+        elif kind == "mistake" and qid in ("q1.k", "q2.range"):
+            assert a["note"].startswith("mistake:"), (sid, qid, a)
+        elif kind == "blank":
+            assert a["category"] == "missing"
+        elif kind == "unparsable":
+            assert a["category"] == "unparsable"
+        else:
+            assert not a["correct"]
+    assert len(read_grades(out)) == 305
+
+
+def test_cli_grade_end_to_end(tmp_path):
+    pytest.importorskip("grader.answers", exc_type=ImportError)
+    from grader.cli import main
+
+    for name in ("key-small.json", "moodle-semicolon-latin1.csv"):
+        shutil.copy(DATA / name, tmp_path / name)
+    code = main(["grade", str(tmp_path / "key-small.json"),
+                 str(tmp_path / "moodle-semicolon-latin1.csv"), "--jobs", "1"])
+    assert code == 0
+    rows = {r["student"]: r for r in read_grades(tmp_path / "moodle-semicolon-latin1-grades")}
+    assert rows["s001"]["total"] == "3" and rows["s002"]["total"] == "1"

@@ -17,7 +17,8 @@ from grader import SpecError, Verdict, check, evaluate
 KEYS = ["correct", "score", "feedback", "note", "understood"]
 SET_SPEC = {"id": "ex1.range", "type": "set", "expected": "(15/2, oo)", "variable": "K",
             "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
-                          "feedback": {"en": "Only the coefficients.", "pt": "Só os coeficientes."}}]}
+                          "feedback": {"en": "Only the coefficients.",
+                                       "pt": "Só os coeficientes."}}]}
 
 
 # --- Verdict ------------------------------------------------------------------------------

@@ -63,7 +63,10 @@ def to_expr(coeffs):
 
 
 def coprime(num, den) -> bool:
-    return sp.degree(sp.gcd(to_expr(num), to_expr(den)), s) == 0
+    def poly(c):
+        return sp.Poly([sp.Rational(Fraction(x).numerator, Fraction(x).denominator) for x in c], s)
+
+    return poly(num).gcd(poly(den)).degree() == 0
 
 
 def close(a, b, rtol=1e-6, atol=1e-8) -> bool:
@@ -430,8 +433,8 @@ def run_spec_inverses(n, seed):
     rng = random.Random(seed)
     mps, tps, tss, zs, ws, ws2 = [], [], [], [], [], []
     for _ in range(n):
-        mp = Fraction(rng.randint(1, 70), 100) if rng.random() < 0.8 else Fraction(rng.randint(1, 700), 10)
-        percent = mp > 1
+        percent = rng.random() < 0.2
+        mp = Fraction(rng.randint(1, 700), 10) if percent else Fraction(rng.randint(1, 70), 100)
         z = zeta_from_overshoot(R(mp), percent=percent)
         tp = rand_q(rng, 0.1, 10, (1, 2, 10))
         tp = tp if tp > 0 else Fraction(1)
@@ -481,8 +484,10 @@ def run_pid(n, seed):
     bad = []
     split = Counter()
     symbolic = {}
+    # a pool of plants, so that the symbolic analysis of each is reused for many gains
+    pool = [rand_plant(rng) for _ in range(max(50, n // 12))]
     for _ in range(n):
-        b, a1, a0 = rand_plant(rng)
+        b, a1, a0 = rng.choice(pool)
         kp = rand_q(rng, -3, 20, (1, 2, 4))
         ki = rand_q(rng, -2, 15, (1, 2, 4))
         if ki == 0:
@@ -502,14 +507,14 @@ def run_pid(n, seed):
         if key not in symbolic:
             symbolic[key] = pid_analysis(b=R(b), a1=a1, a0=a0)
         sub = {sKP: R(kp), sKI: R(ki), sKD: R(kd)}
-        holds = all(bool(c.subs(sub)) for c in symbolic[key].conditions)
+        holds = all(bool(c.xreplace(sub)) for c in symbolic[key].conditions)
         if holds != (o["verdict"] == "stable"):
             bad.append(("conditions", key, symbolic[key].conditions, kp, ki, kd, o["verdict"]))
         if a.stable:
             if not close(a.e_ss_step, o["e_ss_step"]) or not close(a.e_ss_ramp, o["e_ss_ramp"]):
                 bad.append(("e_ss", b, a1, a0, kp, ki, kd, a.e_ss_step, a.e_ss_ramp, o))
             ramp = symbolic[key].e_ss_ramp
-            ramp = ramp.subs(sub) if ramp is not None and ramp.free_symbols else ramp
+            ramp = ramp.xreplace(sub) if ramp is not None and ramp.free_symbols else ramp
             if not close(ramp, o["e_ss_ramp"]):
                 bad.append(("symbolic ramp e_ss", key, symbolic[key].e_ss_ramp, o["e_ss_ramp"]))
     return bad, split
@@ -677,3 +682,15 @@ def test_large_gain_vs_oracle():
 def test_large_gain_vs_oracle_slow():
     bad = run_large_gain(N_SLOW, 1010)
     assert not bad, bad[:3]
+
+
+def test_oracle_shares_no_code_with_the_exact_path():
+    import ast
+    import inspect
+
+    tree = ast.parse(inspect.getsource(oracle))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            assert not (node.module or "").startswith("exgen"), node.module
+        elif isinstance(node, ast.Import):
+            assert not any(a.name.startswith("exgen") for a in node.names)

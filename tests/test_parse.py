@@ -599,6 +599,11 @@ FORMAT_CASES = [
     (omega_n**2 + 2 * zeta * omega_n * s, None),
     (2**R(1, 3) - (-1)**R(1, 3), None),
     (s**R(-1, 2), None),
+    # longer than the 40-digit literal limit: written as exact sums of powers of ten
+    (Integer(66)**22, "(10714*10**36 + 368571740915734427767689504050118656)"),
+    (R(3**100, 7**60), None),
+    (Integer(2)**3000, None),
+    (CRootOf(x**3 - 10**45 * x - 1, 0), None),
 ]
 
 

@@ -1,7 +1,7 @@
 """Fuzzing grader.parse: no exception but ParseError escapes, and no call runs long.
 
-10,000 inputs in the default run, split over four strategies (random text, grammar-shaped
-expressions, grammar-shaped sets, mutated valid inputs). Deterministic (derandomize=True, no
+10,000 inputs in the default run, split over four strategies: random text (4,000),
+grammar-shaped expressions (3,000), grammar-shaped sets (1,200), mutated valid inputs (1,800). Deterministic (derandomize=True, no
 example database), so CI sees the same inputs every time.
 """
 
@@ -76,8 +76,7 @@ def check_type(parser, value):
 
 # 1. random text from a relevant alphabet ------------------------------------------------------
 
-@COMMON
-@settings(max_examples=3500)
+@settings(COMMON, max_examples=4000)
 @given(st.text(alphabet=ALPHABET, max_size=40), st.sampled_from(sorted(PARSERS)), options)
 def test_fuzz_random_text(text, parser, kw):
     check_type(parser, check(parser, text, kw))
@@ -116,8 +115,7 @@ def _compose(children):
 expressions = st.recursive(st.one_of(numbers, names), _compose, max_leaves=12)
 
 
-@COMMON
-@settings(max_examples=2500)
+@settings(COMMON, max_examples=3000)
 @given(expressions, options, st.sampled_from(["expr", "expr", "list", "table", "relation"]))
 def test_fuzz_grammar_expressions(text, kw, parser):
     value = check(parser, text, kw)
@@ -162,8 +160,7 @@ def _set_compose(children):
 set_texts = st.recursive(atoms, _set_compose, max_leaves=6)
 
 
-@COMMON
-@settings(max_examples=1500)
+@settings(COMMON, max_examples=1200)
 @given(set_texts, options, st.sampled_from(["set", "set-free"]))
 def test_fuzz_grammar_sets(text, kw, parser):
     check_type(parser, check(parser, text, kw))
@@ -208,8 +205,7 @@ def mutated(draw):
     return text
 
 
-@COMMON
-@settings(max_examples=2500)
+@settings(COMMON, max_examples=1800)
 @given(mutated(), st.sampled_from(sorted(PARSERS)), options)
 def test_fuzz_mutated_valid_inputs(text, parser, kw):
     check_type(parser, check(parser, text, kw))

@@ -238,7 +238,7 @@ def _tree(root: Path) -> dict[str, bytes]:
 
 
 def test_registry_has_every_format():
-    assert set(RENDERERS) == {"md", "tex", "pdf", "ipynb", "json"}
+    assert set(RENDERERS) == {"md", "tex", "pdf", "ipynb", "json", "moodle"}
     for module in RENDERERS.values():
         assert callable(module.write)
 

@@ -275,7 +275,9 @@ def test_no_two_students_share_a_variant_while_there_are_enough(toybank):
     ex = toybank.exercise("odd")  # 15 acceptable variants (odd roots)
     make, redraw = _first_and_redraw(ex)
     ids = [f"s{i:03d}" for i in range(1, 13)]
-    assigned, report = sampling.assign_distinct(ex, ids, make(ids), redraw)
+    first = make(ids)
+    replaced, report = sampling.assign_distinct(ex, ids, first, redraw)
+    assigned = {**first, **replaced}
     assert len({d.key for d in assigned.values()}) == 12
     assert report.distinct == 12 and not report.exhausted and report.message() is None
     assert report.redrawn >= 1  # 12 students over 15 variants: collisions happen (birthday)
@@ -285,7 +287,7 @@ def test_too_few_variants_is_reported(toybank):
     ex = toybank.exercise("small")  # k in {1, 2, 3}
     make, redraw = _first_and_redraw(ex)
     ids = [f"s{i:03d}" for i in range(1, 8)]
-    assigned, report = sampling.assign_distinct(ex, ids, make(ids), redraw)
+    _, report = sampling.assign_distinct(ex, ids, make(ids), redraw)
     assert report.distinct == 3 and report.exhausted and report.duplicates == 4
     assert report.message() == (
         "exercise 'small': only 3 distinct variants for 7 students (it has at most 3); "
@@ -297,13 +299,17 @@ def test_a_new_student_changes_only_students_colliding_with_them(toybank):
     ex = toybank.exercise("linear")
     make, redraw = _first_and_redraw(ex)
     ids = [f"s{i:03d}" for i in range(1, 41)]
-    before, _ = sampling.assign_distinct(ex, ids, make(ids), redraw)
+    replaced, _ = sampling.assign_distinct(ex, ids, make(ids), redraw)
+    before = {**make(ids), **replaced}
     ids2 = sorted(ids + ["s0205"])
-    after, _ = sampling.assign_distinct(ex, ids2, make(ids2), redraw)
+    replaced, _ = sampling.assign_distinct(ex, ids2, make(ids2), redraw)
+    after = {**{s: make(ids2)[s] for s in ids2}, **replaced}
     changed = [s for s in ids if before[s].key != after[s].key]
-    newcomer = after["s0205"].key
-    for s in changed:
-        assert s > "s0205" and make([s])[s].key == newcomer or before[s].attempt == 1
+    # only students involved in a collision (redrawn before or after) can change
+    assert all(before[s].attempt == 1 or after[s].attempt == 1 for s in changed)
+    assert len(changed) <= 3
+    unique_first = [s for s in ids if before[s].attempt == 0 and after[s].attempt == 0]
+    assert len(unique_first) >= 35 and all(before[s] == after[s] for s in unique_first)
 
 
 # ----------------------------------------------------------------------------- context helpers

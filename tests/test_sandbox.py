@@ -265,3 +265,33 @@ def test_overhead_is_measured(capsys):
     with capsys.disabled():
         print(f"\n[sandbox] cold start + first task {cold * 1e3:.1f} ms; per task: "
               f"run() {single * 1e3:.3f} ms, map() {mapped * 1e3:.3f} ms")
+
+
+def test_a_forked_child_gets_its_own_default_pool():
+    parent_worker = run_bounded(pid, timeout=1.0)
+    read_end, write_end = os.pipe()
+    child = os.fork()
+    if child == 0:  # pragma: no cover - runs in the child
+        code = 1
+        try:
+            mine = run_bounded(pid, timeout=2.0)
+            code = 0 if mine not in (parent_worker, os.getpid()) else 3
+            os.write(write_end, str(mine).encode())
+            sandbox.shutdown_default_pools()
+        finally:
+            os._exit(code)
+    os.close(write_end)
+    _, status = os.waitpid(child, 0)
+    child_worker = int(os.read(read_end, 32) or 0)
+    os.close(read_end)
+    assert os.waitstatus_to_exitcode(status) == 0
+    assert child_worker not in (0, parent_worker)
+    assert run_bounded(pid, timeout=1.0) == parent_worker  # the parent's pool is untouched
+
+
+def test_a_crash_leaves_no_core_file(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with Pool(workers=1, timeout=1.0) as p:
+        with pytest.raises(WorkerError):
+            p.run(segfault)
+    assert list(tmp_path.iterdir()) == []

@@ -11,6 +11,23 @@ A kind module defines:
   the Variant; raise ``Reject`` when the draw fails a filter (the sampler draws again) and
   ``OracleDisagreement`` when the oracle disagrees with the exact solution (never silent).
 
+Optional, read by the bank loader (exgen.bank; see banks/README.md "For kind authors"):
+
+- in ``SETUP_SCHEMA``, a top-level string property is an expression in grader syntax (checked
+  when the bank loads: parse errors and unknown names at their line and column) unless it has
+  ``enum``/``const`` or ``"x-expr": false``; ``"x-variables": ["s", "K"]`` lists its free
+  variables besides the parameters (default: ``SETUP_VARIABLES``, else ``("s",)``);
+  ``"x-expected": "..."`` words the "expected ..." of a schema error;
+- ``SETUP_VARIABLES``: the default free variables of setup expressions;
+- ``FILTERS_SCHEMA``: a JSON schema for the kind's own filters (``ctx.exercise.filters`` holds
+  only those; the generic ``max_denominator``, ``max_abs``, ``positive``, ``integer`` are
+  applied by the sampler on the built Variant's answers).
+
+Bank prompts (``ctx.prompt``) are templates like the statement: render them with ``ctx.render``
+and the same values. In ``ctx.render``, a value given as ``{"pt": ..., "en": ...}`` is picked
+per language; templates also see ``params`` (name -> LaTeX of the value) and ``lang``. The
+sampler fills in ``Variant.key``, ``seed``, ``params`` and ``exercise`` after ``build``.
+
 Kinds never render a format and never read files.
 """
 

@@ -7,13 +7,14 @@ that format (atomically, deterministically) and returns their paths. Heavy libra
 (`pdf.find_engine()` checks that up front, before anything is written).
 
 Formats: md (problem and solution sheets), tex (LaTeX sources), pdf (the .tex compiled with
-pdflatex), ipynb (a notebook per student), json (the answer key). md, tex and pdf also draw
+pdflatex), ipynb (a notebook per student), json (the answer key), moodle (Moodle XML: a
+category per exercise, one Cloze question per pre-generated variant). md, tex and pdf also draw
 the PNG figures they show (`exgen.render.plots`, each figure drawn once).
 """
 
 from __future__ import annotations
 
-from exgen.render import key, latex, markdown, notebook, pdf, plots  # noqa: F401
+from exgen.render import key, latex, markdown, moodle, notebook, pdf, plots  # noqa: F401
 
 RENDERERS = {
     "md": markdown,
@@ -21,6 +22,7 @@ RENDERERS = {
     "pdf": pdf,
     "ipynb": notebook,
     "json": key,
+    "moodle": moodle,
 }
 FORMATS = tuple(RENDERERS)
 

@@ -49,3 +49,6 @@ groups:
       - {a: "(s+1)(s+2) + K", correct: true, note: correct}
       - {a: "(s+1)(s+2)", correct: false, note: "mistake:open-loop-denominator", feedback_has: "closed loop adds K"}
       - {a: "s^2+3s+2-K", correct: false, note: wrong}
+      - {a: "s^2 + * 3", correct: false, note: unparsable}
+      - {a: "s^^2+3s+2+K", correct: false, note: unparsable}
+      - {a: "", correct: false, note: unparsable}

@@ -56,3 +56,5 @@ groups:
       - {a: "1, 1; 2, 2; ε; 2", correct: false, note: "mistake:epsilon-for-zero-row", feedback_has: "auxiliary"}
       - {a: "1, 1; 2, 2; 0; 2", correct: false, score: 0.375, note: wrong-rows}
       - {a: "1, 1; 2, 2; -4; 2", correct: false, score: 0.375, note: wrong-rows}
+      - {a: "1, , 1; 2, 2; 4; 2", correct: false, note: unparsable}
+      - {a: "1, 1; 2, 2; 4; K", correct: false, note: unparsable, why: "no K in this table"}

@@ -35,3 +35,5 @@ groups:
       - {a: "Yes", correct: true, note: correct}
       - {a: "verdadeiro", lang: pt, correct: true, note: correct}
       - {a: "no", correct: false, note: wrong}
+      - {a: "não", lang: pt, correct: false, note: wrong}
+      - {a: "n", correct: false, note: wrong}

@@ -1,0 +1,105 @@
+"""Benchmark of `exgen generate`: N students x the default set, Markdown (problems and
+solutions) and the answer key, every variant solved exactly and checked by its oracles.
+
+    python bench/generate.py                 # 300 students, --jobs 1 and --jobs 2
+    python bench/generate.py --students 100 --jobs 1 2 4 --set banks/sets/week-05.yaml
+
+Each run is a fresh process (imports included, as a user would see it); the table gives the
+wall time and the peak resident memory of the main process and of its largest worker
+(resource.getrusage). The outputs of all runs are compared: they must be byte-identical.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _child(args) -> None:
+    """One measured run (in its own process)."""
+    from exgen.generate import generate
+
+    t0 = time.perf_counter()
+    summary = generate(
+        [args.set] if args.set else [],
+        count=args.students,
+        seed="bench",
+        formats=args.formats,
+        out_dir=args.out,
+        jobs=args.run_jobs,
+        progress=False,
+    )
+    wall = time.perf_counter() - t0
+    me = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    digest = hashlib.sha256()
+    for p in sorted(Path(args.out).rglob("*")):
+        if p.is_file():
+            digest.update(p.relative_to(args.out).as_posix().encode())
+            digest.update(p.read_bytes())
+    print(json.dumps({
+        "inner_s": wall,
+        "maxrss_main_kb": me,
+        "maxrss_worker_kb": kids,
+        "files": len(summary.all_files) + 1,
+        "exercises": len(summary.exercises),
+        "questions": summary.questions,
+        "digest": digest.hexdigest(),
+    }))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--students", type=int, default=300)
+    ap.add_argument("--jobs", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--set", default=None, help="a set recipe (default: the shipped default set)")
+    ap.add_argument("--formats", default="md,json")
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--run-jobs", type=int, default=1, help=argparse.SUPPRESS)
+    ap.add_argument("--out", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.child:
+        _child(args)
+        return 0
+
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="exgen-bench-") as tmp:
+        for jobs in args.jobs:
+            out = Path(tmp) / f"jobs{jobs}"
+            cmd = [sys.executable, __file__, "--child", "--run-jobs", str(jobs), "--out", str(out),
+                   "--students", str(args.students), "--formats", args.formats]
+            if args.set:
+                cmd += ["--set", args.set]
+            t0 = time.perf_counter()
+            proc = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, env=dict(os.environ))
+            wall = time.perf_counter() - t0
+            if proc.returncode != 0:
+                sys.stderr.write(proc.stderr)
+                return proc.returncode
+            data = json.loads(proc.stdout.strip().splitlines()[-1])
+            data.update(jobs=jobs, wall_s=wall)
+            rows.append(data)
+    first = rows[0]
+    print(f"exgen generate: {args.students} students x {first['exercises']} exercises "
+          f"({first['questions']} questions), formats {args.formats}; {os.cpu_count()} CPUs")
+    print(f"{'jobs':>4}  {'wall s':>7}  {'generate s':>10}  {'peak MB main':>12}  {'peak MB worker':>14}  {'files':>5}")
+    for r in rows:
+        print(f"{r['jobs']:>4}  {r['wall_s']:>7.1f}  {r['inner_s']:>10.1f}  {r['maxrss_main_kb'] / 1024:>12.0f}  "
+              f"{r['maxrss_worker_kb'] / 1024:>14.0f}  {r['files']:>5}")
+    same = len({r["digest"] for r in rows}) == 1
+    print("outputs byte-identical across --jobs: " + ("yes" if same else "NO"))
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
