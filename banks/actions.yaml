@@ -130,9 +130,11 @@ exercises:
   - id: pi-symbolic
     kind: actions
     title: {pt: PI na planta das notas (simbólico), en: PI on the notes' plant (symbolic)}
+    params:
+      b: {int: [1, 5]}
     setup:
       controller: PI
-      plant: "1/(s^2 + 2 zeta omega_n s + omega_n^2)"
+      plant: "b/(s^2 + 2 zeta omega_n s + omega_n^2)"
     questions:
       forward: 1
       closed_loop: 1
@@ -153,9 +155,11 @@ exercises:
   - id: pid-symbolic
     kind: actions
     title: {pt: PID na planta das notas (simbólico), en: PID on the notes' plant (symbolic)}
+    params:
+      b: {int: [1, 5]}
     setup:
       controller: PID
-      plant: "1/(s^2 + 2 zeta omega_n s + omega_n^2)"
+      plant: "b/(s^2 + 2 zeta omega_n s + omega_n^2)"
     questions:
       closed_loop: 2
       characteristic: 1
@@ -175,10 +179,13 @@ exercises:
 
   - id: pd-symbolic
     kind: actions
-    title: {pt: PD na planta 1/(s² + s) (simbólico), en: PD on the plant 1/(s² + s) (symbolic)}
+    title: {pt: PD numa planta do tipo 1 (simbólico), en: PD on a type-1 plant (symbolic)}
+    params:
+      b: {int: [1, 4]}
+      a: {int: [1, 6]}
     setup:
       controller: PD
-      plant: "1/(s^2 + s)"
+      plant: "b/(s^2 + a s)"
     questions:
       forward: 1
       closed_loop: 1

@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import os
 import random
-import statistics
 import sys
 import time
 from fractions import Fraction
@@ -302,6 +301,16 @@ def main(argv=None) -> int:
     load_start = os.getloadavg()[0]
     items = corpus(args.n, args.seed)
     tasks = [(it["spec"], it["answer"], it["lang"]) for it in items]
+    # as `grader grade` does: one grading per type in this process before the workers fork
+    # (SymPy's lazy imports and caches are then inherited); the naive approach gets the same
+    # courtesy on a few of its own texts
+    from grader.batch import warm_up
+
+    warm_rng = random.Random(args.seed - 1)
+    warm_specs = [GENERATORS[kind](warm_rng)[0] for kind in TYPES]
+    warm_up(warm_specs)
+    for it in corpus(6, args.seed - 2):
+        naive_timed((it["naive_expected"], it["naive_expected"]))
     cold, single, mapped = measure_pool(args.jobs)
 
     with Pool(workers=args.jobs, timeout=args.timeout, preload=("grader.answers",)) as pool:

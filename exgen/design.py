@@ -95,17 +95,31 @@ def _truth(rel) -> bool | None:
     return None
 
 
+def _sign(x: sympy.Expr) -> int | None:
+    """Sign of a real number: exact for rationals; otherwise SymPy's evaluation with a guard
+    (a 30-digit value clearly away from 0, else SymPy's own relational decision)."""
+    if x.is_Rational:
+        return 1 if x.is_positive else -1 if x.is_negative else 0
+    v = x.evalf(30)
+    if v.is_Number and abs(v) > sympy.Float("1e-20", 30):
+        return 1 if v > 0 else -1
+    t = _truth(x > 0)
+    if t is None:
+        return None
+    return 1 if t else (0 if _truth(sympy.Eq(x, 0)) else -1)
+
+
 def _check_positive(x: sympy.Expr, name: str) -> None:
     if x.free_symbols:
         return
-    if _truth(x > 0) is False:
+    if _sign(x) != 1:
         raise UserError(f"{name} must be positive (got {x})")
 
 
 def _check_open_unit(x: sympy.Expr, name: str) -> None:
     if x.free_symbols:
         return
-    if _truth(x > 0) is False or _truth(x < 1) is False:
+    if _sign(x) != 1 or _sign(1 - x) != 1:
         raise UserError(f"{name} must be in the open interval (0, 1) for this formula (got {x})")
 
 
@@ -232,13 +246,13 @@ def pd_design(zeta: Any, wn: Any, plant: Any = None, *, b: Any = 1, a1: Any = 1,
     kd = _simp((2 * zeta * wn - pc.a1) / pc.b)
     warnings = []
     for name, k in (("K_P", kp), ("K_D", kd)):
-        if not k.free_symbols and _truth(k < 0):
+        if not k.free_symbols and _sign(k) == -1:
             msg_en = f"{name} = {k} < 0: the specification needs a negative gain"
             if not allow_negative:
                 raise UserError(msg_en)
             warnings.append(Reason("negative-gain",
                                    f"{name} = {k} < 0: a especificação exige ganho negativo", msg_en))
-    if not zeta.free_symbols and _truth(zeta >= 1):
+    if not zeta.free_symbols and _sign(zeta - 1) != -1:
         warnings.append(Reason("not-underdamped",
                                f"ζ = {zeta} ≥ 1: polos reais (sem sobressinal)",
                                f"zeta = {zeta} >= 1: real poles (no overshoot)"))
@@ -253,7 +267,7 @@ def pd_from_gains(kp: Any, kd: Any, plant: Any = None, *, b: Any = 1, a1: Any = 
     kp = _exact(kp, "K_P")
     kd = _exact(kd, "K_D")
     wn2 = _simp(pc.a0 + pc.b * kp)
-    if not wn2.free_symbols and _truth(wn2 > 0) is False:
+    if not wn2.free_symbols and _sign(wn2) != 1:
         raise UserError(
             f"a0 + b K_P = {wn2} <= 0: the closed loop has no natural frequency (it is not stable)"
         )
@@ -262,10 +276,10 @@ def pd_from_gains(kp: Any, kd: Any, plant: Any = None, *, b: Any = 1, a1: Any = 
     zeta = _simp((pc.a1 + pc.b * kd) / (2 * wn))
     warnings = []
     if not zeta.free_symbols:
-        if _truth(zeta <= 0):
+        if _sign(zeta) != 1:
             warnings.append(Reason("not-stable", f"ζ = {zeta} ≤ 0: malha fechada não é estável",
                                    f"zeta = {zeta} <= 0: the closed loop is not stable"))
-        elif _truth(zeta >= 1):
+        elif _sign(zeta - 1) != -1:
             warnings.append(Reason("not-underdamped", f"ζ = {zeta} ≥ 1: polos reais (sem sobressinal)",
                                    f"zeta = {zeta} >= 1: real poles (no overshoot)"))
     return _pd_result(pc, zeta, wn, kp, kd, warnings)
@@ -386,7 +400,7 @@ class PIDAnalysis:
 def _condition(expr: sympy.Expr):
     expr = sympy.expand(expr)
     if not expr.free_symbols:
-        return sympy.sympify(_truth(expr > 0))
+        return sympy.true if _sign(expr) == 1 else sympy.false
     # divide by the positive numeric content for a tidier inequality
     c, prim = expr.as_content_primitive()
     if c.is_positive:

@@ -181,7 +181,8 @@ def disturbance(P: Any, K: Any, r: Any = None, du: Any = None, dy: Any = None,
         return DisturbanceResult(p, k, tfs, delta, st, st.stable, amps, None,
                                  None, (), reasons)
     reasons["stable"] = _reason("stable" if st.stable else "assumed")
-    gains = {name: _gain_at_zero(T) for name, T in tfs.items()}
+    gains = {name: _gain_at_zero(tfs[name]) for name in ("r", "du", "dy")}
+    gains["dn"] = -gains["r"]  # T_dn = -T_r
     y = (gains["r"] * (amps["r"] - amps["dn"]) + gains["du"] * amps["du"]
          + gains["dy"] * amps["dy"])
     if not y.free_symbols - set(AMPLITUDE_SYMBOLS.values()):
@@ -208,8 +209,8 @@ class LargeGain:
 
 def _asymptotic(c: sympy.Expr, g: Symbol) -> tuple[sympy.Expr, sympy.Expr]:
     """(limit, leading term) of the rational function c(g) as g -> oo."""
-    c = sympy.cancel(sympy.sympify(c))
-    n, d = sympy.fraction(c)
+    c = sympy.sympify(c)  # already in lowest terms (factored) by `disturbance`
+    n, d = sympy.fraction(sympy.together(c)) if c.is_Add else sympy.fraction(c)
     if not c.has(g):
         return c, c
     try:

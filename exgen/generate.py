@@ -389,6 +389,7 @@ class Summary:
     distinct: list[Distinctness] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     fingerprint: str = ""
+    student_ids: frozenset = frozenset()
 
     @property
     def all_files(self) -> list[Path]:
@@ -406,21 +407,27 @@ class Summary:
             f"languages {', '.join(self.languages)}, course seed fingerprint {self.fingerprint}",
         ]
         out = Path(self.out_dir)
+        seen: set[str] = set()
         for fmt in self.formats:
-            paths = self.files.get(fmt, [])
-            groups: dict[Path, int] = {}
-            for p in paths:
-                groups[Path(p).parent] = groups.get(Path(p).parent, 0) + 1
-            if not paths:
+            paths = [p for p in self.files.get(fmt, []) if str(p) not in seen]
+            seen.update(str(p) for p in paths)
+            if not self.files.get(fmt):
                 lines.append(f"  {fmt:<6} (nothing written)")
                 continue
-            for parent in sorted(groups, key=lambda g: str(g)):
-                count = groups[parent]
-                if count == 1:
-                    shown = next(p for p in paths if Path(p).parent == parent)
-                    shown = self._show(Path(shown), out, relative)
+            # one line per folder; per-student folders (figures/<student>/) as one line
+            groups: dict[str, list[Path]] = {}
+            for p in paths:
+                parent = Path(p).parent
+                label = self._show(parent, out, relative)
+                if parent.name in self.student_ids:
+                    label = self._show(parent.parent, out, relative).rstrip("/") + "/*"
+                groups.setdefault(label, []).append(Path(p))
+            for label in sorted(groups):
+                members = groups[label]
+                if len(members) == 1 and not label.endswith("*"):
+                    shown = self._show(members[0], out, relative)
                 else:
-                    shown = self._show(parent, out, relative) + f"/ ({count} files)"
+                    shown = f"{label}/ ({len(members)} files)"
                 lines.append(f"  {fmt:<6} {shown}")
         dupes = [d.message() for d in self.distinct if d.message()]
         if dupes:
@@ -528,6 +535,7 @@ def generate(
         distinct=reports,
         notes=notes,
         fingerprint=pset.course_seed_fingerprint,
+        student_ids=frozenset(s.id for s in roster),
     )
     out.mkdir(parents=True, exist_ok=True)
     for fmt in fmts:
@@ -640,7 +648,8 @@ def list_text(data: dict, lang: str = "en") -> str:
         lines.append(f"  {b['path']}  (bank {b['id']}: {_pick(b['title'], lang)}; {', '.join(b['languages'])})")
         width = max((len(e["id"]) for e in b["exercises"]), default=0)
         for e in b["exercises"]:
-            nv = f", {e['max_variants']} variants at most" if e["max_variants"] is not None else ""
+            mv = e["max_variants"]
+            nv = f", {mv} variant{'s' if mv != 1 else ''} at most" if mv is not None else ""
             lines.append(f"    {e['id']:<{width}}  {e['kind']:<11} {_pick(e['title'], lang)}"
                          f" [{', '.join(e['questions'])}{nv}]")
     if data["sets"]:

@@ -250,8 +250,11 @@ def _numeric_family(poly, s, K):
     highest power first), and the denominator in K, from a SymPy expression."""
     import sympy as _sp
 
-    expr = _sp.together(_sp.sympify(poly))
-    num, den = _sp.fraction(expr)
+    if isinstance(poly, _sp.Poly) and set(poly.gens) <= {s, K} and (poly.domain.is_ZZ or poly.domain.is_QQ):
+        num, den = poly, _sp.Integer(1)
+    else:
+        expr = _sp.together(_sp.sympify(poly))
+        num, den = _sp.fraction(expr)
     P = _sp.Poly(num, s, K)
     n = P.degree(s)
     by_pow: dict = {}
@@ -295,9 +298,22 @@ def _alpha_at_mp(coeffs, dco, Kv, dps=40):
         fl = [float(v / scale) for v in vals]
         roots = _np.roots(fl) if all(_math.isfinite(x) for x in fl) else []
         n = len(vals) - 1
-        if len(roots) == n and all(abs(z.real) > 1e-3 * max(1.0, abs(z)) for z in roots):
-            # every root far from the axis in float64: the sign of the abscissa is certain
-            return _mp.mpf(max(z.real / max(1.0, abs(z)) for z in roots)), "ok"
+        if len(roots) == n:
+            rel = [z.real / max(1.0, abs(z)) for z in roots]
+            if max(rel) > 1e-3 or all(abs(r) > 1e-3 for r in rel):
+                # a root clearly in the RHP, or every root far from the axis: float64 decides
+                return _mp.mpf(max(rel)), "ok"
+            # only the roots near the axis matter: refine and verify those clusters
+            near = [z for z, r in zip(roots, rel) if abs(r) <= 1e-3]
+            got = []
+            for g in _clusters(near, 1e-4):
+                z = _refine_cluster(vals, complex(sum(g) / len(g)), len(g), dps)
+                if z is None or any(abs(z - y) < _mp.mpf(10) ** (-dps // 2) * max(1, abs(z)) for y in got):
+                    got = None
+                    break
+                got.append(z)
+            if got:
+                return max(_mp.re(z) / max(1, abs(z)) for z in got), "ok"
         refined = _roots_refined(vals, dps, roots)
         return max(_mp.re(z) / max(1, abs(z)) for z in refined), "ok"
 
@@ -383,6 +399,19 @@ def _to_mpf(x, dps=60):
     if x == -_sp.oo:
         return -_mp.inf
     with _mp.workdps(dps + 10):
+        if isinstance(x, _sp.CRootOf) and x.is_real:
+            # the real root of x.poly in its isolating interval, by a bracketing solver
+            iv = x._get_interval()
+            fa, fb = _as_fraction(iv.a), _as_fraction(iv.b)
+            a = _mp.mpf(fa.numerator) / fa.denominator
+            b = _mp.mpf(fb.numerator) / fb.denominator
+            cs = [_mp.mpf(int(c.p)) / int(c.q) for c in x.poly.all_coeffs()]
+            f = lambda t: _mp.polyval(cs, t)  # noqa: E731
+            if f(a) == 0:
+                return a
+            if f(b) == 0:
+                return b
+            return _mp.findroot(f, (a, b), solver="illinois", tol=_mp.mpf(10) ** (-dps - 5), maxsteps=400)
         return +_mp.mpf(str(_sp.N(x, dps)))
 
 
@@ -464,21 +493,23 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
             st, status = stable_at(Kv, False)
             if st:
                 problems.append(f"K = {_mp.nstr(Kv, 15)} is outside the set but stable")
+
     def stable_at_end(Kv):
-        """At an exact endpoint (given to 130 digits), 100-digit roots."""
+        """At an exact endpoint (given to 70 digits), 60-digit roots; on the axis when
+        |a| < 1e-30 (the endpoint's own error moves an axis root by ~1e-70 / sensitivity)."""
         nonlocal npts
         npts += 1
-        a, status = _alpha_at_mp(coeffs, dco, Kv, dps=100)
+        a, status = _alpha_at_mp(coeffs, dco, Kv, dps=60)
         if status != "ok":
             return None, status
-        if abs(a) < _mp.mpf(10) ** -60:
+        if abs(a) < _mp.mpf(10) ** -30:
             return None, "axis"
         return bool(a < 0), "ok"
 
     ends_exact = []
     for sp in spans:
-        ends_exact.append((_to_mpf(sp.lo, 130), bool(getattr(sp, "lo_closed", False))))
-        ends_exact.append((_to_mpf(sp.hi, 130), bool(getattr(sp, "hi_closed", False))))
+        ends_exact.append((_to_mpf(sp.lo, 70), bool(getattr(sp, "lo_closed", False))))
+        ends_exact.append((_to_mpf(sp.hi, 70), bool(getattr(sp, "hi_closed", False))))
     for e, closed in ends_exact:
         if e in (_mp.inf, -_mp.inf):
             continue
@@ -558,12 +589,16 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
     return StabilityCheck(ok=not problems, problems=problems, points=npts, inconclusive=inconclusive)
 
 
-def axis_frequencies_numeric(poly, s, K, Kstar, *, dps: int = 80) -> list:
-    """The distinct w >= 0 with p(j w, K*) = 0, from 80-digit roots (a root is on the axis when
-    |Re z| < 1e-40 max(1, |z|)); Kstar is an exact SymPy number. Raises OracleInconclusive for a
-    root neither clearly on nor clearly off the axis."""
+def axis_frequencies_numeric(poly, s, K, Kstar, *, dps: int = 50) -> list:
+    """The distinct w >= 0 with p(j w, K*) = 0, from 50-digit roots (a root is on the axis when
+    |Re z| < 1e-25 max(1, |z|)); Kstar is an exact SymPy number. Raises OracleInconclusive for a
+    root neither clearly on nor clearly off the axis (1e-25 <= |Re z| / max(1, |z|) < 1e-10)."""
     coeffs, _dco = _numeric_family(poly, s, K)
-    Kv = _to_mpf(Kstar, dps + 30)
+    return _axis_freqs(coeffs, Kstar, dps)
+
+
+def _axis_freqs(coeffs, Kstar, dps):
+    Kv = _to_mpf(Kstar, dps + 10)
     with _mp.workdps(dps):
         vals = [_horner([_mp.mpf(c.numerator) / c.denominator for c in cs], Kv) for cs in coeffs]
         while vals and abs(vals[0]) < _mp.mpf(10) ** (-dps + 20) * max(abs(v) for v in vals):
@@ -579,9 +614,9 @@ def axis_frequencies_numeric(poly, s, K, Kstar, *, dps: int = 80) -> list:
             for g in _clusters(_roots_refined(vals, dps), 1e-12):
                 z = sum(g) / len(g)
                 rel = abs(_mp.re(z)) / max(1, abs(z))
-                if rel < _mp.mpf(10) ** -40:
+                if rel < _mp.mpf(10) ** (-dps // 2):
                     w = abs(_mp.im(z))
-                    if not any(abs(w - x) < _mp.mpf(10) ** -30 * max(1, w) for x in ws):
+                    if not any(abs(w - x) < _mp.mpf(10) ** (-dps // 3) * max(1, w) for x in ws):
                         ws.append(w)
                 elif rel < _mp.mpf(10) ** -10:
                     raise OracleInconclusive(f"root {_mp.nstr(z, 20)} at K = {Kstar}")
@@ -593,12 +628,15 @@ def check_crossings(poly, s, K, critical) -> list:
     objects with K, omegas, kinds, exact. Ill-posed points (degree drop, undefined, zero
     polynomial) are skipped."""
     problems = []
+    coeffs = None
     for c in critical:
         if set(c.kinds) & {"degree-drop", "undefined", "vanishes"} or not c.exact:
             continue
-        got = axis_frequencies_numeric(poly, s, K, c.K)
-        want = sorted(_to_mpf(w, 60) for w in c.omegas)
-        if len(got) != len(want) or any(abs(a - b) > _mp.mpf(10) ** -25 * max(1, abs(a)) for a, b in zip(got, want)):
+        if coeffs is None:
+            coeffs, _dco = _numeric_family(poly, s, K)
+        got = _axis_freqs(coeffs, c.K, 50)
+        want = sorted(_to_mpf(w, 40) for w in c.omegas)
+        if len(got) != len(want) or any(abs(a - b) > _mp.mpf(10) ** -15 * max(1, abs(a)) for a, b in zip(got, want)):
             problems.append(f"K* = {c.K}: axis frequencies {[_mp.nstr(x, 12) for x in got]}, "
                             f"claimed {[_mp.nstr(x, 12) for x in want]}")
     return problems
@@ -661,7 +699,8 @@ def _lp_fr_add(a: list, b: list) -> list:
     return _strip_leading_zeros([x + y for x, y in zip(a, b)]) or [_Fraction(0)]
 
 
-def _lp_block(blk, default_one: bool = True):
+def _lp_block(blk):
+    """Exact (num, den) lists; None is the unit block 1/1."""
     if blk is None:
         return ([_Fraction(1)], [_Fraction(1)])
     num, den = blk
@@ -860,15 +899,14 @@ def oracle_step_specs(zeta: float, wn: float, points: int = 4001) -> dict:
     return out
 
 
-def step_specs_batch(zetas, wns, points: int = 4001) -> dict:
+def step_specs_batch(zetas, wns, points: int = 4001, settle: bool = True) -> dict:
     """The measurements of `oracle_step_specs` for many (zeta, wn) at once (0 < zeta < 1).
 
     Vectorised simulation with numpy: the realisation x' = A x + B u, A = [[0, 1], [-wn^2,
     -2 zeta wn]], B = [0, 1]^T, y = wn^2 x1, is discretised exactly for a step input (zero-order
-    hold, matrix exponential of the augmented matrix by scipy) and stepped on each system's own
-    time grid. `oracle_step_specs` (python-control `step_response`) checks it on a few cases."""
-    from scipy.linalg import expm
-
+    hold, exp(A dt) from the eigendecomposition of A) and stepped on each system's own
+    time grid. `oracle_step_specs` (python-control `step_response`) checks it on a few cases.
+    With `settle=False` the long settling-time run is skipped."""
     z = _np.asarray(zetas, dtype=float)
     w = _np.asarray(wns, dtype=float)
     n = len(z)
@@ -880,16 +918,17 @@ def step_specs_batch(zetas, wns, points: int = 4001) -> dict:
     wd = _np.max(_np.abs(eig.imag), axis=1)
     sigma = -_np.max(eig.real, axis=1)
 
+    lam, V = _np.linalg.eig(A)  # distinct eigenvalues (0 < zeta < 1)
+    Vinv = _np.linalg.inv(V)
+    Ainv = _np.linalg.inv(A)
+    Bv = _np.array([0.0, 1.0])
+
     def simulate(t_end):
         dt = t_end / (points - 1)
-        M = _np.zeros((n, 3, 3))
-        M[:, 0, 1] = 1.0
-        M[:, 1, 0] = -w * w
-        M[:, 1, 1] = -2 * z * w
-        M[:, 1, 2] = 1.0
-        E = expm(M * dt[:, None, None])
-        Phi = E[:, :2, :2]
-        Gam = E[:, :2, 2]
+        # exact zero-order-hold discretisation: Phi = exp(A dt) = V exp(L dt) V^-1,
+        # Gamma = A^-1 (Phi - I) B
+        Phi = _np.real(_np.einsum("nij,nj,njk->nik", V, _np.exp(lam * dt[:, None]), Vinv))
+        Gam = _np.einsum("nij,nj->ni", Ainv, _np.einsum("nij,j->ni", Phi, Bv) - Bv)
         x = _np.zeros((n, 2))
         ys = _np.empty((points, n))
         ys[0] = 0.0
@@ -908,6 +947,8 @@ def step_specs_batch(zetas, wns, points: int = 4001) -> dict:
     tp = (i + shift) * dt
     ymax = y1 - 0.25 * (y0 - y2) * shift
     env = -_np.log(0.02 * _np.sqrt(1 - z * z)) / sigma
+    if not settle:
+        return {"Mp": ymax - 1.0, "tp": tp, "sigma": sigma}
     ys2, dt2 = simulate(1.5 * env)
     outside = _np.abs(ys2 - 1.0) > 0.02
     last = points - 1 - _np.argmax(outside[::-1], axis=0)

@@ -34,6 +34,8 @@ from typing import Any
 
 import sympy
 from sympy import QQ, Poly, Symbol
+from sympy.polys.densearith import dup_mul, dup_neg, dup_rem, dup_sub
+from sympy.polys.euclidtools import dup_invert
 
 from exgen.errors import UserError
 from exgen.routh import RouthTable, is_hurwitz_coeffs, routh_table
@@ -111,17 +113,23 @@ class _Root:
     roles: set = field(default_factory=set)
 
     def value(self):
+        v = getattr(self, "_value", None)
+        if v is None:
+            v = self._value = self._compute_value()
+        return v
+
+    def _compute_value(self):
         f = self.factor
         d = f.degree()
         if d == 1:
             c1, c0 = f.all_coeffs()
             return sympy.Rational(-c0, c1)
         if d == 2:
-            a, b, c = f.all_coeffs()
-            disc = sympy.sqrt(sympy.Integer(b) ** 2 - 4 * a * c)
-            r = [(-b - disc) / (2 * a), (-b + disc) / (2 * a)]  # a > 0: ascending
-            return sympy.radsimp(sympy.expand(r[self.index]))
-        return sympy.CRootOf(f.as_expr(), self.index)
+            a, b, c = f.all_coeffs()  # integers, a > 0: the roots ascending are -, +
+            disc = sympy.sqrt(sympy.Integer(b * b - 4 * a * c))
+            sign = -1 if self.index == 0 else 1
+            return sympy.Rational(-b, 2 * a) + sign * disc / (2 * a)
+        return sympy.CRootOf(f, self.index)
 
     def mid(self) -> Fraction:
         return (self.lo + self.hi) / 2
@@ -239,13 +247,19 @@ def _kpoly_eval(c: list[Fraction], x: Fraction) -> Fraction:
 def _prepare(poly: Any, s: Symbol, K: Symbol):
     """Return (coefficient polys in K over QQ (highest power of s first, primitive), excluded
     factor polys (denominators and common content))."""
-    if isinstance(poly, Poly):
+    P0 = None
+    if isinstance(poly, Poly) and (poly.domain.is_QQ or poly.domain.is_ZZ) and set(poly.gens) <= {s, K}:
+        P0 = Poly(poly, s, K, domain=QQ)  # fast path: already a polynomial in (s, K)
+        expr = None
+    elif isinstance(poly, Poly):
         expr = poly.as_expr()
     else:
         try:
             expr = sympy.sympify(poly)
         except (sympy.SympifyError, TypeError) as exc:
             raise UserError(f"not a polynomial: {poly!r}") from exc
+    if P0 is not None:
+        return _prepare_poly(P0, sympy.Integer(1), s, K)
     if not isinstance(expr, sympy.Expr):
         raise UserError("not a polynomial expression")
     if expr.has(sympy.Float):
@@ -270,6 +284,13 @@ def _prepare(poly: Any, s: Symbol, K: Symbol):
             raise UserError(f"not a polynomial in {s}: there is {s} in a denominator")
     try:
         P = Poly(num, s, K, domain=QQ)
+    except (sympy.PolynomialError, sympy.CoercionFailed) as exc:
+        raise UserError(f"not a polynomial in {s} with coefficients polynomial in {K}") from exc
+    return _prepare_poly(P, den, s, K)
+
+
+def _prepare_poly(P: Poly, den, s: Symbol, K: Symbol):
+    try:
         D = Poly(den, K, domain=QQ)
     except (sympy.PolynomialError, sympy.CoercionFailed) as exc:
         raise UserError(f"not a polynomial in {s} with coefficients polynomial in {K}") from exc
@@ -371,8 +392,12 @@ def _interpolate(xs: list[int], ys: list[Fraction], K: Symbol) -> Poly:
 
 
 class _NumberField:
+    """Q[K]/(f) for an irreducible f; the Euclidean algorithm for polynomials over it works on
+    dense coefficient lists (sympy's dup_* functions over QQ) for speed."""
+
     def __init__(self, f: Poly):
         self.f = f
+        self._f = f.set_domain(QQ).rep.to_list()
 
     def red(self, a: Poly) -> Poly:
         return a.rem(self.f)
@@ -380,71 +405,70 @@ class _NumberField:
     def inv(self, a: Poly) -> Poly:
         return a.invert(self.f)
 
+    def _red(self, a: list) -> list:
+        return dup_rem(a, self._f, QQ)
+
     def poly_gcd(self, A: list[Poly], B: list[Poly]) -> list[Poly]:
         """Monic gcd of two polynomials (lists of coefficients in Q[K]/(f), highest first)."""
+        f = self._f
+        gen = self.f.gens[0]
 
         def strip(P):
-            P = [self.red(c) for c in P]
-            while P and P[0].is_zero:
+            P = [self._red(c) for c in P]
+            while P and not P[0]:
                 P.pop(0)
             return P
 
         A, B = strip(A), strip(B)
         while B:
-            # A mod B
-            inv_lb = self.inv(B[0])
+            inv_lb = dup_invert(B[0], f, QQ)
             R = list(A)
             while len(R) >= len(B):
-                q = self.red(R[0] * inv_lb)
+                q = self._red(dup_mul(R[0], inv_lb, QQ))
                 for i in range(len(B)):
-                    R[i] = self.red(R[i] - q * B[i])
+                    R[i] = self._red(dup_sub(R[i], dup_mul(q, B[i], QQ), QQ))
                 R.pop(0)
-                while R and R[0].is_zero:
+                while R and not R[0]:
                     R.pop(0)
             A, B = B, R
         if not A:
             return []
-        inv_la = self.inv(A[0])
-        return [self.red(c * inv_la) for c in A]
+        inv_la = dup_invert(A[0], f, QQ)
+        out = [self._red(dup_mul(c, inv_la, QQ)) for c in A]
+        return [Poly(c, gen, domain=QQ) if c else Poly(0, gen, domain=QQ) for c in out]
 
 
-def _even_odd_w2(coeffs: list[Poly]):
-    """R2, I2 with p(jw) = R2(w^2) + j w I2(w^2); coefficients lists (in Q[K]) highest first."""
-    n = len(coeffs) - 1
-    R2: dict[int, Poly] = {}
-    I2: dict[int, Poly] = {}
-    for idx, c in enumerate(coeffs):
+def _even_odd_w2(cl: list[list]):
+    """R2, I2 with p(jw) = R2(w^2) + j w I2(w^2), from the dense coefficient lists (in K, over
+    QQ) of p (highest power of s first); results are lists of dense lists, highest first."""
+    n = len(cl) - 1
+    R2: dict[int, list] = {}
+    I2: dict[int, list] = {}
+    for idx, c in enumerate(cl):
         i = n - idx  # power of s
-        if c.is_zero:
+        if not c:
             continue
         if i % 2 == 0:
-            sign = 1 if i % 4 == 0 else -1
-            R2[i // 2] = sign * c
+            R2[i // 2] = c if i % 4 == 0 else dup_neg(c, QQ)
         else:
-            sign = 1 if i % 4 == 1 else -1
-            I2[(i - 1) // 2] = sign * c
+            I2[(i - 1) // 2] = c if i % 4 == 1 else dup_neg(c, QQ)
 
     def to_list(d):
         if not d:
             return []
         top = max(d)
-        zero = Poly(0, coeffs[0].gens[0], domain=QQ)
-        return [d.get(k, zero) for k in range(top, -1, -1)]
+        return [d.get(k, []) for k in range(top, -1, -1)]
 
     return to_list(R2), to_list(I2)
 
 
-def _crossing_u(coeffs: list[Poly], f: Poly) -> list[Poly]:
-    """Monic gcd (in u = w^2) of R2 and I2 over Q[K]/(f); coefficients as polys in K."""
+def _crossing_u(cl: list[list], f: Poly) -> list[Poly]:
+    """Monic gcd (in u = w^2) of R2 and I2 over Q[K]/(f); coefficients as Polys in K."""
     F = _NumberField(f)
-    R2, I2 = _even_odd_w2(coeffs)
+    R2, I2 = _even_odd_w2(cl)
     if not R2 and not I2:
         return []
-    if not R2:
-        return F.poly_gcd(I2, [])
-    if not I2:
-        return F.poly_gcd(R2, [])
-    return F.poly_gcd(R2, I2)
+    return F.poly_gcd(R2 or I2, I2 if R2 else [])
 
 
 def _eval_in_field(c: Poly, Kstar) -> sympy.Expr:
@@ -723,6 +747,7 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
     spans = _spans_from_gaps(gaps, good)
 
     # critical points
+    cl = [c.rep.to_list() for c in coeffs]
     crit = []
     h_cache: dict = {}
     for i, r in enumerate(roots):
@@ -745,7 +770,7 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
                 omegas.append(sympy.Integer(0))
             key = tuple(r.factor.all_coeffs())
             if key not in h_cache:
-                h_cache[key] = _crossing_u(coeffs, r.factor)
+                h_cache[key] = _crossing_u(cl, r.factor)
             H = h_cache[key]
             ws, exact = _positive_sqrt_roots(H, r, Kstar)
             if not exact:
@@ -763,10 +788,13 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
                                   boundary=left_ok or right_ok, exact=exact, note=note))
 
     tab = None
-    FK = QQ.frac_field(K)
-    P_s = Poly.new(sympy.polys.polyclasses.DMP([FK.from_sympy(c.as_expr()) for c in coeffs], FK), s)
-    P_expr = sympy.expand(P_s.as_expr())
+    P_expr = Poly.from_dict({(n - i, j): c for i, a in enumerate(coeffs) for (j,), c in a.terms()},
+                            s, K, domain=QQ).as_expr()
     if table:
+        FK = QQ.frac_field(K)
+        ring = FK.field.ring
+        elems = [FK.field.field_new(ring.from_dict(dict(c.rep.to_dict()))) for c in coeffs]
+        P_s = Poly.new(sympy.polys.polyclasses.DMP(elems, FK), s)
         tab = routh_table(P_s, s, params=(K,))
     return StabilityResult(
         poly=P_expr, s=s, K=K, set=spans, critical=tuple(crit), table=tab,

@@ -205,6 +205,9 @@ _MESSAGES: dict[str, tuple[str, str, str]] = {
                      "o índice de CRootOf deve ser um inteiro de {lo} a {hi}"),
     "rootof_degree": ("too-large", "the polynomial in CRootOf has too high a degree (at most {max})",
                       "o polinômio em CRootOf tem grau alto demais (no máximo {max})"),
+    "rootof_coefficients": ("too-large",
+                            "the coefficients in CRootOf are too large (more than {max} digits)",
+                            "os coeficientes em CRootOf são grandes demais (mais de {max} dígitos)"),
     "pm_not_here": ("unparsable", "'±' gives two values: it is only allowed in a list",
                     "'±' dá dois valores: só é permitido numa lista"),
     "pm_twice": ("unparsable", "only one '±' per item", "apenas um '±' por item"),
@@ -676,7 +679,6 @@ def _prepare(text, ctx: _Ctx, keep_newlines: bool = False) -> list[tuple]:
 # ("neg", a)                 negation          ("^", b, e, pos)      power
 # ("f", name, [args], pos)   function call     ("pm", a)             ±a inside a sum
 
-_LOG10_2 = math.log10(2)
 _CONST_H = {"pi": 1.0, "E": 1.0, "I": 0.0, "oo": 0.0}
 _VAL_H = 300.0  # fold exact values only while they stay this small (log10 of the height)
 _BINOPS = frozenset({"+", "-", "*", "/", "^", "±"})
@@ -792,6 +794,8 @@ class _Parser:
     def starts_factor(self, tok) -> bool:
         kind = tok[0]
         if kind == "name":
+            if self.mode == "assign" and self.assign_separator(0):
+                return False
             return not (self.mode == "set" and tok[1] in _SET_WORDS)
         if kind == "num":
             return True
@@ -915,6 +919,12 @@ class _Parser:
         elif name == "Abs":
             name = "abs"
         return self.mk("f", name, args, name_tok[2])
+
+    def assign_separator(self, k: int) -> bool:
+        """``e``/``and`` followed by ``name =``: a separator between assignments."""
+        t0, t1, t2 = self.peek(k), self.peek(k + 1), self.peek(k + 2)
+        return (t0[0] == "name" and t0[1] in _AND_WORDS and t1[0] == "name"
+                and t2[0] == "op" and t2[1] == "=")
 
     # -- names --------------------------------------------------------------------------------
     def resolve(self, tok, paren_follows: bool):
@@ -1110,6 +1120,9 @@ class _Parser:
             if deg > L.max_degree:
                 raise _error("degree_too_large", self.ctx.pos(pos), max=L.max_degree)
             return hb * max(1.0, mag) + he, deg, True, None
+        if ve is not None and not integral:
+            # SymPy writes b^(p/q) with b^p under a q-th root: the numerator sets the size
+            mag = float(abs(ve.numerator)) if he < 300 else math.inf
         hres = hb * max(1.0, mag)
         if hres > L.max_power_digits:
             raise _error("power_too_large", self.ctx.pos(pos), max=L.max_power_digits)
@@ -1151,11 +1164,8 @@ class _Parser:
         if d > L.max_rootof_degree:
             raise _error("rootof_degree", self.ctx.pos(pos), max=L.max_rootof_degree)
         if h > 4 * L.max_literal_digits:
-            raise _error("too_large", self.ctx.pos(pos), max=L.max_nodes)
-        k = index
-        sign = 1
-        if k[0] == "neg":
-            sign, k = -1, k[1]
+            raise _error("rootof_coefficients", self.ctx.pos(pos), max=4 * L.max_literal_digits)
+        k = index[1] if index[0] == "neg" else index
         if k[0] != "n" or k[1].denominator != 1:
             raise _error("rootof_index", self.ctx.pos(pos), lo=-L.max_rootof_degree,
                          hi=L.max_rootof_degree - 1)
@@ -1354,6 +1364,11 @@ class _Parser:
             elif value in (")", "}"):
                 depth -= 1
                 if depth == 0:
+                    nxt = self.toks[j + 1] if j + 1 < len(self.toks) else self.toks[-1]
+                    if (not has_sep and not has_setop and self.ctx.lang == "pt"
+                            and not (nxt[0] == "op" and nxt[1] in _RELOPS)
+                            and self.pt_pair(self.i + 1, j) is not None):
+                        return "interval"  # "(0,5)" in a set: the interval (0; 5)
                     break
             elif depth == 1:
                 if value in (",", ";"):
@@ -1374,8 +1389,14 @@ class _Parser:
         self.enter(open_tok)
         lo_closed = open_tok[1] == "["
         lo_first = self.peek()
+        start = self.i
         lo = self.endpoint()
         sep = self.advance()
+        if lang_pt and self.is_op(sep, ")", "]", "["):
+            pair = self.pt_pair(start, self.i - 1)
+            if pair is not None:  # "(0,5)" in a set can only be the interval (0; 5)
+                self.leave()
+                return self.make_interval(open_tok, pair[0], pair[1], lo_closed, sep)
         if not self.is_op(sep, ",", ";"):
             if lang_pt and lo_first[0] == "num" and "," in self.ctx.text[lo_first[2]:lo_first[3]]:
                 raise self.err("expected_sep_pt", sep,
@@ -1390,6 +1411,9 @@ class _Parser:
                 raise self.err("expected_close", close)
             raise self.unexpected(close)
         self.leave()
+        return self.make_interval(open_tok, lo, hi, lo_closed, close)
+
+    def make_interval(self, open_tok, lo, hi, lo_closed, close):
         hi_closed = close[1] == "]"
         if (lo_closed and lo.is_infinite) or (hi_closed and hi.is_infinite):
             raise self.err("infinite_closed", open_tok if lo_closed and lo.is_infinite else close)
@@ -1397,6 +1421,21 @@ class _Parser:
         if c > 0:
             raise self.err("reversed", open_tok)
         return RealSet([Span(lo, hi, lo_closed, hi_closed)])
+
+    def pt_pair(self, start: int, stop: int):
+        """The two integers of a lone "a,b" (optionally signed) between interval brackets."""
+        toks = self.toks[start:stop]
+        sign = 1
+        if len(toks) == 2 and self.is_op(toks[0], "-", "+"):
+            sign = -1 if toks[0][1] == "-" else 1
+            toks = toks[1:]
+        if len(toks) != 1 or toks[0][0] != "num":
+            return None
+        raw = self.ctx.text[toks[0][2]:toks[0][3]]
+        m = re.fullmatch(r"([0-9]+),([0-9]+)", raw)
+        if not m:
+            return None
+        return sympy.Integer(sign * int(m.group(1))), sympy.Integer(int(m.group(2)))
 
     def endpoint(self):
         tok = self.peek()
@@ -1891,11 +1930,11 @@ def _skip_newlines(p: _Parser):
 def parse_assignments(text: str, *, names: _Names = None, aliases: _Aliases = None,
                       lang: str = "en", limits: Limits | None = None,
                       imaginary: bool = True) -> dict[str, sympy.Expr]:
-    """``K_P = 9, K_D = 2`` (also ``;`` or line breaks between them) -> ``{"K_P": 9, "K_D": 2}``
+    """``K_P = 9, K_D = 2`` (also ``;``, line breaks, ``e``/``and``) -> ``{"K_P": 9, "K_D": 2}``
     with canonical names (aliases applied), in the order written; a name given twice is an
     error."""
     ctx = _Ctx(names, aliases, lang, limits, imaginary)
-    p = _Parser(_prepare(text, ctx, keep_newlines=True), ctx)
+    p = _Parser(_prepare(text, ctx, keep_newlines=True), ctx, mode="assign")
     out: dict[str, sympy.Expr] = {}
     _skip_newlines(p)
     while p.peek()[0] != "end":
@@ -1911,7 +1950,7 @@ def parse_assignments(text: str, *, names: _Names = None, aliases: _Aliases = No
         if len(out) > ctx.limits.max_items:
             raise p.err("too_many_items", tok, max=ctx.limits.max_items)
         sep = p.peek()
-        if p.is_op(sep, ",", ";") or sep[0] == "nl":
+        if p.is_op(sep, ",", ";") or sep[0] == "nl" or p.assign_separator(0):
             p.advance()
             _skip_newlines(p)
         elif sep[0] != "end":
@@ -1977,7 +2016,7 @@ def parse_table(text: str, *, names: _Names = None, aliases: _Aliases = None, la
             entries = _space_chunks(row)
         values = []
         for e in entries:
-            values.append(_parse_chunk(e, ctx, p))
+            values.append(_parse_chunk(e, ctx))
             cells += 1
             if cells > ctx.limits.max_items:
                 raise p.err("too_many_items", e[0], max=ctx.limits.max_items)
@@ -2066,7 +2105,7 @@ def _space_chunks(row) -> list[list[tuple]]:
     return out
 
 
-def _parse_chunk(chunk, ctx: _Ctx, parent: _Parser):
+def _parse_chunk(chunk, ctx: _Ctx):
     end = chunk[-1]
     toks = [t for t in chunk if t[0] != "nl"] + [("end", None, end[3], end[3], False)]
     p = _Parser(toks, ctx)

@@ -45,7 +45,6 @@ import os
 import pickle
 import resource
 import signal
-import sys
 import threading
 import time
 import traceback
@@ -126,7 +125,7 @@ def _arm_cpu_limit(timeout: float) -> None:
         pass
 
 
-def _enter_worker(own_end, memory_mb: int) -> None:
+def _enter_worker(memory_mb: int) -> None:
     global _IN_WORKER
     _IN_WORKER = True
     _DEFAULT_POOLS.clear()  # the parent's pools are not ours to use
@@ -169,7 +168,7 @@ def _send_reply(conn, reply) -> None:
 
 
 def _worker_main(conn, parent_end, memory_mb: int) -> None:
-    _enter_worker(parent_end, memory_mb)
+    _enter_worker(memory_mb)
     while True:
         try:
             message = conn.recv()
@@ -197,7 +196,7 @@ def _worker_main(conn, parent_end, memory_mb: int) -> None:
 
 
 def _oneshot_main(conn, parent_end, memory_mb: int, func, args, kwargs, timeout) -> None:
-    _enter_worker(parent_end, memory_mb)
+    _enter_worker(memory_mb)
     _arm_cpu_limit(timeout)
     reply = _call(func, args, kwargs)
     try:

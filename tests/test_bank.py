@@ -439,15 +439,17 @@ def test_default_banks_dir(monkeypatch, tmp_path):
     assert found in (REPO / "banks", Path(bank.__file__).resolve().parent / "data" / "banks")
 
 
-def test_readme_examples_are_valid_banks(tmp_path, monkeypatch):
-    """Every ```yaml block of banks/README.md that starts with `bank:` loads, with the real kinds."""
-    readme = REPO / "banks" / "README.md"
-    blocks = []
-    text = readme.read_text(encoding="utf-8")
-    for chunk in text.split("```yaml\n")[1:]:
-        body = chunk.split("```", 1)[0]
-        if body.startswith("bank:"):
-            blocks.append(body)
+def _readme_blocks() -> list[str]:
+    text = (REPO / "banks" / "README.md").read_text(encoding="utf-8")
+    return [chunk.split("```", 1)[0] for chunk in text.split("```yaml\n")[1:]]
+
+
+def test_readme_whole_banks_load_and_pass_validation(tmp_path):
+    """Every ```yaml block of banks/README.md that starts with `bank:` loads with the real kinds
+    and passes a short `exgen validate`."""
+    from exgen.validate import validate
+
+    blocks = [b for b in _readme_blocks() if b.startswith("bank:")]
     assert blocks, "the README shows at least one whole bank"
     for i, body in enumerate(blocks):
         p = tmp_path / f"readme{i}.yaml"
@@ -458,6 +460,32 @@ def test_readme_examples_are_valid_banks(tmp_path, monkeypatch):
             if "is not available" in str(exc):
                 pytest.skip(f"a kind of the README is not written yet: {exc}")
             raise
+        report = validate([p], samples=20)
+        assert report.ok, report.text()
+
+
+def test_readme_parameter_and_constraint_examples(toy, tmp_path):
+    """The README's `params:` and `constraints:` examples compile and draw (on the test kind)."""
+    from exgen import sampling
+
+    blocks = _readme_blocks()
+    params = next(b for b in blocks if b.startswith("params:"))
+    constraints = next(b for b in blocks if b.startswith("constraints:"))
+    exercise = (
+        "bank: readme\nexercises:\n  - id: e\n    kind: toy\n    title: {pt: T, en: T}\n"
+        + textwrap.indent(params, "    ")
+        + textwrap.indent(constraints, "    ")
+        + '    setup: {p: "s + a"}\n    questions: {root: 1}\n    statement: {pt: x, en: x}\n'
+    )
+    p = tmp_path / "readme.yaml"
+    p.write_text(exercise, encoding="utf-8")
+    ex = bank.load_bank(p).exercises[0]
+    assert [q.name for q in ex.params] == ["a", "b", "c", "d", "z", "w", "p", "q", "K0", "T"]
+    for i in range(20):
+        d = sampling.draw_variant(ex, course_seed="readme", set_id="r", student_id=f"s{i}")
+        v = {k: sympy.Rational(x) if "sqrt" not in x else x for k, x in d.variant.params.items()}
+        assert v["a"] + 1 <= v["c"] <= 2 * v["a"] + 4 and v["d"] not in (5, v["a"]) and v["q"] != v["a"]
+        assert v["a"] != v["b"] and v["a"] * v["b"] < 12
 
 
 # ----------------------------------------------------------------------------- any typo

@@ -448,8 +448,8 @@ def run_spec_inverses(n, seed):
         zs.append(float(z))
         ws.append(float(w))
         ws2.append(float(w2))
-    m = oracle.step_specs_batch(zs, ws)
-    m2 = oracle.step_specs_batch(zs, ws2, points=3)
+    m = oracle.step_specs_batch(zs, ws, settle=False)
+    m2 = oracle.step_specs_batch(zs, ws2, points=3, settle=False)
     bad = []
     for i in range(n):
         if abs(m["Mp"][i] - mps[i]) > 1e-6:

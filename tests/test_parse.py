@@ -286,10 +286,13 @@ def test_bad_arguments_are_programming_errors():
 
 
 def test_determinism():
-    texts = ["Ks + 7,5", "K > 0 e K ≠ 1", "-2 ± 3j"]
-    for text in texts:
-        a = [str(parse_expr("Ks + 7,5", names={"K", "s"}, lang="pt")) for _ in range(3)]
-        assert len(set(a)) == 1
+    calls = [lambda: parse_expr("Ks + 7,5", names={"K", "s"}, lang="pt"),
+             lambda: parse_set("K > 0 e K ≠ 1", variable="K", lang="pt"),
+             lambda: parse_list("-2 ± 3j"),
+             lambda: parse_table("s^2: 1 3\ns^1: 2 0", names={"s"})]
+    for call in calls:
+        outs = {repr(call()) for _ in range(3)}
+        assert len(outs) == 1, outs
 
 
 # --------------------------------------------------------------------------------------------
@@ -346,6 +349,9 @@ SET_CASES = [
     ("pt ]7,5; +∞[", "]7,5; +∞[", PT, rs(sp(HALF15, oo))),
     ("pt (0, 1) with spaces", "(0, 1)", PT, rs(sp(0, 1))),
     ("pt (0; 1,5)", "(0; 1,5)", PT, rs(sp(0, R(3, 2)))),
+    ("pt lone a,b is an interval", "(0,5)", PT, rs(sp(0, 5))),
+    ("pt [0,1]", "[0,1]", PT, rs(sp(0, 1, True, True))),
+    ("pt ]-1,5[", "]-1,5[", PT, rs(sp(-1, 5))),
     ("infinite ends", "(-oo, oo)", {}, RealSet.reals()),
     ("∞ end", "(-∞, 7.5)", {}, rs(sp(-oo, HALF15))),
     ("radical end", "(sqrt(2), 3)", {}, rs(sp(sqrt(2), 3))),
@@ -445,7 +451,8 @@ SET_ERRORS = [
     ("chain too long", "0 < K < 1 < 2", {"variable": "K"}, "unparsable"),
     ("equality in a chain", "0 = K < 1", {"variable": "K"}, "unparsable"),
     ("bare variable", "K", {"variable": "K"}, "unparsable"),
-    ("pt decimal comma where ; is needed", "]0,5[", PT, "unparsable"),
+    ("pt decimal comma where ; is needed", "]0,5 2[", PT, "unparsable"),
+    ("pt reversed lone pair", "(5,1)", PT, "unparsable"),
     ("infinite point", "{oo}", {}, "unparsable"),
     ("dangling union", "(0, 1) U", {}, "unparsable"),
     ("empty", "", {}, "empty"),
@@ -524,6 +531,9 @@ ASSIGNMENTS = [
     ("pt decimals", "K_P = 7,5; K_D = 0,5", PT, {"K_P": R(15, 2), "K_D": R(1, 2)}),
     ("expressions", "K_P = 3^2, K_D = 2*1 - 1/2", {}, {"K_P": 9, "K_D": R(3, 2)}),
     ("Greek", "ζ = 0.5, ωn = 2", {"names": {"zeta", "omega_n"}}, {"zeta": R(1, 2), "omega_n": 2}),
+    ("pt 'e' between", "Kp = 9 e Kd = 2,5", {**GAINS, **PT}, {"K_P": 9, "K_D": R(5, 2)}),
+    ("'and' between", "K_P = 9 and K_D = 2", {}, {"K_P": 9, "K_D": 2}),
+    ("e as a value", "K_P = e, K_D = 2e", {}, {"K_P": E, "K_D": 2 * E}),
 ]
 
 

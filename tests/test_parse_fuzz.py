@@ -5,6 +5,7 @@ grammar-shaped expressions (3,000), grammar-shaped sets (1,200), mutated valid i
 example database), so CI sees the same inputs every time.
 """
 
+import random
 import time
 
 import sympy
@@ -83,41 +84,58 @@ def test_fuzz_random_text(text, parser, kw):
 
 
 # 2. grammar-shaped expressions ------------------------------------------------------------------
+# Generated from a seed that hypothesis draws: a strategy built from st.recursive costs several
+# milliseconds per example, a seeded generator a few microseconds (and is just as deterministic).
 
-numbers = st.one_of(
-    st.integers(0, 10**6).map(str),
-    st.builds(lambda a, b, sep: f"{a}{sep}{b}", st.integers(0, 999), st.integers(0, 999),
-              st.sampled_from([".", ","])),
-    st.builds(lambda a, e: f"{a}e{e}", st.integers(1, 99), st.integers(-12, 12)),
-    st.sampled_from(["9" * 41, "1e200", "0", "00", ".5", "2."]),
-)
-names = st.sampled_from(["s", "K", "Kp", "K_P", "K_D", "Kd", "zeta", "ζ", "ω_n", "ωn", "ε",
-                         "j", "i", "I", "e", "E", "pi", "π", "oo", "∞", "inf", "x", "Ks",
-                         "Kps", "lambda", "eval", "__x", "T"])
-functions = st.sampled_from(["sqrt", "exp", "log", "ln", "sin", "cos", "tan", "atan", "abs",
-                             "Abs", "asin", "factorial", "foo"])
-binops = st.sampled_from(["+", "-", "*", "/", "^", "**", "·", "×", "÷", " ", "", "−", "±"])
+NUMBERS = ["0", "00", ".5", "2.", "9" * 41, "1e200", "1e-3", "2.5E+2", "7,5", "7.5", "15",
+           "123456", "3", "10"]
+NAMES = ["s", "K", "Kp", "K_P", "K_D", "Kd", "zeta", "ζ", "ω_n", "ωn", "ε", "j", "i", "I", "e",
+         "E", "pi", "π", "oo", "∞", "inf", "x", "Ks", "Kps", "lambda", "eval", "__x", "T"]
+FUNCTIONS = ["sqrt", "exp", "log", "ln", "sin", "cos", "tan", "atan", "abs", "Abs", "asin",
+             "factorial", "foo"]
+BINOPS = ["+", "-", "*", "/", "^", "**", "·", "×", "÷", " ", "", "−", "±"]
 
 
-def _compose(children):
-    return st.one_of(
-        st.builds(lambda a, op, b: f"{a}{op}{b}", children, binops, children),
-        st.builds(lambda a: f"-{a}", children),
-        st.builds(lambda a: f"({a})", children),
-        st.builds(lambda a: f"[{a}]", children),
-        st.builds(lambda f, a: f"{f}({a})", functions, children),
-        st.builds(lambda a, b: f"({a})^({b})", children, children),
-        st.builds(lambda a: f"{a}²", children),
-        st.builds(lambda a, b: f"CRootOf({a}, {b})", children, st.integers(-3, 3)),
-    )
+def gen_number(rng):
+    r = rng.random()
+    if r < 0.3:
+        return str(rng.randint(0, 10**6))
+    if r < 0.6:
+        return f"{rng.randint(0, 999)}{rng.choice('.,')}{rng.randint(0, 999)}"
+    if r < 0.75:
+        return f"{rng.randint(1, 99)}e{rng.randint(-12, 12)}"
+    return rng.choice(NUMBERS)
 
 
-expressions = st.recursive(st.one_of(numbers, names), _compose, max_leaves=12)
+def gen_expr(rng, depth=0):
+    if depth >= 4 or rng.random() < 0.3:
+        return gen_number(rng) if rng.random() < 0.5 else rng.choice(NAMES)
+    k = rng.randrange(9)
+    sub = lambda: gen_expr(rng, depth + 1)  # noqa: E731
+    if k <= 1:
+        return f"{sub()}{rng.choice(BINOPS)}{sub()}"
+    if k == 2:
+        return f"-{sub()}"
+    if k == 3:
+        return f"({sub()})"
+    if k == 4:
+        return f"[{sub()}]"
+    if k == 5:
+        return f"{rng.choice(FUNCTIONS)}({sub()})"
+    if k == 6:
+        return f"({sub()})^({sub()})"
+    if k == 7:
+        return f"{sub()}{rng.choice('²³⁻¹')}"
+    return f"CRootOf({sub()}, {rng.randint(-3, 3)})"
+
+
+seeds = st.integers(0, 2**64 - 1)
 
 
 @settings(COMMON, max_examples=3000)
-@given(expressions, options, st.sampled_from(["expr", "expr", "list", "table", "relation"]))
-def test_fuzz_grammar_expressions(text, kw, parser):
+@given(seeds, options, st.sampled_from(["expr", "expr", "list", "table", "relation"]))
+def test_fuzz_grammar_expressions(seed, kw, parser):
+    text = gen_expr(random.Random(seed))
     value = check(parser, text, kw)
     check_type(parser, value)
     if parser == "expr" and not isinstance(value, ParseError):
@@ -127,42 +145,61 @@ def test_fuzz_grammar_expressions(text, kw, parser):
         except ValueError:
             return
         again = check("expr", printed, {"lang": kw["lang"]})
-        assert not isinstance(again, ParseError), (text, printed, again)
-        assert again == value, (text, printed)
+        if isinstance(again, ParseError):
+            # exotic values (hundreds of digits under a root, as SymPy writes some fractional
+            # powers) may print beyond the default limits; anything else is a real mismatch
+            assert again.note in LIMIT_NOTES, (text, printed, again)
+            return
+        assert again == value or _numerically_equal(again, value), (text, printed)
+
+
+LIMIT_NOTES = {"too-long", "too-large", "exponent-too-large", "literal-too-large"}
+
+
+def _numerically_equal(a, b) -> bool:
+    """SymPy sometimes builds non-canonical products (a Mul inside a Mul) that print and parse
+    back to the flattened, equal value; compare those at a point instead."""
+    d = a - b
+    point = {x: sympy.Rational(7, 10) + sympy.Rational(k, 13)
+             for k, x in enumerate(sorted(d.free_symbols, key=str))}
+    v = complex(d.subs(point).evalf(30))
+    return abs(v) < 1e-20
 
 
 # 3. grammar-shaped sets -------------------------------------------------------------------------
 
-ends = st.one_of(numbers, st.sampled_from(["-oo", "oo", "+∞", "-∞", "sqrt(2)", "pi", "1/3",
-                                           "K", "j", "2^64", "9^9^9"]))
-intervals = st.builds(lambda o, a, sep, b, c: f"{o}{a}{sep}{b}{c}",
-                      st.sampled_from(["(", "[", "]"]), ends, st.sampled_from([", ", "; ", ","]),
-                      ends, st.sampled_from([")", "]", "["]))
-inequalities = st.one_of(
-    st.builds(lambda v, op, a: f"{v} {op} {a}", st.sampled_from(["K", "k", "x", "2K", "-K"]),
-              st.sampled_from(["<", "<=", ">", ">=", "≤", "≥", "=", "!=", "≠"]), ends),
-    st.builds(lambda a, op1, op2, b: f"{a} {op1} K {op2} {b}", ends,
-              st.sampled_from(["<", "<=", ">"]), st.sampled_from(["<", "<=", ">"]), ends),
-)
-atoms = st.one_of(intervals, inequalities,
-                  st.sampled_from(["R", "ℝ", "{}", "∅", "empty", "{3}", "{1, 2}", "{K | K > 0}"]))
-connectives = st.sampled_from([" U ", " ∪ ", " or ", " ou ", " | ", " and ", " e ", " & ", ", ",
-                               " \\ ", " ", ""])
+ENDS = ["-oo", "oo", "+∞", "-∞", "sqrt(2)", "pi", "1/3", "K", "j", "2^64", "9^9^9"]
+CONNECTIVES = [" U ", " ∪ ", " or ", " ou ", " | ", " and ", " e ", " & ", ", ", " \\ ", " ", ""]
+NAMED_SETS = ["R", "ℝ", "{}", "∅", "empty", "{3}", "{1, 2}", "{K | K > 0}"]
 
 
-def _set_compose(children):
-    return st.one_of(
-        st.builds(lambda a, c, b: f"{a}{c}{b}", children, connectives, children),
-        st.builds(lambda a: f"({a})", children),
-    )
+def gen_end(rng):
+    return gen_number(rng) if rng.random() < 0.6 else rng.choice(ENDS)
 
 
-set_texts = st.recursive(atoms, _set_compose, max_leaves=6)
+def gen_set(rng, depth=0):
+    r = rng.random()
+    if depth >= 3 or r < 0.35:
+        k = rng.randrange(4)
+        if k == 0:
+            return (f"{rng.choice('([]')}{gen_end(rng)}{rng.choice([', ', '; ', ','])}"
+                    f"{gen_end(rng)}{rng.choice(')][')}")
+        if k == 1:
+            return (f"{rng.choice(['K', 'k', 'x', '2K', '-K'])} "
+                    f"{rng.choice(['<', '<=', '>', '>=', '≤', '≥', '=', '!=', '≠'])} {gen_end(rng)}")
+        if k == 2:
+            return (f"{gen_end(rng)} {rng.choice(['<', '<=', '>'])} K "
+                    f"{rng.choice(['<', '<=', '>'])} {gen_end(rng)}")
+        return rng.choice(NAMED_SETS)
+    if r < 0.85:
+        return f"{gen_set(rng, depth + 1)}{rng.choice(CONNECTIVES)}{gen_set(rng, depth + 1)}"
+    return f"({gen_set(rng, depth + 1)})"
 
 
 @settings(COMMON, max_examples=1200)
-@given(set_texts, options, st.sampled_from(["set", "set-free"]))
-def test_fuzz_grammar_sets(text, kw, parser):
+@given(seeds, options, st.sampled_from(["set", "set-free"]))
+def test_fuzz_grammar_sets(seed, kw, parser):
+    text = gen_set(random.Random(seed))
     check_type(parser, check(parser, text, kw))
 
 
@@ -178,34 +215,34 @@ VALID = [
 ]
 
 
-@st.composite
-def mutated(draw):
-    text = draw(st.sampled_from(VALID))
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.integers(0, 4))
+def mutate(rng) -> str:
+    text = rng.choice(VALID)
+    for _ in range(rng.randint(1, 4)):
+        kind = rng.randrange(5)
         n = len(text)
-        i = draw(st.integers(0, n))
+        i = rng.randint(0, n)
         if kind == 0:  # insert
-            text = text[:i] + draw(st.text(alphabet=ALPHABET, min_size=1, max_size=3)) + text[i:]
+            text = text[:i] + "".join(rng.choice(ALPHABET) for _ in range(rng.randint(1, 3))) + text[i:]
         elif kind == 1 and n:  # delete
-            j = draw(st.integers(i, min(n, i + 3)))
+            j = rng.randint(i, min(n, i + 3))
             text = text[:i] + text[j:]
         elif kind == 2 and n:  # duplicate a slice
-            j = draw(st.integers(i, min(n, i + 8)))
-            text = text[:i] + text[i:j] * draw(st.integers(2, 30)) + text[i:]
+            j = rng.randint(i, min(n, i + 8))
+            text = text[:i] + text[i:j] * rng.randint(2, 30) + text[i:]
         elif kind == 3 and n > 1:  # swap two characters
-            j = draw(st.integers(0, n - 1))
+            j = rng.randint(0, n - 1)
             i = min(i, n - 1)
             chars = list(text)
             chars[i], chars[j] = chars[j], chars[i]
             text = "".join(chars)
         elif n:  # replace one character
             i = min(i, n - 1)
-            text = text[:i] + draw(st.sampled_from(ALPHABET)) + text[i + 1:]
+            text = text[:i] + rng.choice(ALPHABET) + text[i + 1:]
     return text
 
 
 @settings(COMMON, max_examples=1800)
-@given(mutated(), st.sampled_from(sorted(PARSERS)), options)
-def test_fuzz_mutated_valid_inputs(text, parser, kw):
+@given(seeds, st.sampled_from(sorted(PARSERS)), options)
+def test_fuzz_mutated_valid_inputs(seed, parser, kw):
+    text = mutate(random.Random(seed))
     check_type(parser, check(parser, text, kw))

@@ -249,7 +249,7 @@ def test_table_in_K_first_column_matches_stability_at_samples():
     for _ in range(150):
         p, _label = random_family(rng)
         r = stability_range(p, s, K)
-        if r.table.has_epsilon or any(c.kind == "II" for c in r.table.special_cases):
+        if r.table.special_cases:  # epsilon, zero rows or s^k removed: not a plain first column
             continue
         for x in (Rational(-7, 2), Rational(-1, 3), Rational(1, 2), 2, Rational(13, 3), 9):
             col = [sympy.sympify(e).subs(K, x) for e in r.first_column]

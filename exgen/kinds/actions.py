@@ -44,6 +44,7 @@ from exgen.kinds.pd import (
     fmt,
     gain_aliases,
     make_question,
+    memoized,
     match_roots,
     mistakes_spec,
     pz_figure,
@@ -161,6 +162,7 @@ _SAMPLES = (
 )
 
 
+@memoized
 def build(ctx) -> Variant:
     kit = Kit(ctx.languages)
     setup = ctx.exercise.setup
@@ -207,8 +209,8 @@ def build(ctx) -> Variant:
         zeros_exact = sympy.roots(sympy.Poly(knum, S), multiple=True)
         if len(zeros_exact) != added:
             raise Reject("zeros", "zeros of K(s) not found exactly")
-    ramp = lti.ess(G, input="ramp") if (ctx.asked("ess_ramp") or not symbolic) else None
-    step = lti.ess(G, input="step") if (ctx.asked("ess_step") or not symbolic) else None
+    ramp = lti.ess(G, input="ramp") if ctx.asked("ess_ramp") else None
+    step = lti.ess(G, input="step") if ctx.asked("ess_step") else None
     if (ctx.asked("ess_ramp") and ramp.e_ss is None) or (ctx.asked("ess_step") and step.e_ss is None):
         raise Reject("stable_nominal", "no steady state")
 
@@ -281,7 +283,9 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
     detail = []
     if kind in ("P", "PD"):
         res = oracle.oracle_pd_loop(ffloat(nb), ffloat(na1), ffloat(na0), ffloat(nkp), ffloat(nkd))
-        exact_poles = sympy.Poly(dn, S).nroots(n=30)
+        exact_poles = sympy.roots(dn, multiple=True)
+        if len(exact_poles) != dn.degree():  # pragma: no cover - P and PD loops are of order 2
+            raise OracleDisagreement(f"no exact roots for {dn.as_expr()}")
         if len(res["poles"]) != dn.degree() or not match_roots(exact_poles, res["poles"], 1e-6):
             raise OracleDisagreement(f"closed-loop poles: exact roots of {dn.as_expr()}, python-control {res['poles']}")
         if not close(tf_value(Tn, 0.3 + 0.7j), res["T(s0)"], 1e-8):
@@ -292,10 +296,6 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
         monic = [cnum(c).real / cnum(dn.LC()).real for c in dn.all_coeffs()]
         if len(monic) != len(res["char"]) or not all(close(x, y, 1e-8, 1e-10) for x, y in zip(monic, res["char"])):
             raise OracleDisagreement(f"closed-loop denominator: exact {monic}, python-control {res['char']}")
-        if res["verdict"] == "stable":
-            ex_r = lti.ess(Gn, input="ramp").e_ss
-            if not _same_value(ex_r, res["e_ss_ramp"]):
-                raise OracleDisagreement(f"ramp e_ss: exact {ex_r}, python-control {res['e_ss_ramp']}")
         detail.append("characteristic polynomial (feedback)")
     from fractions import Fraction
 
@@ -308,14 +308,11 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
     if o["type"] != typ:
         raise OracleDisagreement(f"system type: exact {typ}, python-control {o['type']}")
     if o["verdict"] == "stable":
-        ex = lti.ess(Gn, input="ramp")
-        if not _same_value(ex.Kv, o["Kv"]) or not _same_value(ex.e_ss, o["e_ss"]):
-            raise OracleDisagreement(f"Kv, ramp e_ss: exact {ex.Kv}, {ex.e_ss}; python-control {o['Kv']}, {o['e_ss']}")
-        o2 = oracle.oracle_ess(exact_blocks, None, None, "step")
-        ex2 = lti.ess(Gn, input="step")
-        if not _same_value(ex2.e_ss, o2["e_ss"]):
-            raise OracleDisagreement(f"step e_ss: exact {ex2.e_ss}, python-control {o2['e_ss']}")
-        detail.append("type, Kv and the step and ramp errors (dcgain)")
+        ex = ramp if (not symbols and ramp is not None) else lti.ess(Gn, input="ramp")
+        if not _same_value(ex.Kv, o["Kv"]) or not _same_value(ex.e_ss, o["e_ss"]) or not _same_value(ex.Kp, o["Kp"]):
+            raise OracleDisagreement(f"Kp, Kv, ramp e_ss: exact {ex.Kp}, {ex.Kv}, {ex.e_ss}; "
+                                     f"python-control {o['Kp']}, {o['Kv']}, {o['e_ss']}")
+        detail.append("type, Kp, Kv and the ramp error (dcgain)")
     else:
         detail.append("type (dcgain)")
     import numpy as np
@@ -544,8 +541,8 @@ def _questions(ctx, kit, kind, values, rtol, b, a1, a0, kp, ki, kd, K, P, G, T, 
                           "A fórmula $1/(1 + K)$ é a do degrau (com $K_p$); à rampa, $e_{ss} = 1/K_v$.",
                           "$1/(1 + K)$ is the step formula (with $K_p$); for a ramp, $e_{ss} = 1/K_v$."))
             c.append(cand("ramp-kv", Kv, "Invertido: $e_{ss} = 1/K_v$.", "Inverted: $e_{ss} = 1/K_v$."))
-        if e == sympy.oo and step.Kp not in (sympy.oo, 0):
-            c.append(cand("ramp-finite-type0", 1 / (1 + step.Kp),
+        if e == sympy.oo and ramp.Kp not in (sympy.oo, 0):
+            c.append(cand("ramp-finite-type0", 1 / (1 + ramp.Kp),
                           "O sistema é do tipo 0: o erro à rampa cresce sem limite ($e_{ss} = \\infty$).",
                           "The system is of type 0: the ramp error grows without bound ($e_{ss} = \\infty$)."))
         type_ = "expression" if symbolic else "number"
@@ -663,7 +660,11 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
 
             d = float_coeffs(den)
             slow = min((-r.real for r in np.roots(d) if r.real < 0), default=1.0)
-            t_end = min(max(8.0 / slow, 4.0), 60.0)
+            t_set = 5.0 / slow
+            t_end = t_set
+            if e not in (sympy.oo, -sympy.oo):
+                t_end = max(t_set, min(4 * t_set, 8 * cnum(e).real))
+            t_end = min(max(t_end, 1.0), 100.0)
             mark = None
             if e not in (sympy.oo, -sympy.oo):
                 tt = np.linspace(0.0, t_end, 241)

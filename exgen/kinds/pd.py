@@ -75,13 +75,24 @@ class Kit:
 
 def fmt(value) -> str:
     """An exact value in the grader's syntax (grader.text)."""
+    return _fmt(sympy.sympify(value))
+
+
+@functools.lru_cache(maxsize=4096)
+def _fmt(value) -> str:
     from grader.text import format_value
 
-    return format_value(sympy.sympify(value))
+    return format_value(value)
 
 
 def tex(value) -> str:
-    return sympy.latex(value)
+    """LaTeX with j for the imaginary unit (the course's habit)."""
+    return _tex(sympy.sympify(value))
+
+
+@functools.lru_cache(maxsize=4096)
+def _tex(value) -> str:
+    return sympy.latex(value, imaginary_unit="j")
 
 
 def dec(value, lang: str, digits: int = 4) -> str:
@@ -112,7 +123,11 @@ def is_rational(value) -> bool:
 
 def approx_tex(value, lang: str) -> str:
     """`exact` or `exact \\approx decimal` when the value is not rational."""
-    v = sympy.sympify(value)
+    return _approx_tex(sympy.sympify(value), lang)
+
+
+@functools.lru_cache(maxsize=4096)
+def _approx_tex(v, lang: str) -> str:
     if v.is_Rational or v.free_symbols or v in (oo, -oo):
         return tex(v)
     return f"{tex(v)} \\approx {dec(v, lang)}"
@@ -528,6 +543,52 @@ def make_question(ctx, kit: Kit, qid: str, default_prompt: dict, answer: dict, s
     return Question(id=qid, prompt=prompt, answer=answer, points=ctx.points(qid), solution=solution)
 
 
+_BUILD_CACHE: "OrderedDict[str, Any]" = None  # type: ignore[assignment]
+_BUILD_CACHE_SIZE = 512
+
+
+def memoized(build_fn):
+    """Memoize a kind's build on (module, exercise, drawn parameters): build is a pure function
+    of them, so a repeated draw (rejection sampling, an exercise with few variants, 300
+    students) returns the Variant — or the Reject — computed and verified the first time.
+    OracleDisagreement and other errors are never cached."""
+    import json
+    from collections import OrderedDict
+
+    global _BUILD_CACHE
+    if _BUILD_CACHE is None:
+        _BUILD_CACHE = OrderedDict()
+
+    @functools.wraps(build_fn)
+    def build(ctx):
+        ex = ctx.exercise
+        try:
+            key = json.dumps([build_fn.__module__, ex.bank, ex.source, ex.id, ex.kind, ex.setup, ex.filters,
+                              ex.questions, ex.statement, ex.title, list(ctx.languages),
+                              sorted((k, sympy.srepr(v)) for k, v in ctx.params.items())],
+                             sort_keys=True, ensure_ascii=False)
+        except (TypeError, ValueError):
+            return build_fn(ctx)
+        hit = _BUILD_CACHE.get(key)
+        if hit is not None:
+            _BUILD_CACHE.move_to_end(key)
+            if isinstance(hit, Reject):
+                raise Reject(hit.filter_name, hit.detail)
+            return hit
+        try:
+            result = build_fn(ctx)
+        except Reject as r:
+            result = r
+        _BUILD_CACHE[key] = result
+        while len(_BUILD_CACHE) > _BUILD_CACHE_SIZE:
+            _BUILD_CACHE.popitem(last=False)
+        if isinstance(result, Reject):
+            raise Reject(result.filter_name, result.detail)
+        return result
+
+    return build
+
+
 def check_asked(ctx, available: dict, mode_label: str) -> None:
     """A question the kind cannot ask in this setup is the bank's error (one line)."""
     for qid in ctx.exercise.questions:
@@ -684,6 +745,7 @@ def _given(ctx, key: str) -> sympy.Expr:
     return v
 
 
+@memoized
 def build(ctx) -> Variant:
     kit = Kit(ctx.languages)
     setup = ctx.exercise.setup
@@ -758,9 +820,14 @@ def build(ctx) -> Variant:
     zero = d.zero
     alpha = d.alpha
     poles = list(d.poles)
-    mp_frac = design.overshoot(zeta) if underdamped else None
-    tp = design.peak_time(zeta, wn) if underdamped else None
-    ts = design.settling_time(zeta, wn) if underdamped else None
+    statement_text = " ".join(ctx.exercise.statement.values()) + " ".join(
+        t for q in ctx.exercise.questions.values() for t in (q.get("prompt") or {}).values())
+    wants = {q: underdamped and (ctx.asked(q) or bool(spec_given) or q in statement_text)
+             for q in ("overshoot", "peak_time", "settling_time")}
+    any_spec = any(wants.values())
+    mp_frac = design.overshoot(zeta) if any_spec else None
+    tp = design.peak_time(zeta, wn) if any_spec else None
+    ts = design.settling_time(zeta, wn) if any_spec else None
 
     need_specs = underdamped and (bool(spec_given) or any(
         ctx.asked(q) for q in ("overshoot", "peak_time", "settling_time")))

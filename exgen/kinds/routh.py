@@ -353,9 +353,10 @@ def _where(ctx, key: str) -> str | None:
 def cached_build(build_fn):
     """Memoize a kind's build over (exercise, drawn parameters): a build is deterministic, and
     the sampler draws the same parameters many times (students, `exgen validate`). A Reject or
-    an OracleDisagreement is remembered too. Each call gets its own deep copy."""
+    an OracleDisagreement is remembered too."""
     import copy
     import json
+    from dataclasses import replace
 
     cache: dict = {}
 
@@ -382,7 +383,9 @@ def cached_build(build_fn):
             if isinstance(value, Reject):
                 raise Reject(value.filter_name, value.detail)
             raise OracleDisagreement(*value.args)
-        return copy.deepcopy(value)
+        # the answer specs are plain dicts a caller might edit: each caller gets its own; the
+        # rest (text, tables, figure data) is treated as read-only by everything downstream
+        return replace(value, questions=copy.deepcopy(value.questions))
 
     wrapper.cache = cache
     wrapper.__wrapped__ = build_fn
@@ -717,6 +720,7 @@ def _build_param(ctx, G=None, H=None, poly=None):
     # ---- questions
     questions = []
     if ctx.asked("char_poly"):
+        eq_kgh = "1 + K\\,G(s)H(s)" if h is not None else "1 + K\\,G(s)"
         wrong = sympy.expand(poly - 2 * K * kterm)  # den - K num: 1 - K G H
         spec = {"type": "polynomial", "expected": fmt(poly), "variable": "s", "names": ["s", "K"],
                 "aliases": {"k": "K"}, "up_to_constant": True,
@@ -724,8 +728,8 @@ def _build_param(ctx, G=None, H=None, poly=None):
                                      "A realimentação é negativa: a equação característica é 1 + K·G(s)·H(s) = 0, não 1 − K·G(s)·H(s) = 0.",
                                      "The feedback is negative: the characteristic equation is 1 + K·G(s)·H(s) = 0, not 1 − K·G(s)·H(s) = 0.", ctx)]}
         questions.append(_question(ctx, "char_poly", spec,
-                                   text(ctx, "Escreva o polinômio característico da malha fechada, $1 + K\\,G(s)H(s) = 0$, em potências de $s$.",
-                                        "Write the closed-loop characteristic polynomial, $1 + K\\,G(s)H(s) = 0$, in powers of $s$."),
+                                   text(ctx, f"Escreva o polinômio característico da malha fechada, ${eq_kgh} = 0$, em potências de $s$.",
+                                        f"Write the closed-loop characteristic polynomial, ${eq_kgh} = 0$, in powers of $s$."),
                                    {lang: f"${latex_poly(poly)}$" for lang in ctx.languages}, values))
     if ctx.asked("range"):
         questions.append(_question(ctx, "range", _range_spec(ctx, res, pc),
@@ -783,9 +787,15 @@ def _build_param(ctx, G=None, H=None, poly=None):
     statement = ctx.render(ctx.exercise.statement, **values)
     return Variant(
         exercise=ctx.exercise.id, kind=NAME, key="", title=dict(ctx.exercise.title), params={},
-        statement=statement, questions=tuple(questions), steps=tuple(steps), figures=tuple(figures),
+        statement=statement, questions=in_bank_order(ctx, questions), steps=tuple(steps), figures=tuple(figures),
         tables=tables, checks=tuple(checks),
     )
+
+
+def in_bank_order(ctx, questions) -> tuple:
+    """The questions in the order the bank lists them."""
+    order = list(ctx.exercise.questions)
+    return tuple(sorted(questions, key=lambda q: order.index(q.id)))
 
 
 def _question(ctx, qid, spec, default_prompt, solution, values) -> Question:
@@ -873,8 +883,8 @@ def _param_steps(ctx, res, pc, poly, g, h, crit, Kstar, omega, aux, values) -> l
     conds = lti.tidy_conditions(tab.first_column)
     cond_tex = ",\\quad ".join(latex(c) for c in conds) if conds else ""
     first = ",\\ ".join(_entry(e)[1] for e in tab.first_column)
-    body_pt = f"Primeira coluna: ${first}$. Sem trocas de sinal (todas positivas):"
-    body_en = f"First column: ${first}$. No sign change (all positive):"
+    body_pt = f"Primeira coluna: ${first}$. Para que não haja troca de sinal, todas devem ser positivas:"
+    body_en = f"First column: ${first}$. For no sign change, all must be positive:"
     if cond_tex:
         body_pt += f" $$ {cond_tex} $$"
         body_en += f" $$ {cond_tex} $$"
@@ -1141,7 +1151,7 @@ def _build_numeric(ctx, poly):
     statement = ctx.render(ctx.exercise.statement, **values)
     return Variant(
         exercise=ctx.exercise.id, kind=NAME, key="", title=dict(ctx.exercise.title), params={},
-        statement=statement, questions=tuple(questions), steps=tuple(steps), figures=figures,
+        statement=statement, questions=in_bank_order(ctx, questions), steps=tuple(steps), figures=figures,
         tables=tables, checks=tuple(checks),
     )
 
