@@ -13,9 +13,9 @@ exercises:
     kind: routh
     title: {pt: Faixa de estabilidade de uma malha com polo instável, en: Stability range of a loop with an unstable pole}
     params:
-      a: {int: [1, 3]}
-      b: {int: [1, 3]}
-      c: {int: [4, 9]}
+      a: {int: [1, 4]}
+      b: {int: [1, 4]}
+      c: {int: [4, 12]}
     constraints:
       - c - b > a
     setup:
@@ -45,8 +45,8 @@ exercises:
     kind: routh
     title: {pt: Ganho crítico com dinâmica do sensor, en: Critical gain with sensor dynamics}
     params:
-      a: {int: [1, 6]}
-      b: {int: [2, 12]}
+      a: {int: [1, 8]}
+      b: {int: [2, 15]}
     constraints:
       - a != b
     setup:
@@ -73,9 +73,9 @@ exercises:
     kind: routh
     title: {pt: Faixa de K com limite inferior negativo, en: Range of K with a negative lower bound}
     params:
-      a: {int: [1, 4]}
-      b: {int: [2, 6]}
-      c: {int: [3, 8]}
+      a: {int: [1, 5]}
+      b: {int: [2, 8]}
+      c: {int: [3, 10]}
     constraints:
       - a < b
       - b < c
@@ -203,8 +203,8 @@ exercises:
     kind: routh
     title: {pt: Caso especial II (linha de zeros), en: Special case II (a row of zeros)}
     params:
-      a: {int: [1, 6]}
-      b: {int: [1, 9]}
+      a: {int: [1, 8]}
+      b: {int: [1, 12]}
     setup:
       poly: "(s + a) (s^2 + b)"
     filters:

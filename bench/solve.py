@@ -97,9 +97,9 @@ def naive_solve(p):
 def _child(p_str, q):
     try:
         p = sympy.sympify(p_str, locals={"s": s, "K": K})
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = naive_solve(p)
-        dt = time.perf_counter() - t0
+        dt = (time.perf_counter() - t0, time.process_time() - c0)
         q.put(("ok", dt, res))  # SymPy objects pickle
     except Exception as exc:  # the naive approach may simply fail
         q.put(("error", 0.0, f"{type(exc).__name__}: {exc}".splitlines()[0][:160]))
@@ -130,10 +130,9 @@ def run_naive(p, timeout):
 def ours(p):
     from exgen.stability import stability_range
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     r = stability_range(p, s, K)
-    dt = time.perf_counter() - t0
-    return dt, r
+    return (time.perf_counter() - t0, time.process_time() - c0), r
 
 
 def spans_to_set(spans):
@@ -184,8 +183,8 @@ def main(argv=None):
     lines = []
     disagreements = []
     failures = []
-    header = ("| degree | n | ours median (ms) | ours max (ms) | naive median (ms) | ratio naive/ours "
-              "| naive timeouts | naive errors | disagreements |")
+    header = ("| degree | n | ours median wall / CPU (ms) | ours max wall (ms) | naive median wall / CPU (ms) "
+              "| ratio naive/ours (CPU) | naive timeouts | naive errors | disagreements |")
     lines.append(header)
     lines.append("|---|---|---|---|---|---|---|---|---|")
     for n, ps in sets.items():
@@ -212,11 +211,14 @@ def main(argv=None):
             if x is not None:
                 disagree += 1
                 disagreements.append((n, label, sympy.sstr(p), r.set_text, sympy.sstr(res), sympy.sstr(x)))
-        med_o = statistics.median(t_ours)
-        med_n = statistics.median(t_naive) if t_naive else None
-        ratio = statistics.median([b / a for a, b in t_pair]) if t_pair else None
+        med_o = statistics.median(t[0] for t in t_ours)
+        med_oc = statistics.median(t[1] for t in t_ours)
+        med_n = statistics.median(t[0] for t in t_naive) if t_naive else None
+        med_nc = statistics.median(t[1] for t in t_naive) if t_naive else None
+        ratio = statistics.median([b[1] / a[1] for a, b in t_pair]) if t_pair else None
         to_txt = f"{timeouts}" + (f" (+{skipped} skipped)" if skipped else "")
-        lines.append(f"| {n} | {len(ps)} | {fmt_ms(med_o)} | {fmt_ms(max(t_ours))} | {fmt_ms(med_n)} | "
+        lines.append(f"| {n} | {len(ps)} | {fmt_ms(med_o)} / {fmt_ms(med_oc)} | {fmt_ms(max(t[0] for t in t_ours))} | "
+                     f"{fmt_ms(med_n)} / {fmt_ms(med_nc)} | "
                      f"{'-' if ratio is None else f'{ratio:.0f}x'} | {to_txt} | {errors} | {disagree} |")
         print(lines[-1], flush=True)
     print()
@@ -248,8 +250,10 @@ def write_readme(lines, disagreements, failures, args):
         f"same fixed, seeded polynomials ({args.per_degree} per degree, families loop 1 + K G(s), affine and",
         "quadratic in K, an isolated excluded point, products of factors in K; leading coefficient",
         "constant). The naive approach runs in a child process per case with a",
-        f"{args.timeout:g} s timeout; its time is measured inside the child. The ratio is the median of the",
-        "per-polynomial ratios over the cases where the naive approach finished.",
+        f"{args.timeout:g} s timeout (wall clock); its time is measured inside the child. The ratio is the",
+        "median of the per-polynomial CPU-time ratios over the cases where the naive approach finished.",
+        "CPU time is given beside wall time because the machine is shared (load average"
+        f" {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores when these figures were taken).",
         "",
         *lines,
         "",
@@ -263,12 +267,19 @@ def write_readme(lines, disagreements, failures, args):
     else:
         body.append("The two answers agree on every case where the naive approach finished.")
         body.append("")
+    body.append("The naive median is over the cases it finished, so it is biased low at degrees 5-8 where it")
+    body.append("timed out on the hardest ones.")
+    body.append("")
     if failures:
-        body.append("Where the naive approach failed (no special cases: a first-column entry"
-                    " identically zero, or `reduce_inequalities` could not solve):")
-        body.append("")
+        by_msg: dict = {}
         for n, label, p, msg in failures:
-            body.append(f"- degree {n} ({label}): `{p}`: {msg}")
+            by_msg.setdefault(msg, []).append((n, label, p))
+        body.append(f"The naive approach failed on {len(failures)} of the polynomials (it has no special"
+                    " cases; the exact engine handles them with epsilon or an auxiliary polynomial):")
+        body.append("")
+        for msg, cases in by_msg.items():
+            degs = ", ".join(str(d) for d in sorted({c[0] for c in cases}))
+            body.append(f"- {len(cases)} x `{msg}` (degrees {degs}), e.g. `{min(cases, key=lambda c: len(c[2]))[2]}`")
         body.append("")
     body.append("<!-- solve:end -->")
     section = "\n".join(body)

@@ -538,15 +538,55 @@ def generate(
         student_ids=frozenset(s.id for s in roster),
     )
     out.mkdir(parents=True, exist_ok=True)
-    for fmt in fmts:
-        module = renderers[fmt]
-        if fmt == "pdf" and jobs and jobs > 1:
-            written = module.write(pset, out, jobs=jobs)
-        else:
-            written = module.write(pset, out)
-        summary.files[fmt] = sorted((Path(p) for p in written), key=lambda p: str(p))
+    jobs = max(1, int(jobs or 1))
+    pool = None
+    try:
+        for fmt in fmts:
+            module = renderers[fmt]
+            if fmt == "pdf" and jobs > 1:
+                written = module.write(pset, out, jobs=jobs)
+            elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
+                if pool is None:
+                    pool = ProcessPoolExecutor(max_workers=jobs)
+                written = _render_in_chunks(pool, fmt, module, pset, out, jobs)
+            else:
+                written = module.write(pset, out)
+            summary.files[fmt] = sorted((Path(p) for p in written), key=lambda p: str(p))
+    finally:
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
     _atomic_write_text(out / "summary.txt", summary.text(relative=True))
     return summary
+
+
+# Formats written as one file for the whole set (never split across workers); pdf has its own
+# `jobs`. The others write one file per student (and per student's figure), so they render
+# in parallel on chunks of students, byte for byte as one call would.
+WHOLE_SET_FORMATS = frozenset({"json", "pdf", "moodle"})
+
+
+def _render_chunk(fmt: str, pset: ProblemSet, out: Path) -> list[Path]:
+    from exgen.render import RENDERERS
+
+    return list(RENDERERS[fmt].write(pset, out))
+
+
+def _render_in_chunks(pool, fmt: str, module, pset: ProblemSet, out: Path, jobs: int) -> list[Path]:
+    from dataclasses import replace
+
+    sheets = pset.sheets
+    size = max(1, math.ceil(len(sheets) / (jobs * 2)))
+    parts = [replace(pset, sheets=sheets[i : i + size]) for i in range(0, len(sheets), size)]
+    futures = [pool.submit(_render_chunk, fmt, part, out) for part in parts]
+    written: list[Path] = []
+    for fut in futures:
+        written += fut.result()
+    names = [str(p) for p in written]
+    if len(set(names)) != len(names):
+        # a file common to all students (an index?): the chunks overwrote each other's; one
+        # call for the whole set writes it right (and the per-student files identically)
+        written = list(module.write(pset, out))
+    return written
 
 
 def generate_command(args) -> int:

@@ -379,7 +379,8 @@ def _alpha_grid(coeffs, Ks):
 def _zoom(fvec, a, b, maximize, iters=22, k=9):
     """Local extremum of fvec on [a, b] by repeated grid zooming (vectorized)."""
     best_x, best_f = a, None
-    for _ in range(iters):
+    prev = None
+    for it in range(iters):
         xs = _np.linspace(a, b, k)
         fs = fvec(xs)
         fs = _np.where(_np.isnan(fs), -_np.inf if maximize else _np.inf, fs)
@@ -388,12 +389,54 @@ def _zoom(fvec, a, b, maximize, iters=22, k=9):
         a, b = xs[max(i - 1, 0)], xs[min(i + 1, k - 1)]
         if b - a <= 1e-13 * max(1.0, abs(best_x)):
             break
+        # stop early on a plateau far from 0 (a smooth extremum has converged; an isolated
+        # axis touch keeps moving towards 0 by a factor ~16 per step)
+        if prev is not None and it >= 3 and abs(best_f) > 1e-4 and abs(best_f - prev) < 1e-3 * abs(best_f):
+            break
+        if (maximize and best_f > -1e-14) or (not maximize and best_f < -1e-6):
+            break
+        prev = best_f
     return best_x, float(best_f)
+
+
+def _bracketed_root(cs, a, b, dps):
+    """The root of the polynomial cs (mpf coefficients) in [a, b], where it changes sign:
+    Newton steps kept inside the bracket, bisection otherwise."""
+    fa = _mp.polyval(cs, a)
+    fb = _mp.polyval(cs, b)
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    tol = _mp.mpf(10) ** (-dps - 3) * max(1, abs(a), abs(b))
+    if b - a <= tol * 1000:  # already refined past the working precision (rounding of a, b)
+        return (a + b) / 2
+    if (fa > 0) == (fb > 0):
+        raise OracleInconclusive("isolating interval without a sign change")
+    x = (a + b) / 2
+    for _ in range(2000):
+        fx, dfx = _mp.polyval(cs, x, derivative=True)
+        if fx == 0:
+            return x
+        if (fx > 0) == (fa > 0):
+            a, fa = x, fx
+        else:
+            b = x
+        if b - a <= tol:
+            return (a + b) / 2
+        nx = x - fx / dfx if dfx != 0 else None
+        if nx is None or not (a < nx < b):
+            nx = (a + b) / 2
+        if abs(nx - x) <= tol:
+            return nx
+        x = nx
+    raise OracleInconclusive("root refinement did not converge")
 
 
 def _to_mpf(x, dps=60):
     import sympy as _sp
 
+    x = _sp.sympify(x)
     if x == _sp.oo:
         return _mp.inf
     if x == -_sp.oo:
@@ -406,12 +449,10 @@ def _to_mpf(x, dps=60):
             a = _mp.mpf(fa.numerator) / fa.denominator
             b = _mp.mpf(fb.numerator) / fb.denominator
             cs = [_mp.mpf(int(c.p)) / int(c.q) for c in x.poly.all_coeffs()]
-            f = lambda t: _mp.polyval(cs, t)  # noqa: E731
-            if f(a) == 0:
-                return a
-            if f(b) == 0:
-                return b
-            return _mp.findroot(f, (a, b), solver="illinois", tol=_mp.mpf(10) ** (-dps - 5), maxsteps=400)
+            return _bracketed_root(cs, a, b, dps)
+        roots = [r for r in x.atoms(_sp.CRootOf) if r.is_real]
+        if roots:  # an expression in real CRootOf's (a crossing frequency): substitute them first
+            x = x.xreplace({r: _sp.Float(_mp.nstr(_to_mpf(r, dps + 10), dps + 10), dps + 10) for r in roots})
         return +_mp.mpf(str(_sp.N(x, dps)))
 
 

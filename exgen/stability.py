@@ -39,8 +39,11 @@ from sympy.polys.euclidtools import dup_invert
 
 from exgen.errors import UserError
 from exgen.routh import RouthTable, is_hurwitz_coeffs, routh_table
+from grader.parse import RealSet, Span
+from grader.text import format_set as _format_set
 
 __all__ = [
+    "RealSet",
     "Span",
     "CriticalPoint",
     "StabilityResult",
@@ -55,48 +58,17 @@ __all__ = [
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Span:
-    """An interval with exact SymPy endpoints (-oo / oo allowed), the same fields as
-    grader.parse.Span (lo, hi, lo_closed, hi_closed)."""
-
-    lo: Any
-    hi: Any
-    lo_closed: bool = False
-    hi_closed: bool = False
-
-    def __str__(self) -> str:
-        return f"{'[' if self.lo_closed else '('}{_fmt(self.lo)}, {_fmt(self.hi)}{']' if self.hi_closed else ')'}"
-
-
-def _fmt(x) -> str:
-    try:
-        from grader.text import format_value  # type: ignore
-
-        return format_value(x)
-    except Exception:  # grader.text not there yet, or it refuses the value
-        return "oo" if x == sympy.oo else "-oo" if x == -sympy.oo else sympy.sstr(x)
+# The set type is the grader's: a RealSet (tuple of disjoint sorted Span(lo, hi, lo_closed,
+# hi_closed) with exact endpoints), so a key can hold the engine's answer as it is.
 
 
 def format_set(spans) -> str:
-    """Interval notation with ' U ' between parts; the empty set is 'EmptySet'."""
-    spans = tuple(spans)
-    if not spans:
-        return "EmptySet"
-    return " U ".join(str(sp) for sp in spans)
+    """Interval notation with ' U ' between parts ("(0, 1) U (1, oo)"); "EmptySet" if empty."""
+    return _format_set(RealSet(spans))
 
 
-def to_realset(spans):
-    """The spans as grader.parse.RealSet when that module exists, else a tuple of Span."""
-    try:
-        from grader.parse import RealSet, Span as GSpan  # type: ignore
-    except Exception:
-        return tuple(spans)
-    parts = tuple(GSpan(sp.lo, sp.hi, sp.lo_closed, sp.hi_closed) for sp in spans)
-    try:
-        return RealSet(parts)
-    except TypeError:
-        return RealSet(*parts)
+def to_realset(spans) -> RealSet:
+    return RealSet(spans)
 
 
 # --------------------------------------------------------------------------------------------
@@ -588,9 +560,11 @@ class CriticalPoint:
     `kinds` (sorted) among: "origin" (a root at s = 0), "axis-pair" (a pair +-j w on the axis,
     w > 0), "symmetric-pair" (two roots summing to zero off the axis: no crossing),
     "degree-drop" (leading coefficient zero), "undefined" (a denominator is zero),
-    "vanishes" (every coefficient is zero). `omegas`: exact crossing frequencies w >= 0
-    (0 for the origin). `boundary`: K* is an endpoint of the stable set. `exact` is False only
-    when the frequencies could not be written in closed form (see `note`)."""
+    "vanishes" (every coefficient is zero). `omegas`: every w >= 0 with p(jw, K*) = 0, exact,
+    ascending (0 for a root at the origin): the crossing frequencies when K* is a boundary (not
+    computed at "undefined" / "vanishes" points). `boundary`: K* is an endpoint of the stable
+    set. `exact` is False only when the frequencies could not be written in closed form (w^2 a
+    root of a polynomial of degree >= 3 over Q(K*) with K* of degree >= 2; see `note`)."""
 
     K: Any
     omegas: tuple
@@ -605,7 +579,7 @@ class StabilityResult:
     poly: Any  # the characteristic polynomial (primitive in K), an Expr
     s: Symbol
     K: Symbol
-    set: tuple  # of Span: every root in the open LHP
+    set: RealSet  # every root in the open LHP (open spans)
     critical: tuple  # of CriticalPoint
     table: RouthTable | None  # Routh table in K
     lead: Any  # a0(K)
@@ -624,50 +598,51 @@ class StabilityResult:
     def realset(self):
         return to_realset(self.set)
 
-    def ignoring_isolated(self) -> tuple:
+    def ignoring_isolated(self) -> RealSet:
         """The set with isolated excluded points filled in ((0, 1) U (1, oo) -> (0, oo)): the
         answer of someone who overlooks a double root of a first-column factor."""
         return _merge_touching(self.set)
 
-    def positive_coefficients(self) -> tuple:
+    def positive_coefficients(self) -> RealSet:
         """{K : every coefficient a_i(K) > 0} (the necessary condition alone: a typical wrong
         answer for the range)."""
         return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "all-positive")
 
-    def same_sign_coefficients(self) -> tuple:
+    def same_sign_coefficients(self) -> RealSet:
         """{K : all coefficients nonzero with one sign} (the necessary condition)."""
         return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "same-sign")
 
-    def first_column_positive(self) -> tuple:
+    def first_column_positive(self) -> RealSet | None:
         """{K : every entry of the first column of the table in K is > 0} (entries as rational
         functions of K, evaluated where defined): what solving the first-column inequalities
-        gives. Empty tuple when the table needed epsilon (no meaningful answer)."""
-        if self.table is None or self.table.has_epsilon:
-            return ()
+        gives. None when the table in K needed epsilon, an auxiliary polynomial or the removal of
+        roots at the origin (then there is no plain first column to solve), or was not computed."""
+        if self.table is None or self.table.special_cases:
+            return None
         return set_from_condition(list(self.table.first_column), self.K, "all-positive")
 
 
-def _merge_touching(spans) -> tuple:
+def _merge_touching(spans) -> RealSet:
     out: list[Span] = []
     for sp in spans:
         if out and out[-1].hi == sp.lo and sp.lo not in (sympy.oo, -sympy.oo):
             out[-1] = Span(out[-1].lo, sp.hi, out[-1].lo_closed, sp.hi_closed)
         else:
             out.append(sp)
-    return tuple(out)
+    return RealSet(out)
 
 
-def _spans_from_gaps(gaps, good) -> tuple:
+def _spans_from_gaps(gaps, good) -> RealSet:
     spans = []
     for (left, right, _x), ok in zip(gaps, good):
         if ok:
             lo = left.value() if left is not None else -sympy.oo
             hi = right.value() if right is not None else sympy.oo
             spans.append(Span(lo, hi, False, False))
-    return tuple(spans)
+    return RealSet(spans)
 
 
-def set_from_condition(exprs: list, K: Symbol, mode: str) -> tuple:
+def set_from_condition(exprs: list, K: Symbol, mode: str) -> RealSet:
     """The open set of K where the rational functions `exprs` of K are all > 0 (mode
     "all-positive") or all nonzero with one sign ("same-sign"); points where one of them is zero
     or undefined are excluded."""

@@ -18,18 +18,20 @@ def P(e) -> Poly:
     return Poly(e, s, K, domain=QQ)
 
 
-def _rand_factor(rng: random.Random, deg: int) -> Poly:
-    """A monic polynomial in s of degree deg with small integer roots / pairs, some unstable."""
+def _rand_factor(rng: random.Random, deg: int, stable: bool = False) -> Poly:
+    """A monic polynomial in s of degree deg with small integer roots / pairs, some unstable
+    (with stable=True: all roots in the open LHP)."""
     out = P(1)
     d = 0
     while d < deg:
         r = rng.random()
-        if r < 0.15:
+        if r < 0.15 and not stable:
             f, k = s, 1
         elif r < 0.55 or deg - d < 2:
-            f, k = s + rng.choice([1, 2, 3, 4, 5, 6, 10, -1, -2, -3]), 1
+            roots = [1, 2, 3, 4, 5, 6, 10] + ([] if stable else [-1, -2, -3])
+            f, k = s + rng.choice(roots), 1
         else:
-            a = rng.choice([0, 1, 2, 3, -1])
+            a = rng.choice([1, 2, 3] if stable else [0, 1, 2, 3, -1])
             b = rng.choice([1, 2, 4, 5, 9])
             f, k = s ** 2 + a * s + b, 2
         out = out * P(f)
@@ -42,7 +44,10 @@ def random_family(rng: random.Random, degree: int | None = None):
     n = degree if degree is not None else rng.randint(3, 6)
     kind = rng.random()
     if kind < 0.40:  # loop 1 + K G(s): den(s) + K num(s)
-        den = _rand_factor(rng, n)
+        if rng.random() < 0.5:  # an open loop with at most one pole at 0 or in the RHP
+            den = _rand_factor(rng, n - 1, stable=True) * P(s + rng.choice([0, 0, -1, -2, 1]))
+        else:
+            den = _rand_factor(rng, n)
         m = rng.randint(0, n - 1)
         num = _rand_factor(rng, m) * P(rng.choice([1, 1, 2, -1, Rational(1, 2)]))
         return den + P(K) * num, "loop"

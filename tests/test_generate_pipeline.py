@@ -66,9 +66,29 @@ def test_same_seed_same_bytes_other_seed_other_variants(tmp_path):
 
 
 def test_jobs_do_not_change_a_byte(tmp_path):
-    gen.generate([TOYSET], count=9, out_dir=tmp_path / "one", jobs=1)
-    gen.generate([TOYSET], count=9, out_dir=tmp_path / "two", jobs=2)
-    assert tree(tmp_path / "one") == tree(tmp_path / "two")
+    """Drawing and rendering (md, tex, ipynb split by students) in workers: the same bytes."""
+    gen.generate([TOYSET], count=9, out_dir=tmp_path / "one", jobs=1, formats="md,tex,ipynb,json")
+    gen.generate([TOYSET], count=9, out_dir=tmp_path / "two", jobs=2, formats="md,tex,ipynb,json")
+    one, two = tree(tmp_path / "one"), tree(tmp_path / "two")
+    assert len(one) == 2 * 9 * (2 + 2 + 1) + 2 and one == two
+
+
+def test_a_file_common_to_all_students_is_written_whole(tmp_path, monkeypatch):
+    """Should a renderer write an index for all students, splitting by students must not
+    leave a partial one."""
+    from exgen.render import markdown
+
+    real = markdown.write
+
+    def with_index(pset, out_dir):
+        paths = real(pset, out_dir)
+        index = Path(out_dir) / "index.txt"
+        index.write_text("\n".join(s.student.id for s in pset.sheets) + "\n")
+        return paths + [index]
+
+    monkeypatch.setattr(markdown, "write", with_index)
+    gen.generate([TOYSET], count=9, out_dir=tmp_path, jobs=2, formats="md")
+    assert (tmp_path / "index.txt").read_text().split() == [f"s00{i}" for i in range(1, 10)]
 
 
 def test_banks_instead_of_a_set_and_the_seed_note(tmp_path):

@@ -86,7 +86,7 @@ def render_all(variants) -> None:
         assert markdown.render_solutions(pset, sheet, lang)
 
 
-def one_variant(tmp_path: Path, exercise_yaml: str, kind: str = "pd"):
+def one_variant(tmp_path: Path, exercise_yaml: str):
     text = "bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(exercise_yaml).strip("\n"), "  ") + "\n"
     path = tmp_path / "t.yaml"
     path.write_text(text, encoding="utf-8")

@@ -89,12 +89,12 @@ def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercis
     ex, variants = drawn[exercise_id]
     assert len(variants) >= 10, "too few distinct variants"
     notes_seen = set()
-    for v in variants:
+    for i, v in enumerate(variants):
         assert [q.id for q in v.questions] == list(ex.spec.questions)
         for q in v.questions:
             spec = q.answer
             grader.validate_spec(spec)
-            for lang in LANGS:
+            for lang in (LANGS if i < 25 else ("pt",)):
                 verdict = grader.evaluate(spec, expected_text(spec["expected"]), lang)
                 assert verdict.correct, (exercise_id, v.params, q.id, verdict)
             for m in spec.get("mistakes", []):

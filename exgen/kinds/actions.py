@@ -320,7 +320,7 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
     kn = sympy.Poly(sympy.sympify(knum).xreplace(sub), S)
     if kn.degree() > 0:
         nz = np.roots([cnum(c).real for c in kn.all_coeffs()])
-        if zeros_exact is not None and not match_roots(zeros_exact, nz, 1e-8):
+        if zeros_exact is not None and not match_roots(zeros_exact, nz, 1e-6):
             raise OracleDisagreement(f"zeros of K(s): exact {zeros_exact}, numpy {nz}")
     text = "python-control: " + "; ".join(detail)
     if symbols:

@@ -38,6 +38,7 @@ from exgen.kinds.routh import (
     roots_en,
     roots_pt,
     table_view,
+    tf_display,
     text,
 )
 from exgen.routh import routh_table
@@ -172,7 +173,7 @@ def _tf_tex(tf: lti.TF) -> str:
     key = (sympy.srepr(tf.num.as_expr()), sympy.srepr(tf.den.as_expr()))
     hit = _TF_TEX.get(key)
     if hit is None:
-        hit = latex(tf.display())
+        hit = latex(tf_display(tf))
         if len(_TF_TEX) > 20000:
             _TF_TEX.clear()
         _TF_TEX[key] = hit
@@ -337,8 +338,8 @@ def build(ctx):
         word_pt = {"Kp": "posição", "Kv": "velocidade", "Ka": "aceleração"}[name]
         word_en = {"Kp": "position", "Kv": "velocity", "Ka": "acceleration"}[name]
         questions.append(_q(ctx, name, spec,
-                            text(ctx, f"Quanto vale a constante de erro de {word_pt} ${_CONST_TEX[name]}$? (Escreva `oo` para infinito.)",
-                                 f"What is the {word_en} error constant ${_CONST_TEX[name]}$? (Write `oo` for infinity.)"),
+                            text(ctx, f"Quanto vale a constante de erro de {word_pt} ${_CONST_TEX[name]}$? (Escreva oo ou ∞ para infinito.)",
+                                 f"What is the {word_en} error constant ${_CONST_TEX[name]}$? (Write oo or ∞ for infinity.)"),
                             {lang: f"${_CONST_TEX[name]} = {lim} = {_val_tex(value)}$" for lang in ctx.languages}, values))
     # --- e_ss
     for qid, kind in [("e_ss", first)] + [(f"e_ss_{k}", k) for k in INPUT_NAMES]:
@@ -393,7 +394,7 @@ def build(ctx):
                           f"That is {Z.upper()}/R = H·G/(1 + H·G); E/R = 1 − {Z.upper()}/R = 1/(1 + H·G).", ctx))
         spec = {"type": "tf", "expected": fmt(lp.E_R.expr), "variable": "s", "names": ["s"], "mistakes": ms}
         questions.append(_q(ctx, "E_R", spec,
-                            text(ctx, "Escreva $E(s)/R(s)$, com $E = R - Z$.", "Write $E(s)/R(s)$, with $E = R - Z$."),
+                            text(ctx, f"Escreva $E(s)/R(s)$, com $E = R - {Z.upper()}$.", f"Write $E(s)/R(s)$, with $E = R - {Z.upper()}$."),
                             {lang: f"$\\frac{{E(s)}}{{R(s)}} = \\frac{{1}}{{1 + H(s)G(s)}} = {_tf_tex(lp.E_R)}$" for lang in ctx.languages}, values))
     if ctx.asked("Y_R"):
         ms = []
@@ -422,8 +423,8 @@ def build(ctx):
                           "y does not follow r: the type of H·G tells how z (not y) behaves with respect to r.", ctx))
         spec = {"type": "number", "expected": fmt(r.y_ss), "mistakes": ms}
         questions.append(_q(ctx, "y_ss", spec,
-                            text(ctx, f"Para $\\hat r(t)$ {_INPUT_WORDS[first][0]} (com {fpt}), para que valor tende $y(t)$? (Escreva `oo` se crescer sem limite.)",
-                                 f"For $\\hat r(t)$ a {_INPUT_WORDS[first][1]} (with {fen}), what does $y(t)$ tend to? (Write `oo` if it grows without bound.)"),
+                            text(ctx, f"Para $\\hat r(t)$ {_INPUT_WORDS[first][0]} (com {fpt}), para que valor tende $y(t)$? (Escreva oo ou ∞ se crescer sem limite.)",
+                                 f"For $\\hat r(t)$ a {_INPUT_WORDS[first][1]} (with {fen}), what does $y(t)$ tend to? (Write oo or ∞ if it grows without bound.)"),
                             {lang: f"$y_{{ss}} = \\lim_{{s \\to 0}} s\\,Y(s) = {_val_tex(r.y_ss)}$" for lang in ctx.languages}, values))
     if ctx.asked("e_y_ss"):
         ms = [mistake("mistake:z-error-for-y", fmt(r.e_ss),
@@ -431,8 +432,8 @@ def build(ctx):
                       "That is the error of z (e = r − z). With sensor dynamics it says nothing about y: compute Ê = R̂ − Y = (1 + G(H − F))/(1 + HG)·R̂.", ctx)]
         spec = {"type": "number", "expected": fmt(r.e_y_ss), "mistakes": ms}
         questions.append(_q(ctx, "e_y_ss", spec,
-                            text(ctx, f"Com {fpt}, quanto vale o erro estacionário $\\hat e_{{ss}}$ de $\\hat e(t) = \\hat r(t) - y(t)$ para $\\hat r(t)$ {_INPUT_WORDS[first][0]}? (Escreva `oo` se crescer sem limite.)",
-                                 f"With {fen}, what is the steady-state error $\\hat e_{{ss}}$ of $\\hat e(t) = \\hat r(t) - y(t)$ for $\\hat r(t)$ a {_INPUT_WORDS[first][1]}? (Write `oo` if it grows without bound.)"),
+                            text(ctx, f"Com {fpt}, quanto vale o erro estacionário $\\hat e_{{ss}}$ de $\\hat e(t) = \\hat r(t) - y(t)$ para $\\hat r(t)$ {_INPUT_WORDS[first][0]}? (Escreva oo ou ∞ se crescer sem limite.)",
+                                 f"With {fen}, what is the steady-state error $\\hat e_{{ss}}$ of $\\hat e(t) = \\hat r(t) - y(t)$ for $\\hat r(t)$ a {_INPUT_WORDS[first][1]}? (Write oo or ∞ if it grows without bound.)"),
                             {lang: f"$\\hat e_{{ss}} = \\lim_{{s \\to 0}} s\\,\\hat E(s) = {_val_tex(r.e_y_ss)}$" for lang in ctx.languages}, values))
     if ctx.asked("y_ss_H"):
         ms = [mistake("mistake:forgot-prefilter", fmt(res_1.y_ss) if res_1.y_ss is not None else "oo",
@@ -440,8 +441,8 @@ def build(ctx):
                       "That is the value without a prefilter (F = 1); with F = H, Y/R̂ = H·G/(1 + H·G).", ctx)]
         spec = {"type": "number", "expected": fmt(res_H.y_ss), "mistakes": ms}
         questions.append(_q(ctx, "y_ss_H", spec,
-                            text(ctx, f"Com o pré-filtro $F(s) = H(s)$ e $\\hat r(t)$ {_INPUT_WORDS[first][0]}, para que valor tende $y(t)$? (Escreva `oo` se crescer sem limite.)",
-                                 f"With the prefilter $F(s) = H(s)$ and $\\hat r(t)$ a {_INPUT_WORDS[first][1]}, what does $y(t)$ tend to? (Write `oo` if it grows without bound.)"),
+                            text(ctx, f"Com o pré-filtro $F(s) = H(s)$ e $\\hat r(t)$ {_INPUT_WORDS[first][0]}, para que valor tende $y(t)$? (Escreva oo ou ∞ se crescer sem limite.)",
+                                 f"With the prefilter $F(s) = H(s)$ and $\\hat r(t)$ a {_INPUT_WORDS[first][1]}, what does $y(t)$ tend to? (Write oo or ∞ if it grows without bound.)"),
                             {lang: f"$y_{{ss}} = {_val_tex(res_H.y_ss)}$" for lang in ctx.languages}, values))
     if ctx.asked("e_y_ss_H"):
         ms = [mistake("mistake:forgot-prefilter", fmt(res_1.e_y_ss) if res_1.e_y_ss is not None else "oo",
@@ -449,8 +450,8 @@ def build(ctx):
                       "That is the error without a prefilter (F = 1); with F = H, Ê/R̂ = E/R = 1/(1 + H·G).", ctx)]
         spec = {"type": "number", "expected": fmt(res_H.e_y_ss), "mistakes": ms}
         questions.append(_q(ctx, "e_y_ss_H", spec,
-                            text(ctx, f"Com o pré-filtro $F(s) = H(s)$, quanto vale $\\hat e_{{ss}}$ para $\\hat r(t)$ {_INPUT_WORDS[first][0]}? (Escreva `oo` se crescer sem limite.)",
-                                 f"With the prefilter $F(s) = H(s)$, what is $\\hat e_{{ss}}$ for $\\hat r(t)$ a {_INPUT_WORDS[first][1]}? (Write `oo` if it grows without bound.)"),
+                            text(ctx, f"Com o pré-filtro $F(s) = H(s)$, quanto vale $\\hat e_{{ss}}$ para $\\hat r(t)$ {_INPUT_WORDS[first][0]}? (Escreva oo ou ∞ se crescer sem limite.)",
+                                 f"With the prefilter $F(s) = H(s)$, what is $\\hat e_{{ss}}$ for $\\hat r(t)$ a {_INPUT_WORDS[first][1]}? (Write oo or ∞ if it grows without bound.)"),
                             {lang: f"$\\hat e_{{ss}} = e_{{ss}} = {_val_tex(res_H.e_y_ss)}$" for lang in ctx.languages}, values))
     if ctx.asked("prefilter"):
         ms = [mistake("mistake:inverse-sensor", fmt(1 / h.expr),
@@ -498,8 +499,8 @@ def _q(ctx, qid, spec, default_prompt, solution, values) -> Question:
 
 def _ess_prompt(ctx, kind, sensor):
     z = "z" if sensor else "y"
-    return text(ctx, f"Qual é o erro estacionário $e_{{ss}}$ de $e(t) = r(t) - {z}(t)$ para ${_INPUT_R[kind]}$ ({_INPUT_WORDS[kind][0]})? (Escreva `oo` se o erro crescer sem limite.)",
-                f"What is the steady-state error $e_{{ss}}$ of $e(t) = r(t) - {z}(t)$ for ${_INPUT_R[kind]}$ (a {_INPUT_WORDS[kind][1]})? (Write `oo` if the error grows without bound.)")
+    return text(ctx, f"Qual é o erro estacionário $e_{{ss}}$ de $e(t) = r(t) - {z}(t)$ para ${_INPUT_R[kind]}$ ({_INPUT_WORDS[kind][0]})? (Escreva oo ou ∞ se o erro crescer sem limite.)",
+                f"What is the steady-state error $e_{{ss}}$ of $e(t) = r(t) - {z}(t)$ for ${_INPUT_R[kind]}$ (a {_INPUT_WORDS[kind][1]})? (Write oo or ∞ if the error grows without bound.)")
 
 
 def _ess_spec(ctx, rr, kind, res_G, sensor) -> dict:

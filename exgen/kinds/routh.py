@@ -282,6 +282,27 @@ def mistake(note: str, expected, pt: str, en: str, ctx, score: float = 0.0) -> d
     return {"expected": expected, "note": note, "score": score, "feedback": text(ctx, pt, en)}
 
 
+def tf_display(tf):
+    """num/den with both factored over the rationals (as lti's display, from Poly.factor_list,
+    which is several times faster than factoring the expression)."""
+    if tf.num.is_zero:
+        return sympy.Integer(0)
+    if not tf.is_numeric or not (tf.num.domain.is_QQ or tf.num.domain.is_ZZ) \
+            or not (tf.den.domain.is_QQ or tf.den.domain.is_ZZ):
+        return tf.display()
+
+    def part(p):
+        c, fs = p.factor_list()
+        return sympy.sympify(c), [f.as_expr() ** m for f, m in fs]
+
+    cn, fn = part(tf.num)
+    cd, fd = part(tf.den)
+    c = cn / cd
+    num = sympy.Mul(c.p, *fn)
+    den = sympy.Mul(c.q, *fd)
+    return num / den if den != 1 else num
+
+
 # ---------------------------------------------------------------------------------------------
 # Routh tables as variant Tables (also used by the ess kind)
 # ---------------------------------------------------------------------------------------------
@@ -513,16 +534,14 @@ def _roots_float(expr, s=S, at=None) -> list[complex]:
     K = at (evaluated exactly when `at` is rational)."""
     import numpy as np
 
-    P = Poly(expr, s)
     if at is None:
+        P = Poly(expr, s)
         coeffs = [float(c) if c.is_Rational else complex(sympy.N(c, 30)) for c in P.all_coeffs()]
     elif sympy.sympify(at).is_Rational:
         x = Fraction(int(at.p), int(at.q))
-        coeffs = []
-        for c in P.all_coeffs():
-            num, den = _qq_pair(c)
-            coeffs.append(float(_horner(num, x) / _horner(den, x)))
+        coeffs = [float(_horner(num, x) / _horner(den, x)) for num, den in _family(expr)]
     else:
+        P = Poly(expr, s)
         xf = sympy.N(at, 30)
         coeffs = [complex(sympy.N(sympy.sympify(c).subs(K, xf), 30)) for c in P.all_coeffs()]
     while coeffs and coeffs[0] == 0:
@@ -550,6 +569,22 @@ def _qq_pair(e):
     return num, den
 
 
+_FAMILY: dict = {}
+
+
+def _family(poly):
+    """The coefficients (highest power of s first) of a polynomial in s and K as Fraction
+    pairs (numerator, denominator coefficients in K), memoized."""
+    key = sympy.srepr(poly)
+    hit = _FAMILY.get(key)
+    if hit is None:
+        hit = [_qq_pair(c) for c in Poly(poly, S).all_coeffs()]
+        if len(_FAMILY) > 4096:
+            _FAMILY.clear()
+        _FAMILY[key] = hit
+    return hit
+
+
 def _horner(cs, x):
     v = Fraction(0)
     for c in cs:
@@ -566,9 +601,7 @@ def _table_in_K_check(res, poly):
     candidates = [_sample_gain((sp,)) for sp in res.set]
     candidates += [sympy.Rational(n, 2) for n in (-7, -1, 1, 3, 9, 25, 61)]
     col = [_qq_pair(e) for e in res.table.first_column]
-    P = Poly(poly, S)
-    n = P.degree()
-    pk = [_qq_pair(c) for c in P.all_coeffs()]
+    pk = _family(poly)
     for K0 in candidates:
         if len(samples) >= 3:
             break
@@ -699,8 +732,8 @@ def _build_param(ctx, G=None, H=None, poly=None):
 
     # ---- values for the templates
     deg = Poly(poly, S).degree()
-    gd = g.display() if g is not None else None
-    hd = h.display() if h is not None else None
+    gd = tf_display(g) if g is not None else None
+    hd = tf_display(h) if h is not None else None
     loop = ""
     if g is not None:
         loop = "K " + (rf"\left({latex(gd)}\right)" if isinstance(gd, sympy.Add) else latex(gd))
@@ -759,8 +792,8 @@ def _build_param(ctx, G=None, H=None, poly=None):
         spec = {"type": "table", "expected": table_expected(tab), "names": ["K"], "aliases": {"k": "K"},
                 "compare": "rows"}
         questions.append(_question(ctx, "table", spec,
-                                   text(ctx, "Complete a tabela de Routh em função de $K$ (uma linha por potência de $s$, da mais alta à mais baixa; linhas separadas por `;` ou por quebras de linha).",
-                                        "Complete the Routh table as a function of $K$ (one row per power of $s$, highest first; rows separated by `;` or line breaks)."),
+                                   text(ctx, "Complete a tabela de Routh em função de $K$ (uma linha por potência de $s$, da mais alta à mais baixa; linhas separadas por ponto e vírgula ou por quebras de linha).",
+                                        "Complete the Routh table as a function of $K$ (one row per power of $s$, highest first; rows separated by semicolons or line breaks)."),
                                    {lang: _table_solution(tab, lang) for lang in ctx.languages}, values))
         tables = (blank_table(ctx, tab),)
 
@@ -1127,10 +1160,10 @@ def _build_numeric(ctx, poly):
                 break
         if ms:
             spec["mistakes"] = ms
-        how_pt = ("uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por `;` ou quebras de linha; "
-                  "escreva $\\varepsilon$ como `eps` e, para uma linha de zeros, a linha que a substitui")
-        how_en = ("one row per power of $s$, highest first, rows separated by `;` or line breaks; "
-                  "write $\\varepsilon$ as `eps` and, for a row of zeros, the row that replaces it")
+        how_pt = ("uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por ponto e vírgula ou quebras de linha; "
+                  "escreva $\\varepsilon$ como eps e, para uma linha de zeros, a linha que a substitui")
+        how_en = ("one row per power of $s$, highest first, rows separated by semicolons or line breaks; "
+                  "write $\\varepsilon$ as eps and, for a row of zeros, the row that replaces it")
         if compare == "signs":
             how_pt += "; basta a primeira coluna"
             how_en += "; the first column is enough"

@@ -1,0 +1,261 @@
+"""Kind `disturbance`: y_ss under P/PI/PD/PID on K0/(Ts + 1) with step r, d_u, d_y, d_n — the shipped
+bank over many seeds, and the course notes' four examples as fixed cases."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import pytest
+
+import grader
+from exgen import bank
+from exgen.render import markdown
+from exgen.sampling import draw_variant
+from exgen.variant import ProblemSet, Student, StudentSheet
+
+BANK = Path(__file__).resolve().parents[1] / "banks" / "disturbance.yaml"
+SEEDS = 200
+
+
+# ---------------------------------------------------------------------------- helpers
+
+
+def answer_text(spec: dict, value) -> str:
+    """What a student would type for a value of the key (assignments as `K_P = 9, K_D = 2`)."""
+    if isinstance(value, dict):
+        return ", ".join(f"{k} = {v}" for k, v in value.items())
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    return str(value)
+
+
+def draw_all(path: Path, seeds: int) -> dict:
+    b = bank.load_bank(path)
+    out = {}
+    for ex in b.exercises:
+        out[ex.id] = [draw_variant(ex, course_seed="tests", set_id="kinds", student_id=f"s{i:03d}").variant
+                      for i in range(seeds)]
+    return out
+
+
+def check_grading(variants) -> tuple[int, int]:
+    """Every expected value is graded correct; every listed mistake is graded as that mistake.
+    Identical specs (same draw) are graded once."""
+    seen = set()
+    n_expected = n_mistakes = 0
+    for v in variants:
+        for q in v.questions:
+            spec = q.answer
+            key = repr(sorted(spec.items(), key=lambda kv: kv[0]))
+            if key in seen:
+                continue
+            seen.add(key)
+            verdict = grader.evaluate(spec, answer_text(spec, spec["expected"]))
+            assert verdict.correct and verdict.score == 1, (v.exercise, v.params, q.id, spec["expected"], verdict)
+            n_expected += 1
+            for m in spec.get("mistakes", []):
+                verdict = grader.evaluate(spec, answer_text(spec, m["expected"]))
+                assert verdict.note == m["note"] and not verdict.correct, (v.exercise, v.params, q.id, m, verdict)
+                assert verdict.score == m["score"]
+                n_mistakes += 1
+    return n_expected, n_mistakes
+
+
+def check_texts(variants, languages=("pt", "en")) -> None:
+    for v in variants:
+        texts = [v.statement, v.title] + [q.prompt for q in v.questions] + [q.solution for q in v.questions]
+        texts += [s.title for s in v.steps] + [s.body for s in v.steps] + [f.caption for f in v.figures]
+        for m in (m for q in v.questions for m in q.answer.get("mistakes", [])):
+            texts.append(m["feedback"])
+        for text in texts:
+            assert set(text) == set(languages), text
+            for lang in languages:
+                assert text[lang].strip() and "{{" not in text[lang] and "{%" not in text[lang], text
+        assert v.checks, f"{v.exercise}: no oracle check recorded"
+        names = {f.name for f in v.figures}
+        assert all(s.figure is None or s.figure in names for s in v.steps)
+
+
+def render_all(variants) -> None:
+    sheet = StudentSheet(Student("s001"), tuple(variants))
+    pset = ProblemSet(id="t", title={"pt": "t", "en": "t"}, languages=("pt", "en"), sheets=(sheet,))
+    for lang in ("pt", "en"):
+        assert markdown.render_problems(pset, sheet, lang)
+        assert markdown.render_solutions(pset, sheet, lang)
+
+
+def one_variant(tmp_path: Path, exercise_yaml: str):
+    text = "bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(exercise_yaml).strip("\n"), "  ") + "\n"
+    path = tmp_path / "t.yaml"
+    path.write_text(text, encoding="utf-8")
+    b = bank.load_bank(path)
+    return draw_variant(b.exercises[0], course_seed="t", set_id="t", student_id="s").variant
+
+
+def by_id(variant):
+    return {q.id: q.answer for q in variant.questions}
+
+
+# ---------------------------------------------------------------------------- the shipped bank
+
+
+@pytest.fixture(scope="module")
+def drawn():
+    return draw_all(BANK, SEEDS)
+
+
+def test_bank_has_the_four_notes_examples(drawn):
+    b = bank.load_bank(BANK)
+    examples = {ex.spec.setup["controller"] for ex in b.exercises if ex.id.startswith("example-")}
+    assert examples == {"P", "PI", "PD", "PID"}
+    for ex in b.exercises:
+        if ex.id.startswith("example-"):
+            assert ex.spec.filters.get("stable_nominal") is True
+            assert len(drawn[ex.id]) == SEEDS and len({v.key for v in drawn[ex.id]}) > 100
+
+
+@pytest.mark.parametrize("exercise", ["example-1-p", "example-2-pi", "example-3-pd", "example-4-pid",
+                                      "p-symbolic-large-gain", "pd-large-gain", "pi-symbolic-gains"])
+def test_exercise_over_many_seeds(drawn, exercise):
+    variants = drawn[exercise]
+    check_texts(variants)
+    n_expected, n_mistakes = check_grading(variants)
+    assert n_expected > 0 and n_mistakes > 0
+    assert all(any(c.name == "dcgain" for c in v.checks) for v in variants)
+    render_all(variants[:5])
+
+
+def test_integral_action_rejects_load_and_output_steps(drawn):
+    for exercise, rejected in (("example-1-p", "none"), ("example-2-pi", "du_dy"), ("example-3-pd", "none"),
+                               ("example-4-pid", "du_dy"), ("pi-symbolic-gains", "du_dy")):
+        for v in drawn[exercise]:
+            a = by_id(v)
+            if "rejected" in a:
+                assert a["rejected"]["expected"] == rejected
+            for d in ("du", "dy", "dn"):
+                if f"rejects_{d}" in a:
+                    want = "yes" if (rejected == "du_dy" and d != "dn") else "no"
+                    assert a[f"rejects_{d}"]["expected"] == want
+
+
+def test_pd_said_to_reject_the_load_step_is_a_known_mistake(drawn):
+    for v in drawn["example-3-pd"][:50]:
+        a = by_id(v)
+        verdict = grader.evaluate(a["rejects_du"], "sim", lang="pt")
+        assert verdict.note == "mistake:pd-rejects-du" and verdict.score == 0
+        assert "integrador" in verdict.feedback
+        assert grader.evaluate(a["rejected"], "du_dy").note == "mistake:pd-rejects-du"
+        assert grader.evaluate(a["rejected"], "nenhum", lang="pt").correct
+
+
+def test_figures_show_the_disturbances_one_after_the_other(drawn):
+    v = drawn["example-2-pi"][0]
+    fig = next(f for f in v.figures if f.name == "disturbances")
+    y = fig.data["series"][0]["y"]
+    r = fig.data["series"][1]["y"][0]
+    from fractions import Fraction
+
+    dn = float(Fraction(v.params["n0"]))
+    assert abs(y[-1] - (r - dn)) < 1e-2 * max(1.0, abs(r))  # PI: y -> r - d_n
+
+
+# ---------------------------------------------------------------------------- the notes, as fixed cases
+
+
+def _notes(tmp_path, controller, questions, extra=""):
+    return one_variant(tmp_path, f"""
+    - id: ex
+      kind: disturbance
+      title: {{pt: Exemplo, en: Example}}
+      setup: {{controller: {controller}, plant: "K_0/(T s + 1)"{extra}}}
+      questions: {questions}
+      statement: {{pt: "$P(s) = {{{{ plant }}}}$, ${{{{ controller }}}}$", en: "$P(s) = {{{{ plant }}}}$"}}
+    """)
+
+
+# juxtaposition binds tighter than "/" in the grader's syntax: a/(b) c is a/(b c), so write the "*"
+P_YSS = "K_0/(1 + K_0 K_P)*d_u + K_0 K_P/(1 + K_0 K_P)*(r - d_n) + 1/(1 + K_0 K_P)*d_y"
+
+
+def test_notes_example_1_p(tmp_path):
+    v = _notes(tmp_path, "P", "{y_ss: 1, tf_du: 1, tf_r: 1, tf_dy: 1, tf_dn: 1, rejects_du: 1, rejects_dn: 1, "
+                              "large_gain: 1, large_gain_approx: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], P_YSS).correct
+    assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_r"], "K_0 K_P/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_dy"], "(T s + 1)/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_dn"], "-K_0 K_P/(T s + 1 + K_0 K_P)").correct
+    assert a["rejects_du"]["expected"] == "no" and a["rejects_dn"]["expected"] == "no"
+    assert grader.evaluate(a["large_gain"], "r - d_n").correct
+    assert grader.evaluate(a["large_gain_approx"], "d_u/K_P + (r - d_n) + d_y/(K_0 K_P)").correct
+    # known wrong answers
+    assert grader.evaluate(a["y_ss"], "r").note == "mistake:y-equals-r"
+    assert grader.evaluate(a["y_ss"], "r - d_n").note == "mistake:large-gain-limit"
+    assert grader.evaluate(a["large_gain"], "r").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["rejects_dn"], "yes").note == "mistake:dn-rejected"
+
+
+def test_notes_example_2_pi(tmp_path):
+    v = _notes(tmp_path, "PI", "{y_ss: 1, tf_du: 1, tf_dy: 1, rejected: 1, rejects_dn: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], "r - d_n").correct
+    assert grader.evaluate(a["tf_du"], "K_0 s/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["tf_dy"], "s (T s + 1)/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["rejected"], "d_u and d_y").correct
+    assert grader.evaluate(a["rejected"], "all").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["rejects_dn"], "sim", lang="pt").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["y_ss"], "r").note == "mistake:y-equals-r"
+
+
+def test_notes_example_3_pd(tmp_path):
+    v = _notes(tmp_path, "PD", "{y_ss: 1, tf_du: 1, rejects_du: 1, rejected: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], P_YSS).correct  # the same as with P
+    assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 (K_P + K_D s))").correct
+    assert a["rejects_du"]["expected"] == "no"
+    assert grader.evaluate(a["rejects_du"], "yes").note == "mistake:pd-rejects-du"
+    assert grader.evaluate(a["y_ss"], "K_0 K_P/(1 + K_0 K_P)*(r - d_n) + d_y/(1 + K_0 K_P)").note \
+        == "mistake:pd-rejects-du"
+
+
+def test_notes_example_4_pid(tmp_path):
+    v = _notes(tmp_path, "PID", "{y_ss: 1, tf_du: 1, characteristic: 1, rejected: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], "r - d_n").correct
+    assert grader.evaluate(a["tf_du"], "K_0 s/((K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["characteristic"], "(K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I").correct
+    assert a["rejected"]["expected"] == "du_dy"
+
+
+def test_numeric_p_example(tmp_path):
+    v = one_variant(tmp_path, """
+    - id: p
+      kind: disturbance
+      title: {pt: P, en: P}
+      setup: {controller: P, plant: "2/(s + 1)", KP: 4, r: 1, du: 1, dy: 1, dn: 0}
+      filters: {stable_nominal: true}
+      questions: {y_ss: 1, rejected: 1}
+      statement: {pt: "${{ amplitudes }}$", en: "${{ amplitudes }}$"}
+    """)
+    a = by_id(v)
+    assert a["y_ss"]["expected"] == "11/9"  # 2/9 + 8/9 + 1/9
+    assert grader.evaluate(a["y_ss"], "1,2222", lang="pt").correct
+    assert grader.evaluate(a["y_ss"], "1").note == "mistake:y-equals-r"
+    assert a["rejected"]["expected"] == "none"
+
+
+def test_unstable_numeric_loop_is_rejected(tmp_path):
+    from exgen.sampling import Unsatisfiable
+
+    with pytest.raises(Unsatisfiable, match="stable_nominal"):
+        one_variant(tmp_path, """
+        - id: u
+          kind: disturbance
+          title: {pt: U, en: U}
+          setup: {controller: P, plant: "2/(s + 1)", KP: -1}
+          filters: {stable_nominal: true}
+          questions: {y_ss: 1}
+          statement: {pt: "x", en: "x"}
+        """)
