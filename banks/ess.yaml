@@ -17,9 +17,7 @@ exercises:
       k: {int: [2, 12]}
       a: {int: [1, 4]}
       b: {int: [2, 6]}
-      c: {int: [3, 8]}
-    constraints:
-      - b < c
+      c: {int: [b + 1, 8]}
     setup:
       G: "k (s + a)/(s^n (s + b) (s + c))"
       input: [step, ramp, parabola]
@@ -137,10 +135,8 @@ exercises:
     title: {pt: Primeiro a estabilidade, en: Stability first}
     params:
       a: {int: [1, 4]}
-      b: {int: [2, 6]}
+      b: {int: [a + 1, 6]}
       k: {int: [2, 90]}
-    constraints:
-      - a < b
     setup:
       G: "k/(s (s + a) (s + b))"
       input: ramp

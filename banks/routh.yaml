@@ -15,9 +15,7 @@ exercises:
     params:
       a: {int: [1, 4]}
       b: {int: [1, 4]}
-      c: {int: [4, 12]}
-    constraints:
-      - c - b > a
+      c: {int: [a + b + 1, 12]}
     setup:
       G: "(s + a)/(s (s - b) (s + c))"
     filters:
@@ -74,11 +72,8 @@ exercises:
     title: {pt: Faixa de K com limite inferior negativo, en: Range of K with a negative lower bound}
     params:
       a: {int: [1, 5]}
-      b: {int: [2, 8]}
-      c: {int: [3, 10]}
-    constraints:
-      - a < b
-      - b < c
+      b: {int: [a + 1, a + 5]}
+      c: {int: [b + 1, b + 6]}
     setup:
       G: "1/((s + a) (s + b) (s + c))"
     filters:

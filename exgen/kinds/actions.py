@@ -32,6 +32,7 @@ from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
     S,
+    CONTROLLER_TEX,
     Kit,
     approx_tex,
     bank_error,
@@ -222,7 +223,7 @@ def build(ctx) -> Variant:
     checks = _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, step, symbolic, knum)
 
     values = {
-        "plant": tex(plant), "controller": f"K(s) = {tex(_controller_display(kind))}",
+        "plant": tf_tex(plant), "controller": f"K(s) = {CONTROLLER_TEX[kind]}",
         "controller_name": kit.t(*_NAMES[kind]), "action": kind,
         "KP": tex(kp), "KI": tex(ki), "KD": tex(kd),
         "gains": ",\\ ".join(f"{n} = {tex(v)}" for n, v in (("K_P", kp), ("K_I", ki), ("K_D", kd))
@@ -240,10 +241,6 @@ def build(ctx) -> Variant:
         statement=ctx.render(ctx.exercise.statement, **values), questions=tuple(qs),
         steps=tuple(steps), figures=tuple(figures), checks=tuple(checks),
     )
-
-
-def _controller_display(kind: str):
-    return {"P": KP, "PI": KP + KI / S, "PD": KP + KD * S, "PID": KP + KI / S + KD * S}[kind]
 
 
 # ---------------------------------------------------------------------------------- oracle
@@ -596,10 +593,10 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
     t = kit.t
     L = kit.langs
     steps, figures = [], []
-    Kd = _controller_display(kind)
     steps.append(Step(
         title=t("Ramo direto", "Forward path"),
-        body=kit.same_text(f"$$G(s) = K(s)P(s) = \\left({tex(Kd)}\\right){tex(P.expr)} = {tex(G.display())}$$"),
+        body=kit.same_text(f"$$K(s) = {CONTROLLER_TEX[kind]} = {tex(K.display())}, \\qquad "
+                           f"G(s) = K(s)P(s) = {tex(G.display())}$$"),
     ))
     body = {}
     for lang in L:

@@ -40,11 +40,11 @@ from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
     S,
+    CONTROLLER_TEX,
     Kit,
     approx_tex,
     bank_error,
     cand,
-    check_asked,
     close,
     cnum,
     distinct_mistakes,
@@ -53,13 +53,13 @@ from exgen.kinds.pd import (
     make_question,
     memoized,
     mistakes_spec,
-    rational,
     same_expr,
     same_number,
     same_plain,
     simulate,
     float_coeffs,
     tex,
+    tf_tex,
 )
 from exgen.variant import Figure, OracleCheck, Step, Variant
 
@@ -231,7 +231,7 @@ def build(ctx) -> Variant:
                                      du="d_u", dy="d_y", dn="d_n").items() if v in name_list}
     numeric_amps = {k: v for k, v in amps.items() if not v.free_symbols}
     values = {
-        "plant": tex(plant), "controller": f"K(s) = {tex(_controller(kind, KP, KI, KD))}",
+        "plant": tf_tex(plant), "controller": f"K(s) = {CONTROLLER_TEX[kind]}",
         "controller_name": kit.t(*_NAMES[kind]), "action": kind,
         "gains": ",\\ ".join(f"{n} = {tex(gains[n.replace('_', '')])}" for n in ("K_P", "K_I", "K_D")
                              if n.replace("_", "") in _USES[kind] and not gains[n.replace("_", "")].free_symbols),
@@ -482,12 +482,12 @@ def _questions(ctx, kit, kind, values, rtol, res, lg, amps, names, aliases, kp):
         options = [{"id": oid, "label": kit.t(*lab)} for oid, lab in _OPTIONS.items()]
         spec = {"type": "choice", "expected": expected, "options": options,
                 "mistakes": mistakes_spec(kit, kept, lambda v: v)}
-        lines = {lang: "\n".join(f"- ({oid}) {lab[0] if lang == 'pt' else lab[1]}" for oid, lab in _OPTIONS.items())
+        lines = {lang: "; ".join(f"({oid}) {lab[0] if lang == 'pt' else lab[1]}" for oid, lab in _OPTIONS.items())
                  for lang in L}
-        prompt = {lang: (("Quais distúrbios em degrau são rejeitados (não afetam $y_{ss}$)? Escolha uma opção:\n\n"
+        prompt = {lang: (("Quais distúrbios em degrau são rejeitados (não afetam $y_{ss}$)? Escolha uma opção: "
                           if lang == "pt" else
-                          "Which step disturbances are rejected (do not affect $y_{ss}$)? Choose one option:\n\n")
-                         + lines[lang]) for lang in L}
+                          "Which step disturbances are rejected (do not affect $y_{ss}$)? Choose one option: ")
+                         + lines[lang] + ".") for lang in L}
         label = _OPTIONS[expected]
         sol = t(f"({expected}) {label[0]}.", f"({expected}) {label[1]}.")
         qs.append(make_question(ctx, kit, "rejected", prompt, spec, sol, values))

@@ -92,7 +92,51 @@ def tex(value) -> str:
 
 @functools.lru_cache(maxsize=4096)
 def _tex(value) -> str:
-    return sympy.latex(value, imaginary_unit="j")
+    # SymPy orders the factors alphabetically (omega_n zeta); the course writes zeta omega_n
+    return sympy.latex(value, imaginary_unit="j").replace("\\omega_{n} \\zeta", "\\zeta \\omega_{n}")
+
+
+def _coeff_tex(c, k: int) -> str:
+    """LaTeX of the coefficient c of s^k, sign excluded (c > 0 or symbolic)."""
+    if k == 0:
+        return tex(c)
+    if c == 1:
+        return ""
+    text = tex(c)
+    if isinstance(c, sympy.Add):
+        return f"\\left({text}\\right)"
+    return text + " "
+
+
+def poly_tex(p, var=S) -> str:
+    """A polynomial in s as written in the notes: highest power first, coefficients in front
+    (3/2 s + 1, not 3s/2 + 1)."""
+    p = p if isinstance(p, sympy.Poly) else sympy.Poly(p, var)
+    parts = []
+    for (k,), c in p.terms():
+        c = sympy.sympify(c)
+        neg = c.could_extract_minus_sign()
+        body = _coeff_tex(-c if neg else c, k)
+        power = "" if k == 0 else (var.name if k == 1 else f"{var.name}^{{{k}}}")
+        term = body + power
+        if not parts:
+            parts.append(("-" if neg else "") + term)
+        else:
+            parts.append((" - " if neg else " + ") + term)
+    return "".join(parts) or "0"
+
+
+def tf_tex(expr, var=S) -> str:
+    """A rational function of s written as the bank wrote it (numerator over denominator, each
+    a polynomial with coefficients in front); falls back to SymPy's LaTeX."""
+    expr = sympy.sympify(expr)
+    num, den = sympy.fraction(expr)
+    try:
+        if den == 1:
+            return poly_tex(num, var)
+        return f"\\frac{{{poly_tex(num, var)}}}{{{poly_tex(den, var)}}}"
+    except (sympy.PolynomialError, sympy.GeneratorsNeeded):
+        return tex(expr)
 
 
 def dec(value, lang: str, digits: int = 4) -> str:
@@ -115,10 +159,6 @@ def _g(x: float, digits: int) -> str:
         mant, ex = text.split("e")
         return f"{mant} \\cdot 10^{{{int(ex)}}}"
     return text
-
-
-def is_rational(value) -> bool:
-    return sympy.sympify(value).is_Rational is True
 
 
 def approx_tex(value, lang: str) -> str:
@@ -325,13 +365,6 @@ def gain_aliases(*names: str) -> dict:
     return out
 
 
-def control():
-    """python-control, imported on first use (for figures and numeric checks)."""
-    from exgen import oracle
-
-    return oracle._lp_ctl()
-
-
 def float_coeffs(poly_expr, var=S) -> list[float]:
     p = poly_expr if isinstance(poly_expr, sympy.Poly) else sympy.Poly(poly_expr, var)
     return [cnum(c).real for c in p.all_coeffs()]
@@ -532,6 +565,14 @@ def readable(answer: dict) -> dict:
             del mistakes[int(m.group(1))]
             answer["mistakes"] = mistakes
     raise Reject("key_unreadable", str(answer.get("id", "")))  # pragma: no cover
+
+
+CONTROLLER_TEX = {
+    "P": "K_P",
+    "PI": "K_P + \\frac{K_I}{s}",
+    "PD": "K_P + K_D s",
+    "PID": "K_P + \\frac{K_I}{s} + K_D s",
+}
 
 
 def make_question(ctx, kit: Kit, qid: str, default_prompt: dict, answer: dict, solution: dict,
@@ -837,7 +878,7 @@ def build(ctx) -> Variant:
     # ---- statement values
     K_tex = "K(s) = K_P + K_D s"
     values = {
-        "plant": tex(plant), "controller": K_tex,
+        "plant": tf_tex(plant), "controller": K_tex,
         "zeta": tex(zeta), "wn": tex(wn), "KP": tex(kp), "KD": tex(kd),
         "overshoot": _tex_or_blank(spec_given.get("Mp", 100 * mp_frac if mp_frac is not None else None)),
         "peak_time": _tex_or_blank(spec_given.get("tp", tp)),

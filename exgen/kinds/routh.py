@@ -31,7 +31,7 @@ from exgen import lti
 from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.routh import EPSILON, CaseI, CaseII, routh_table
-from exgen.stability import Span, set_from_condition, stability_range, to_realset
+from exgen.stability import set_from_condition, stability_range, to_realset
 from exgen.variant import Figure, OracleCheck, Question, Step, Table, TableRow, Variant
 
 NAME = "routh"
@@ -371,15 +371,17 @@ def _where(ctx, key: str) -> str | None:
     return ctx.exercise.locations.get(key) or ctx.exercise.locations.get("") or None
 
 
-def cached_build(build_fn):
+def cached_build(build_fn, size: int = 256):
     """Memoize a kind's build over (exercise, drawn parameters): a build is deterministic, and
     the sampler draws the same parameters many times (students, `exgen validate`). A Reject or
-    an OracleDisagreement is remembered too."""
+    an OracleDisagreement is remembered too. Least recently used entries go first (a variant
+    with figures holds some 100 kB of floats)."""
     import copy
     import json
+    from collections import OrderedDict
     from dataclasses import replace
 
-    cache: dict = {}
+    cache: OrderedDict = OrderedDict()
 
     def wrapper(ctx):
         ex = ctx.exercise
@@ -396,9 +398,11 @@ def cached_build(build_fn):
                 hit = ("ok", build_fn(ctx))
             except (Reject, OracleDisagreement) as exc:
                 hit = ("raise", exc)
-            if len(cache) >= 4096:
-                cache.clear()
             cache[key] = hit
+            while len(cache) > size:
+                cache.popitem(last=False)
+        else:
+            cache.move_to_end(key)
         kind, value = hit
         if kind == "raise":
             if isinstance(value, Reject):
@@ -418,7 +422,6 @@ def cached_build(build_fn):
 def build(ctx):
     """Solve, verify with the oracles, build the Variant (see the module docstring)."""
     setup = ctx.exercise.setup
-    filters = ctx.exercise.filters
     if "K" in ctx.params:
         raise UserError(f"{ctx.exercise.id}: 'K' is the gain of kind routh; use another parameter name",
                         _where(ctx, "params.K"))
@@ -426,12 +429,12 @@ def build(ctx):
         G = ctx.expr("G")
         H = ctx.expr("H") if "H" in setup else None
         return _build_param(ctx, G=G, H=H)
-    poly = sympy.expand(ctx.expr("poly", ("s", "K")))
-    if poly.has(K):
-        return _build_param(ctx, poly=poly)
     if "H" in setup:
         raise UserError(f"{ctx.exercise.id}.setup.H: a sensor goes with G (the loop 1 + K·G·H)",
                         _where(ctx, "setup.H"))
+    poly = sympy.expand(ctx.expr("poly", ("s", "K")))
+    if poly.has(K):
+        return _build_param(ctx, poly=poly)
     return _build_numeric(ctx, poly)
 
 
@@ -454,7 +457,7 @@ def _check_questions(ctx, allowed_mode: str):
 
 
 def _crossings(res):
-    """Positive gains where a pair of roots crosses the axis at w > 0, on the boundary."""
+    """Positive gains where a pair of roots crosses the imaginary axis at w > 0."""
     out = []
     for c in res.critical:
         if "axis-pair" not in c.kinds:
