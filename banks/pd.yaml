@@ -11,8 +11,8 @@ exercises:
     kind: pd
     title: {pt: PD para a planta 1/(s² + s), en: PD for the plant 1/(s² + s)}
     params:
-      z: {rational: ["0.4", "0.9"], step: 0.05}
-      w: {int: [2, 9]}
+      z: {rational: ["0.4", "0.9"], step: 0.02}
+      w: {rational: [2, 12], step: 0.5}
     setup:
       plant: "1/(s^2 + s)"
       given: zeta_wn

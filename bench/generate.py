@@ -40,8 +40,10 @@ def _child(args) -> None:
         progress=False,
     )
     wall = time.perf_counter() - t0
-    me = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    self_usage = resource.getrusage(resource.RUSAGE_SELF)
+    kids_usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    me, kids = self_usage.ru_maxrss, kids_usage.ru_maxrss
+    cpu = sum(u.ru_utime + u.ru_stime for u in (self_usage, kids_usage))
     digest = hashlib.sha256()
     for p in sorted(Path(args.out).rglob("*")):
         if p.is_file():
@@ -49,6 +51,8 @@ def _child(args) -> None:
             digest.update(p.read_bytes())
     print(json.dumps({
         "inner_s": wall,
+        "cpu_s": cpu,
+        "loadavg": os.getloadavg()[0],
         "maxrss_main_kb": me,
         "maxrss_worker_kb": kids,
         "files": len(summary.all_files) + 1,
@@ -92,10 +96,14 @@ def main(argv=None) -> int:
     first = rows[0]
     print(f"exgen generate: {args.students} students x {first['exercises']} exercises "
           f"({first['questions']} questions), formats {args.formats}; {os.cpu_count()} CPUs")
-    print(f"{'jobs':>4}  {'wall s':>7}  {'generate s':>10}  {'peak MB main':>12}  {'peak MB worker':>14}  {'files':>5}")
+    print(f"{'jobs':>4}  {'wall s':>7}  {'generate s':>10}  {'CPU s':>6}  {'peak MB main':>12}  "
+          f"{'peak MB worker':>14}  {'files':>5}  {'load':>4}")
     for r in rows:
-        print(f"{r['jobs']:>4}  {r['wall_s']:>7.1f}  {r['inner_s']:>10.1f}  {r['maxrss_main_kb'] / 1024:>12.0f}  "
-              f"{r['maxrss_worker_kb'] / 1024:>14.0f}  {r['files']:>5}")
+        print(f"{r['jobs']:>4}  {r['wall_s']:>7.1f}  {r['inner_s']:>10.1f}  {r['cpu_s']:>6.1f}  "
+              f"{r['maxrss_main_kb'] / 1024:>12.0f}  {r['maxrss_worker_kb'] / 1024:>14.0f}  {r['files']:>5}  "
+              f"{r['loadavg']:>4.1f}")
+    print("wall s: the whole process (imports included); generate s: inside generate(); CPU s: user+system "
+          "of the process and its workers; load: 1-minute load average at the end (other work on the machine)")
     same = len({r["digest"] for r in rows}) == 1
     print("outputs byte-identical across --jobs: " + ("yes" if same else "NO"))
     return 0 if same else 1

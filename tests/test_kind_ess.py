@@ -288,3 +288,32 @@ exercises:
     path.write_text(path.read_text().replace("input: ramp", "input: rampa"))
     with pytest.raises(UserError, match="step, ramp or parabola"):
         bank.load_bank(path)
+
+
+def test_a_prefilter_given_in_the_setup(tmp_path):
+    path = tmp_path / "f.yaml"
+    path.write_text("""\
+bank: f
+exercises:
+  - id: e
+    kind: ess
+    title: {pt: T, en: T}
+    params:
+      k: {int: [2, 9]}
+    setup: {G: "k/(s + 1)", H: "(s + 1)/(s (s + 50))", F: "(s + 1)/(s (s + 50))", input: [ramp, step]}
+    questions: {y_ss: 1, e_y_ss: 1, e_ss: 1, e_ss_step: 1}
+    statement: {pt: "$F = {{ F }}$, {{ inputs }}", en: "$F = {{ F }}$, {{ inputs }}"}
+""")
+    ex = bank.load_bank(path).exercises[0]
+    ctx = BuildContext(exercise=ex.spec, params={"k": sympy.Integer(4)}, languages=LANGS, helpers=ContextHelpers(ex))
+    v = kind.build.__wrapped__(ctx)
+    assert v.statement["pt"].endswith("rampa unitária e degrau unitário")
+    # F = H: e^ = e, so e^_ss = 1/Kv = 50/4 for the ramp, and y grows with it
+    assert [answer(v, q)["expected"] for q in ("y_ss", "e_y_ss", "e_ss", "e_ss_step")] == ["oo", "25/2", "25/2", "0"]
+    # an unstable prefilter leaves y without a limit: the draw is rejected
+    path.write_text(path.read_text().replace('F: "(s + 1)/(s (s + 50))"', 'F: "1/(s - 1)"'))
+    ex = bank.load_bank(path).exercises[0]
+    ctx = BuildContext(exercise=ex.spec, params={"k": sympy.Integer(4)}, languages=LANGS, helpers=ContextHelpers(ex))
+    with pytest.raises(Reject) as info:
+        kind.build.__wrapped__(ctx)
+    assert info.value.filter_name == "prefilter"

@@ -57,6 +57,7 @@ from exgen.kinds.pd import (
     simulate,
     step_figure,
     tex,
+    tf_tex,
     tf_value,
 )
 from exgen.variant import OracleCheck, Step, Variant
