@@ -11,7 +11,7 @@ exercises:
     kind: pd
     title: {pt: PD para a planta 1/(s² + s), en: PD for the plant 1/(s² + s)}
     params:
-      z: {rational: ["0.4", "0.9"], step: 0.02}
+      z: {rational: ["0.4", "0.9"], step: 0.05}
       w: {rational: [2, 12], step: 0.5}
     setup:
       plant: "1/(s^2 + s)"
@@ -21,7 +21,7 @@ exercises:
     filters:
       positive_gains: true
       zeta_range: ["0.4", "0.9"]
-      max_denominator: 400
+      max_denominator: 3000
     questions:
       gains: 2
       zero: 1
