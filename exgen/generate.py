@@ -485,6 +485,7 @@ def generate(
     out_dir: str | os.PathLike = DEFAULT_OUT,
     jobs: int = 1,
     progress: bool | None = None,
+    variants: int = 20,
 ) -> Summary:
     """Draw every student's variants of a set and write them in every format asked for.
 
@@ -522,6 +523,16 @@ def generate(
         roster = anonymous_students(count if count is not None else DEFAULT_COUNT)
 
     pset, reports = build_problem_set(recipe, roster, course_seed, languages=langs, jobs=jobs, progress=progress)
+    moodle_pset = None
+    if "moodle" in fmts:
+        # Moodle gets N pre-generated variants per exercise (pseudo-students v001..), as R/exams
+        # does; students then draw one at random inside Moodle.
+        if not isinstance(variants, int) or variants < 1:
+            raise UserError(f"--variants: expected a positive number, got {variants}")
+        width = max(3, len(str(variants)))
+        pool_ids = [Student(id=f"v{i:0{width}d}") for i in range(1, variants + 1)]
+        moodle_pset, _ = build_problem_set(recipe, pool_ids, course_seed, languages=langs, jobs=jobs,
+                                           progress=progress)
 
     summary = Summary(
         set_id=recipe.id,
@@ -543,7 +554,9 @@ def generate(
     try:
         for fmt in fmts:
             module = renderers[fmt]
-            if fmt == "pdf" and jobs > 1:
+            if fmt == "moodle":
+                written = module.write(moodle_pset, out)
+            elif fmt == "pdf" and jobs > 1:
                 written = module.write(pset, out, jobs=jobs)
             elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
                 if pool is None:
@@ -602,6 +615,7 @@ def generate_command(args) -> int:
         formats=getattr(args, "format", None) or DEFAULT_FORMATS,
         out_dir=getattr(args, "out", None) or DEFAULT_OUT,
         jobs=getattr(args, "jobs", None) or 1,
+        variants=getattr(args, "variants", None) or 20,
     )
     text = summary.text()
     sys.stdout.write(text)

@@ -131,6 +131,11 @@ def _refine_cluster(cm: list, z0: complex, m: int, dps: int):
                 break
         else:
             return None
+        for _ in range(2):  # converged: two more (quadratic) steps reach working precision
+            dz = _mp.polyval(fp, z)
+            if dz == 0:
+                break
+            z -= _mp.polyval(f, z) / dz
         az = max(1, abs(z))
         for d in ders[:m]:
             size = sum(abs(c) * az ** (len(d) - 1 - i) for i, c in enumerate(d))
@@ -511,9 +516,11 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
         a, status = _alpha_at_mp(coeffs, dco, Kv)
         if status != "ok":
             return None, status
-        if abs(a) < _mp.mpf(10) ** -40:
+        # at 40 digits a root on the axis shows |a| ~ 1e-33 or less; anything below 1e-20 is
+        # recomputed at 100 digits, where an axis root gives |a| < 1e-50
+        if abs(a) < _mp.mpf(10) ** -20:
             a2, _st = _alpha_at_mp(coeffs, dco, Kv, dps=100)
-            if a2 is None or abs(a2) < _mp.mpf(10) ** -90:
+            if a2 is None or abs(a2) < _mp.mpf(10) ** -50:
                 return (False if expect is False else None), "axis"
             a = a2
         return bool(a < 0), "ok"

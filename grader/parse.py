@@ -680,6 +680,47 @@ def _prepare(text, ctx: _Ctx, keep_newlines: bool = False) -> list[tuple]:
 # ("f", name, [args], pos)   function call     ("pm", a)             ±a inside a sum
 
 _CONST_H = {"pi": 1.0, "E": 1.0, "I": 0.0, "oo": 0.0}
+_CONST_F = {"pi": math.pi, "E": math.e}
+_FUNC_F = {"sqrt": math.sqrt, "exp": math.exp, "log": math.log, "ln": math.log, "sin": math.sin,
+           "cos": math.cos, "tan": math.tan, "atan": math.atan, "abs": abs}
+
+
+def _float_value(node) -> float | None:
+    """The value of a symbol-free node of our own (already bounded) tree in floating point, or
+    None when it is not a finite real; an overflow gives inf. Only used to bound sizes."""
+    try:
+        kind = node[0]
+        if kind == "n":
+            return float(node[1])
+        if kind == "c":
+            return _CONST_F.get(node[1])
+        if kind in ("neg", "pm"):
+            x = _float_value(node[1])
+            return None if x is None else -x
+        if kind in ("+", "*"):
+            acc = 0.0 if kind == "+" else 1.0
+            for term in node[1]:
+                x = _float_value(term)
+                if x is None:
+                    return None
+                acc = acc + x if kind == "+" else acc * x
+            return acc
+        if kind == "/":
+            a, b = _float_value(node[1]), _float_value(node[2])
+            return None if a is None or not b else a / b
+        if kind == "^":
+            a, b = _float_value(node[1]), _float_value(node[2])
+            if a is None or b is None or (a < 0 and b != int(b)) or (a == 0 and b < 0):
+                return None
+            return math.pow(a, b)
+        if kind == "f" and node[1] in _FUNC_F and len(node[2]) == 1:
+            x = _float_value(node[2][0])
+            return None if x is None else float(_FUNC_F[node[1]](x))
+    except OverflowError:
+        return math.inf
+    except (ValueError, ZeroDivisionError, TypeError):
+        return None
+    return None
 _VAL_H = 300.0  # fold exact values only while they stay this small (log10 of the height)
 _BINOPS = frozenset({"+", "-", "*", "/", "^", "±"})
 
@@ -1149,6 +1190,12 @@ class _Parser:
         if name == "sqrt":
             return self.measure_pow((h, d, s, v), (0.301, 0.0, False, Fraction(1, 2)), pos)
         if name == "exp":
+            if not s and v is None:
+                # the height of the argument bounds its numerator and denominator, not its size
+                # (13*pi/407 is small): use its magnitude, from a float walk of our own tree
+                x = _float_value(args[0])
+                if x is not None:
+                    h = math.log10(abs(x)) if abs(x) > 1.0 else 0.0
             return self.measure_pow((1.0, 0.0, False, None), (h, d, s, v), pos)
         if name == "log":
             return h + 1.0, (1.0 if s else 0.0), s, None

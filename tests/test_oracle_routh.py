@@ -109,6 +109,15 @@ def test_set_check_finds_a_missed_interval():
     assert not check_stability_set(p, s, K, [Span(1, 4)]).ok
 
 
+def test_fixed_axis_pair_next_to_a_near_axis_pair_is_never_stable():
+    # (s^2 + 4)(s^2 + s + 5)(s^2 + (K - 1/2)^2 s + 4): +-2j for every K, and at K = 1/2 a second
+    # pair touches +-2j. Found by the 20,000-case run: Newton stopped at 1e-32 while the axis
+    # threshold was 1e-40, so the fixed pair was read as (barely) stable.
+    p = expand((s ** 2 + 4) * (s ** 2 + s + 5) * (s ** 2 + (K - Rational(1, 2)) ** 2 * s + 4))
+    assert check_stability_set(p, s, K, []).ok
+    assert not check_stability_set(p, s, K, [Span(-oo, oo)]).ok
+
+
 def test_set_check_degree_drop_policy():
     p = (K - 1) ** 2 * s ** 2 + s + 1
     assert check_stability_set(p, s, K, [Span(-oo, 1), Span(1, oo)]).ok

@@ -736,3 +736,12 @@ def test_round_trip_sets(value, lang):
 def test_round_trip_lists(items, lang):
     sep = "; " if lang == "pt" else ", "
     assert parse_list(sep.join(format_value(v) for v in items) or "[]", lang=lang) == items
+
+
+def test_exp_of_a_small_irrational_argument_is_read():
+    # the overshoot exp(-zeta*pi/sqrt(1 - zeta^2)) for a drawn zeta: small, though its parts
+    # have large numerators and denominators
+    assert parse_expr("exp(-13*pi/407)") == sympy.exp(-13 * sympy.pi / 407)
+    assert parse_expr("exp(-13*sqrt(407)*pi/407)") == sympy.exp(-13 * sympy.sqrt(407) * sympy.pi / 407)
+    with pytest.raises(ParseError):
+        parse_expr("exp(10^5)")
