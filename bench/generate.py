@@ -62,6 +62,16 @@ def _child(args) -> None:
     }))
 
 
+def _sources_digest() -> str:
+    """A hash of the code and banks: a benchmark is void if they change while it runs."""
+    h = hashlib.sha256()
+    for folder, pattern in (("exgen", "**/*.py"), ("grader", "**/*.py"), ("banks", "**/*.yaml")):
+        for p in sorted((REPO / folder).glob(pattern)):
+            h.update(p.relative_to(REPO).as_posix().encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--students", type=int, default=300)
@@ -77,6 +87,7 @@ def main(argv=None) -> int:
         return 0
 
     rows = []
+    sources = _sources_digest()
     with tempfile.TemporaryDirectory(prefix="exgen-bench-") as tmp:
         for jobs in args.jobs:
             out = Path(tmp) / f"jobs{jobs}"
@@ -104,6 +115,9 @@ def main(argv=None) -> int:
               f"{r['loadavg']:>4.1f}")
     print("wall s: the whole process (imports included); generate s: inside generate(); CPU s: user+system "
           "of the process and its workers; load: 1-minute load average at the end (other work on the machine)")
+    if _sources_digest() != sources:
+        print("the code or the banks changed during the benchmark: run it again")
+        return 1
     same = len({r["digest"] for r in rows}) == 1
     print("outputs byte-identical across --jobs: " + ("yes" if same else "NO"))
     return 0 if same else 1

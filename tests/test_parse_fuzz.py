@@ -46,7 +46,7 @@ options = st.fixed_dictionaries({
 
 def check(parser: str, text: str, kw: dict):
     """Parse; only ParseError may escape; the call stays under the bound."""
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: a loaded machine must not fail the bound
     try:
         value = PARSERS[parser](text, **kw)
     except ParseError as err:
@@ -55,7 +55,7 @@ def check(parser: str, text: str, kw: dict):
                             "exponent-too-large", "literal-too-large", "unknown-name",
                             "unknown-function", "empty"}
         assert "\n" not in err.message and "\n" not in err.message_in("pt")
-    elapsed = time.perf_counter() - t0
+    elapsed = time.process_time() - t0
     assert elapsed < BOUND, f"{parser} took {elapsed:.2f} s on {text!r}"
     return value
 

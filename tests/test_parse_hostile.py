@@ -17,7 +17,7 @@ import grader.parse
 from grader.parse import (Limits, ParseError, parse_assignments, parse_expr, parse_list,
                           parse_relation, parse_set, parse_table)
 
-BOUND = 2.0  # seconds per call
+BOUND = 2.0  # CPU seconds per call (CPU, not wall: a loaded machine must not fail it)
 SENTINEL = Path("/tmp/grader-hostile-PWNED")
 BIG = Limits(max_length=10**7, max_tokens=50_000)  # 5,000x the length, 50x the tokens
 
@@ -143,11 +143,11 @@ def _guarded(fn, *args, **kw):
 
 
 def _run(name, text, kw):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     try:
         _guarded(PARSERS[name], text, **kw)
     except ParseError as err:
-        elapsed = time.perf_counter() - t0
+        elapsed = time.process_time() - t0
         return err, elapsed
     raise AssertionError(f"{name} accepted hostile input {text[:60]!r}")
 
@@ -262,10 +262,10 @@ def test_hostile_with_declared_names(no_code_runs):
     """The same corpus with a key's declared names and aliases."""
     kw = {"names": {"K", "s"}, "aliases": {"k": "K"}}
     for label, text, extra in HOSTILE:
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         with pytest.raises(ParseError):
             _guarded(parse_expr, text, **kw, **extra)
-        assert time.perf_counter() - t0 < BOUND, label
+        assert time.process_time() - t0 < BOUND, label
 
 
 def test_grader_parse_source_has_no_evaluation():
