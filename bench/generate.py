@@ -59,7 +59,31 @@ def _child(args) -> None:
         "exercises": len(summary.exercises),
         "questions": summary.questions,
         "digest": digest.hexdigest(),
+        "timings": summary.timings,
     }))
+
+
+def _burn(n: int) -> int:
+    total = 0
+    for i in range(n):
+        total += i * i
+    return total
+
+
+def parallel_efficiency(n: int = 20_000_000) -> float:
+    """How much work 2 processes get done compared with 1 (2.0 on 2 idle cores): tells how much
+    of the machine the benchmark really had."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    t0 = time.perf_counter()
+    _burn(n)
+    one = time.perf_counter() - t0
+    with ProcessPoolExecutor(2) as pool:
+        pool.submit(_burn, 1).result()  # start the workers first
+        t0 = time.perf_counter()
+        list(pool.map(_burn, [n, n]))
+        two = time.perf_counter() - t0
+    return 2 * one / two
 
 
 def _sources_digest() -> str:
@@ -88,6 +112,7 @@ def main(argv=None) -> int:
 
     rows = []
     sources = _sources_digest()
+    efficiency_before = parallel_efficiency()
     with tempfile.TemporaryDirectory(prefix="exgen-bench-") as tmp:
         for jobs in args.jobs:
             out = Path(tmp) / f"jobs{jobs}"
@@ -104,15 +129,20 @@ def main(argv=None) -> int:
             data = json.loads(proc.stdout.strip().splitlines()[-1])
             data.update(jobs=jobs, wall_s=wall)
             rows.append(data)
+    efficiency = (efficiency_before + parallel_efficiency()) / 2
     first = rows[0]
     print(f"exgen generate: {args.students} students x {first['exercises']} exercises "
-          f"({first['questions']} questions), formats {args.formats}; {os.cpu_count()} CPUs")
+          f"({first['questions']} questions), formats {args.formats}; {os.cpu_count()} CPUs; "
+          f"2 processes did {efficiency:.2f}x the work of 1 here (2.00 when 2 cores are free)")
     print(f"{'jobs':>4}  {'wall s':>7}  {'generate s':>10}  {'CPU s':>6}  {'peak MB main':>12}  "
           f"{'peak MB worker':>14}  {'files':>5}  {'load':>4}")
     for r in rows:
         print(f"{r['jobs']:>4}  {r['wall_s']:>7.1f}  {r['inner_s']:>10.1f}  {r['cpu_s']:>6.1f}  "
               f"{r['maxrss_main_kb'] / 1024:>12.0f}  {r['maxrss_worker_kb'] / 1024:>14.0f}  {r['files']:>5}  "
               f"{r['loadavg']:>4.1f}")
+    for r in rows:
+        phases = ", ".join(f"{k} {v:.1f} s" for k, v in r["timings"].items())
+        print(f"  --jobs {r['jobs']}: {phases}")
     print("wall s: the whole process (imports included); generate s: inside generate(); CPU s: user+system "
           "of the process and its workers; load: 1-minute load average at the end (other work on the machine)")
     if _sources_digest() != sources:

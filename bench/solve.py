@@ -267,8 +267,8 @@ def write_readme(lines, disagreements, failures, args):
     else:
         body.append("The two answers agree on every case where the naive approach finished.")
         body.append("")
-    body.append("The naive median is over the cases it finished, so it is biased low at degrees 5-8 where it")
-    body.append("timed out on the hardest ones.")
+    body.append("The naive median is over the cases it finished: biased low wherever the timeout column is")
+    body.append("not zero.")
     body.append("")
     if failures:
         by_msg: dict = {}

@@ -18,6 +18,7 @@ import os
 import re
 import sys
 import tempfile
+import time
 import unicodedata
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -390,6 +391,7 @@ class Summary:
     notes: list[str] = field(default_factory=list)
     fingerprint: str = ""
     student_ids: frozenset = frozenset()
+    timings: dict[str, float] = field(default_factory=dict)  # seconds per phase; never written to a file
 
     @property
     def all_files(self) -> list[Path]:
@@ -522,7 +524,9 @@ def generate(
     else:
         roster = anonymous_students(count if count is not None else DEFAULT_COUNT)
 
+    started = time.perf_counter()
     pset, reports = build_problem_set(recipe, roster, course_seed, languages=langs, jobs=jobs, progress=progress)
+    timings = {"draw": time.perf_counter() - started}
     moodle_pset = None
     if "moodle" in fmts:
         # Moodle gets N pre-generated variants per exercise (pseudo-students v001..), as R/exams
@@ -547,6 +551,7 @@ def generate(
         notes=notes,
         fingerprint=pset.course_seed_fingerprint,
         student_ids=frozenset(s.id for s in roster),
+        timings=timings,
     )
     out.mkdir(parents=True, exist_ok=True)
     jobs = max(1, int(jobs or 1))
@@ -554,6 +559,7 @@ def generate(
     try:
         for fmt in fmts:
             module = renderers[fmt]
+            started = time.perf_counter()
             if fmt == "moodle":
                 written = module.write(moodle_pset, out)
             elif fmt == "pdf" and jobs > 1:
@@ -565,6 +571,7 @@ def generate(
             else:
                 written = module.write(pset, out)
             summary.files[fmt] = sorted((Path(p) for p in written), key=lambda p: str(p))
+            timings[f"render {fmt}"] = time.perf_counter() - started
     finally:
         if pool is not None:
             pool.shutdown(wait=True, cancel_futures=True)
@@ -588,7 +595,7 @@ def _render_in_chunks(pool, fmt: str, module, pset: ProblemSet, out: Path, jobs:
     from dataclasses import replace
 
     sheets = pset.sheets
-    size = max(1, math.ceil(len(sheets) / (jobs * 2)))
+    size = max(1, math.ceil(len(sheets) / jobs))  # one chunk per worker: a renderer's setup is not free
     parts = [replace(pset, sheets=sheets[i : i + size]) for i in range(0, len(sheets), size)]
     futures = [pool.submit(_render_chunk, fmt, part, out) for part in parts]
     written: list[Path] = []
