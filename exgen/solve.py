@@ -14,7 +14,7 @@ import sympy
 from sympy import Symbol
 
 from exgen.errors import UserError
-from grader.parse import ParseError, parse_expr
+from grader.parse import ParseError, Span, parse_expr
 from grader.text import format_set, format_value
 
 S = Symbol("s")
@@ -187,13 +187,9 @@ def _region_counts(expr, s, K, result) -> list[dict]:
     for lo, hi in zip(edges, edges[1:]):
         sample = _rational_between(lo, hi)
         counts = root_counts(sympy.Poly(expr.subs(K, sample), s))
-        regions.append({"interval": format_set_pair(lo, hi), "sample": format_value(sample),
+        regions.append({"interval": format_set(Span(lo, hi)), "sample": format_value(sample),
                         **_counts_json(counts)})
     return regions
-
-
-def format_set_pair(lo, hi) -> str:
-    return f"({format_value(lo)}, {format_value(hi)})"
 
 
 def _rational_between(lo, hi) -> sympy.Rational:
@@ -212,7 +208,7 @@ def _rational_between(lo, hi) -> sympy.Rational:
 
 
 def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
-    from exgen.stability import stability_range
+    from exgen.stability import stability_range, to_realset
 
     res = stability_range(expr, s, K)
     table = res.table
@@ -234,7 +230,7 @@ def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
         "stable_range": format_set(res.realset()),
         "critical": critical,
         "regions": regions,
-        "positive_coefficients": format_set(_to_realset(res.positive_coefficients())),
+        "positive_coefficients": format_set(to_realset(res.positive_coefficients())),
     }
     lines = [f"p({s}, {K}) = {sympy.sstr(sympy.collect(sympy.expand(res.poly), s))}", "",
              _w("table", lang) + f" ({K}):"]
@@ -252,12 +248,6 @@ def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
     shown = result["stable_range"] if result["stable_range"] != "EmptySet" else _w("empty", lang)
     lines += ["", f"{_w('range', lang)} {K} ∈ {shown}"]
     return result, "\n".join(lines)
-
-
-def _to_realset(spans):
-    from grader.parse import RealSet, Span as GSpan
-
-    return RealSet([GSpan(sp.lo, sp.hi, sp.lo_closed, sp.hi_closed) for sp in spans])
 
 
 # ---- ess ---------------------------------------------------------------------------------------
