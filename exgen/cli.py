@@ -1,4 +1,4 @@
-"""The `exgen` command line: solve, generate, validate, list.
+"""The `exgen` command line: solve, generate, validate, nbgrader, list.
 
 Every user error is one line on stderr and exit code 2; heavy modules are imported only by
 the subcommand that needs them.
@@ -76,6 +76,15 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("--samples", type=int, default=200)
     val.add_argument("--seed", default="validate")
 
+    nbg = sub.add_parser("nbgrader", help="an nbgrader assignment where every student gets their own variant")
+    nbg.add_argument("paths", nargs="*", metavar="SET", help="set recipe or banks (default: the weekly set)")
+    nbg.add_argument("--course", required=True, metavar="DIR", help="the nbgrader course folder")
+    nbg.add_argument("--assignment", required=True, metavar="NAME", help="assignment name, e.g. week05")
+    nbg.add_argument("--seed", help="course seed (default: the set's)")
+    nbg.add_argument("--lang", choices=("pt", "en"), help="language of the notebook (default: the set's first)")
+    nbg.add_argument("--course-id", help="nbgrader course id for a new config (default: the folder's name)")
+    nbg.add_argument("--check-ids", type=int, default=12, help="sample students verified before writing")
+
     lst = sub.add_parser("list", help="banks, exercises and kinds")
     lst.add_argument("banks", nargs="*", metavar="BANK")
     return parser
@@ -94,6 +103,10 @@ def _run(args: argparse.Namespace) -> int:
         from exgen.validate import validate_command
 
         return validate_command(args)
+    if args.command == "nbgrader":
+        from exgen.assignment import nbgrader_command
+
+        return nbgrader_command(args)
     if args.command == "list":
         from exgen.generate import list_command
 

@@ -559,12 +559,15 @@ def draw_variant(
     max_tries: int = MAX_TRIES,
     stats: DrawStats | None = None,
     tolerate: bool = False,
+    control_oracles: bool = True,
 ) -> Draw:
     """Draw one accepted variant of `ex` for a student.
 
     ``avoid``: variant keys to skip without building (already given to other students).
     ``tolerate``: count oracle disagreements and kind errors in `stats` and keep trying
     (validation) instead of raising (generation).
+    ``control_oracles``: False skips the python-control checks (a notebook kernel; see
+    BuildContext.control_oracles): the same draw is accepted either way.
     """
     from exgen.kinds import BuildContext, OracleDisagreement, Reject, get_kind
     from exgen.variant import Variant
@@ -593,7 +596,8 @@ def draw_variant(
                 reasons[f"constraint '{bad}'"] += 1
                 continue
             values = {n: _to_sympy(v) for n, v in raw.items()}
-            ctx = BuildContext(exercise=ex.spec, params=dict(values), languages=ex.spec.languages, helpers=helpers)
+            ctx = BuildContext(exercise=ex.spec, params=dict(values), languages=ex.spec.languages, helpers=helpers,
+                               control_oracles=control_oracles)
             try:
                 variant = kind.build(ctx)
             except Reject as r:

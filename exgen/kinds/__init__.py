@@ -104,6 +104,11 @@ class BuildContext:
     params: dict[str, sympy.Expr]
     languages: tuple[str, ...]
     helpers: Any = None  # exgen.sampling.ContextHelpers
+    # False in a notebook kernel (exgen.nbruntime): the python-control oracles are skipped
+    # there, so grading never imports control. They only ever raise OracleDisagreement (never
+    # Reject), so skipping them cannot change which draw is accepted: the variant is the one
+    # the generator verifies. The numeric Routh oracles (numpy, mpmath) always run.
+    control_oracles: bool = True
 
     def expr(self, key: str, variables: tuple[str, ...] = ("s",)) -> sympy.Expr:
         """Parse ``setup[key]`` with grader.parse and substitute the parameters."""

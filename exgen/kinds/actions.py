@@ -221,7 +221,7 @@ def build(ctx) -> Variant:
         available.pop("zeros")
     check_asked(ctx, available, f"the controller is {kind}" + (" with symbolic gains" if symbolic else ""))
 
-    checks = _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, step, symbolic, knum)
+    checks = [] if not ctx.control_oracles else _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, step, symbolic, knum)
 
     values = {
         "plant": tf_tex(plant), "controller": f"K(s) = {CONTROLLER_TEX[kind]}",

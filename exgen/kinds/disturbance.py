@@ -222,7 +222,7 @@ def build(ctx) -> Variant:
                             ctx.exercise.locations.get("questions.large_gain") or ctx.exercise.locations.get("questions.large_gain_approx"))
         lg = D.large_gain(res, KP)
 
-    checks = _oracle(plant, K, res, lg, kind)
+    checks = [] if not ctx.control_oracles else _oracle(plant, K, res, lg, kind)
 
     names = sorted(set().union(*(sympy.sympify(v).free_symbols for v in
                                  [plant, kp, ki, kd] + list(amps.values()))) - {S}, key=lambda x: x.name)

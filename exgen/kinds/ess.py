@@ -271,7 +271,7 @@ def build(ctx):
     combos = [(kind, f, res[kind], "F") for kind in sorted(wanted)]
     if res_H is not None:
         combos.append((first, h, res_H, "H"))
-    for kind, filt, rr, label in combos:
+    for kind, filt, rr, label in (combos if ctx.control_oracles else ()):
         o = oracle_ess(_blocks(g), _blocks(h), _blocks(filt), kind)
         if o.get("ill_posed"):
             raise OracleDisagreement("python-control finds the loop ill-posed")

@@ -872,8 +872,8 @@ def build(ctx) -> Variant:
 
     need_specs = underdamped and (bool(spec_given) or any(
         ctx.asked(q) for q in ("overshoot", "peak_time", "settling_time")))
-    checks = _oracle(b, a1, a0, kp, kd, zeta, wn, poles, zero, T, symbolic, need_specs,
-                     mp_frac, tp, ts, spec_given)
+    checks = [] if not ctx.control_oracles else _oracle(
+        b, a1, a0, kp, kd, zeta, wn, poles, zero, T, symbolic, need_specs, mp_frac, tp, ts, spec_given)
 
     # ---- statement values
     K_tex = "K(s) = K_P + K_D s"
