@@ -58,6 +58,9 @@ def nbgrader_command(args) -> int:
     name = args.assignment
     if not _NAME.match(name or ""):
         raise UserError(f"--assignment {name!r}: use letters, digits, '_' and '-' (nbgrader's ids)")
+    course = Path(args.course)
+    if course.exists() and not course.is_dir():
+        raise UserError(f"--course {course}: not a folder")
     recipe = resolve_recipe(args.paths)
     lang = args.lang or recipe.languages[0]
     if lang not in recipe.languages:
@@ -67,9 +70,6 @@ def nbgrader_command(args) -> int:
         seed = DEFAULT_SEED
         print("note: no course seed given (--seed or the set's seed:): anyone can reproduce these variants",
               file=sys.stderr)
-    course = Path(args.course)
-    if course.exists() and not course.is_dir():
-        raise UserError(f"--course {course}: not a folder")
     course_id = args.course_id or re.sub(r"[^A-Za-z0-9_-]+", "-", course.resolve().name).strip("-") or "course"
     sample = verify(recipe, str(seed), lang, _sample_ids(max(1, args.check_ids)))
     questions = nbr.questions_of(recipe, sample)
