@@ -28,7 +28,6 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-BEGIN, END = "<!-- autograde:begin -->", "<!-- autograde:end -->"
 COURSE_ID = "bench"
 
 
@@ -199,9 +198,9 @@ def main() -> int:
 
 
 def write_readme(text: str) -> None:
-    path = ROOT / "bench" / "README.md"
-    section = f"""{BEGIN}
-## autograde
+    from readme_section import replace_section
+
+    section = f"""## autograde
 
 `python bench/autograde.py` makes one nbgrader course with two assignments: the default weekly
 set from `exgen nbgrader`, and the same notebook with every cell's code replaced by the cheapest
@@ -219,17 +218,8 @@ Figures of the last run (`python bench/autograde.py --readme` rewrites this sect
 ```
 {text}
 ```
-{END}"""
-    old = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n"
-    if BEGIN in old and END in old:
-        new = old[:old.index(BEGIN)] + section + old[old.index(END) + len(END):]
-    else:
-        new = old.rstrip("\n") + "\n\n" + section + "\n"
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".README.md.", suffix=".tmp")
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(new)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+"""
+    replace_section("autograde", section)
 
 
 if __name__ == "__main__":

@@ -111,7 +111,7 @@ def gen_set(rng):
     return spec, naive_expected, {
         "right": rights, "wrong": wrong,
         "mistake": [(spec["mistakes"][0]["expected"], "en"),
-                    (f"K > 0" if spec["expected"].endswith("oo)") else f"0 < K < {_dec(hi)}",
+                    ("K > 0" if spec["expected"].endswith("oo)") else f"0 < K < {_dec(hi)}",
                      "en")],
     }
 
@@ -413,8 +413,8 @@ def main(argv=None) -> int:
                  f"pools): grader {rate_s:,.0f} answers/s, naive {naive_rate:,.1f} answers/s "
                  f"-> {rate_s / naive_rate:.1f}x; naive timeouts {naive_timeouts}")
     lines.append("")
-    head = (f"| type | answers | grader p50 ms | grader p99 ms | naive p50 ms | naive p99 ms | "
-            f"naive could not compare | agreement |")
+    head = ("| type | answers | grader p50 ms | grader p99 ms | naive p50 ms | naive p99 ms | "
+            "naive could not compare | agreement |")
     lines.append(head)
     lines.append("|---|---:|---:|---:|---:|---:|---:|---:|")
     tot_a = tot_n = 0
@@ -452,15 +452,10 @@ def main(argv=None) -> int:
     return 0
 
 
-BEGIN, END = "<!-- grade:begin -->", "<!-- grade:end -->"
-
-
 def write_readme(text: str, args) -> None:
-    import tempfile
+    from readme_section import replace_section
 
-    path = ROOT / "bench" / "README.md"
-    section = f"""{BEGIN}
-## grade
+    section = f"""## grade
 
 `python bench/grade.py` grades {args.n:,} generated answers (six types: number, set,
 expression, tf, polynomial, assignments; right in several equivalent forms, some in Portuguese
@@ -497,17 +492,8 @@ Figures of the last run (`python bench/grade.py --readme` rewrites this section)
 ```
 {text}
 ```
-{END}"""
-    old = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n"
-    if BEGIN in old and END in old:
-        new = old[:old.index(BEGIN)] + section + old[old.index(END) + len(END):]
-    else:
-        new = old.rstrip("\n") + "\n\n" + section + "\n"
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".README.md.", suffix=".tmp")
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write(new)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+"""
+    replace_section("grade", section)
 
 
 if __name__ == "__main__":

@@ -237,10 +237,9 @@ def main(argv=None):
 
 
 def write_readme(lines, disagreements, failures, args):
-    path = os.path.join(HERE, "README.md")
-    text = open(path, encoding="utf-8").read() if os.path.exists(path) else "# Benchmarks\n"
+    from readme_section import replace_section
+
     body = [
-        "<!-- solve:begin -->",
         "## solve",
         "",
         "`python bench/solve.py --write` times `exgen.stability.stability_range` (exact critical gains",
@@ -281,16 +280,7 @@ def write_readme(lines, disagreements, failures, args):
             degs = ", ".join(str(d) for d in sorted({c[0] for c in cases}))
             body.append(f"- {len(cases)} x `{msg}` (degrees {degs}), e.g. `{min(cases, key=lambda c: len(c[2]))[2]}`")
         body.append("")
-    body.append("<!-- solve:end -->")
-    section = "\n".join(body)
-    if "<!-- solve:begin -->" in text and "<!-- solve:end -->" in text:
-        a = text.index("<!-- solve:begin -->")
-        b = text.index("<!-- solve:end -->") + len("<!-- solve:end -->")
-        text = text[:a] + section + text[b:]
-    else:
-        text = text.rstrip("\n") + "\n\n" + section + "\n"
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(text)
+    replace_section("solve", "\n".join(body))
 
 
 if __name__ == "__main__":

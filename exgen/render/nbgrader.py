@@ -37,7 +37,7 @@ import yaml
 
 from exgen.bank import SetRecipe
 from exgen.errors import UserError
-from exgen.nbruntime import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, expected_text, variable_name
+from exgen.nbruntime import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, variable_name
 from exgen.render.common import atomic_write_text, json_number, pick, question_id, question_letter
 
 SET_FILE = "exgen_set.yaml"
