@@ -1,18 +1,21 @@
 """`exgen nbgrader [SET] --course DIR --assignment NAME`: the nbgrader source assignment.
 
-Before writing anything it draws the variants of a sample of student ids twice — as the
-generator does (every oracle, python-control included) and as a notebook kernel does
-(exgen.nbruntime, no python-control) — and checks that both give the same variant and that
-each solution cell's answer grades as right. A failure is an error, and nothing is written.
+The files are written to a staging folder first. There, for a sample of student ids, the
+variants a notebook kernel draws from those files (exgen.nbruntime, no python-control) are
+compared with the generator's (every oracle, python-control included), and each solution
+cell's answer must grade as right. Only then are the files moved into place: a failure is an
+error and leaves the course folder as it was.
 """
 
 from __future__ import annotations
 
 import re
 import sys
+import tempfile
 from pathlib import Path
 
 from exgen.errors import UserError
+from exgen.render.common import atomic_write_text
 
 CHECK_IDS = 12  # student ids drawn before writing (see the module docstring)
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]*$")
@@ -22,33 +25,34 @@ def _sample_ids(n: int) -> list[str]:
     return [f"exgen-check-{i:03d}" for i in range(1, n + 1)]
 
 
-def verify(recipe, seed: str, lang: str, ids: list[str]) -> dict:
-    """Draw each id's variants both ways; return the first id's variants (for the layout)."""
-    from grader.compare import evaluate
-
-    from exgen.nbruntime import expected_text
-    from exgen.render.common import question_id
+def first_draws(recipe, seed: str, sid: str) -> dict:
+    """One student's variants as the generator draws them (every oracle)."""
     from exgen.sampling import draw_variant
 
-    first: dict = {}
+    return {e.exercise.spec.id: draw_variant(e.exercise, course_seed=seed, set_id=recipe.id, student_id=sid).variant
+            for e in recipe.entries}
+
+
+def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
+    """For each id: the kernel's variants, read from the written files (exgen.nbruntime), are the
+    generator's, and every solution cell's answer grades as right."""
+    from grader.compare import evaluate
+
+    from exgen.nbruntime import Assignment
+
     for sid in ids:
-        for entry in recipe.entries:
-            ex = entry.exercise
-            full = draw_variant(ex, course_seed=seed, set_id=recipe.id, student_id=sid)
-            kernel = draw_variant(ex, course_seed=seed, set_id=recipe.id, student_id=sid, control_oracles=False)
-            if full.key != kernel.key or full.variant.questions != kernel.variant.questions:
-                raise UserError(f"exercise {ex.id}: the notebook kernel's draw for {sid} differs from the "
-                                "generator's (a kind's python-control check changes the draw: a bug)")
-            for q in full.variant.questions:
-                qid = question_id(full.variant, q)
-                spec = dict(q.answer, id=qid)
-                verdict = evaluate(spec, expected_text(spec, lang), lang)
-                if not verdict.correct or verdict.score < 1:
-                    raise UserError(f"question {qid}: the solution cell's answer for {sid} does not grade as "
-                                    f"right ({verdict.note}: {verdict.feedback})")
-            if sid == ids[0]:
-                first[ex.spec.id] = full.variant
-    return first
+        hw = Assignment.load(sid, folder=folder, environ={})
+        for eid, full in first_draws(recipe, seed, sid).items():
+            mine = hw.variant(eid)
+            if mine.key != full.key or mine.questions != full.questions:
+                raise UserError(f"exercise {eid}: the notebook kernel's draw for {sid} differs from the "
+                                "generator's (a bug: the kernel skips only the python-control checks)")
+        for qid in hw.questions:
+            spec = hw.spec(qid)
+            verdict = evaluate(spec, hw.solution(qid), hw.lang)
+            if not verdict.correct or verdict.score < 1:
+                raise UserError(f"question {qid}: the solution cell's answer for {sid} does not grade as "
+                                f"right ({verdict.note}: {verdict.feedback})")
 
 
 def nbgrader_command(args) -> int:
@@ -71,10 +75,20 @@ def nbgrader_command(args) -> int:
         print("note: no course seed given (--seed or the set's seed:): anyone can reproduce these variants",
               file=sys.stderr)
     course_id = args.course_id or re.sub(r"[^A-Za-z0-9_-]+", "-", course.resolve().name).strip("-") or "course"
-    sample = verify(recipe, str(seed), lang, _sample_ids(max(1, args.check_ids)))
-    questions = nbr.questions_of(recipe, sample)
-    written = nbr.write_assignment(course, name, recipe, seed=str(seed), lang=lang, course_id=course_id,
-                                   questions=questions)
+    ids = _sample_ids(max(1, args.check_ids))
+    questions = nbr.questions_of(recipe, first_draws(recipe, str(seed), ids[0]))
+    # everything is written to a staging folder and checked there, through the runtime a kernel
+    # uses; only then moved into place: a failure leaves the course as it was
+    source = course / "source"
+    source.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix=f".{name}.", dir=source) as stage:
+        staged = nbr.write_files(Path(stage), name, recipe, seed=str(seed), lang=lang, questions=questions)
+        verify(recipe, str(seed), Path(stage), ids)
+        written = []
+        config = course / "nbgrader_config.py"
+        if not config.exists():
+            written.append(atomic_write_text(config, nbr.config_text(course_id)))
+        written += nbr.install(staged, source / name)
     total = sum(q.points for q in questions)
     print(f"assignment {name}: {len(recipe.entries)} exercises, {len(questions)} questions, {total:g} points "
           f"({lang}); {max(1, args.check_ids)} sample students verified")

@@ -174,3 +174,27 @@ def test_runtime_without_data_file_or_id_says_what_to_do(tmp_path, course):
 
     with pytest.raises(IdentityError, match="STUDENT_ID"):
         Assignment.load("", folder=course / "source" / "week01", environ={})
+
+
+def test_a_failed_verification_leaves_the_course_as_it_was(tmp_path, monkeypatch):
+    from exgen import assignment
+    from exgen.errors import UserError
+
+    def fail(*args, **kwargs):
+        raise UserError("question x: the solution cell's answer does not grade as right")
+
+    monkeypatch.setattr(assignment, "verify", fail)
+    assert main(["nbgrader", "--course", str(tmp_path / "c"), *ARGS]) == 2
+    leftovers = [p for p in (tmp_path / "c").rglob("*") if p.is_file()] if (tmp_path / "c").exists() else []
+    assert leftovers == []
+
+
+def test_banks_beside_the_notebook_hold_only_the_exercises_used(course):
+    import yaml
+
+    folder = course / "source" / "week01"
+    used = {e["exercise"] for e in yaml.safe_load((folder / "exgen_set.yaml").read_text())["exercises"]}
+    kept = set()
+    for bank in folder.glob("exgen_bank_*.yaml"):
+        kept |= {e["id"] for e in yaml.safe_load(bank.read_text())["exercises"]}
+    assert kept == used and len(used) == 6

@@ -6,9 +6,10 @@ Writes, in the course folder ``DIR``:
   pattern that drops warnings from stderr);
 - ``source/NAME/NAME.ipynb``: one notebook for everyone (nbgrader schema 3);
 - ``source/NAME/exgen_assignment.json`` (set, course seed, language, questions),
-  ``exgen_set.yaml`` and ``exgen_bank_*.yaml`` (the set and its banks, so that the notebook
-  does not depend on the instructor's files): nbgrader copies them into every release and
-  every autograded folder, overwriting a student's copy.
+  ``exgen_set.yaml`` and ``exgen_bank_*.yaml`` (the set, and its banks trimmed to the
+  exercises it uses, so that the notebook does not depend on the instructor's files):
+  nbgrader copies them into every release and every autograded folder, overwriting a
+  student's copy.
 
 The notebook (see exgen.nbruntime for what its cells call):
 
@@ -29,7 +30,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -197,31 +197,54 @@ def _original_exercise_id(entry) -> str:
     return entry.exercise.id
 
 
-def set_files(recipe: SetRecipe) -> tuple[str, dict[str, Path]]:
-    """The set recipe as a YAML text that names local copies of its banks, and those copies
-    (file name -> the bank file to copy)."""
-    banks: dict[Path, str] = {}
-    copies: dict[str, Path] = {}
+class _BlockDumper(yaml.SafeDumper):
+    """Multi-line strings (statements, templates) as YAML literal blocks, as a person writes them."""
+
+
+def _str_representer(dumper, value: str):
+    style = "|" if "\n" in value else None
+    return dumper.represent_scalar("tag:yaml.org,2002:str", value, style=style)
+
+
+_BlockDumper.add_representer(str, _str_representer)
+
+
+def trimmed_bank(src: Path, keep: set[str]) -> str:
+    """The bank at `src` with only the exercises `keep`: a kernel compiles just what it needs
+    (a whole bank costs a notebook about a second of schema checks and template compiles)."""
+    data = yaml.safe_load(Path(src).read_text(encoding="utf-8-sig"))
+    data["exercises"] = [e for e in data.get("exercises", []) if isinstance(e, dict) and e.get("id") in keep]
+    return (f"# Written by `exgen nbgrader` from {Path(src).name}: the exercises this assignment uses.\n"
+            + yaml.dump(data, Dumper=_BlockDumper, allow_unicode=True, sort_keys=False, width=100))
+
+
+def set_files(recipe: SetRecipe) -> tuple[str, dict[str, str]]:
+    """The set recipe as a YAML text that names local banks, and those banks (file name ->
+    YAML text, each trimmed to the exercises the set uses)."""
+    names: dict[Path, str] = {}
+    used: dict[Path, set[str]] = {}
     exercises = []
     for entry in recipe.entries:
         src = Path(entry.bank.file)
-        if src not in banks:
+        if src not in names:
             stem = re.sub(r"[^A-Za-z0-9_-]+", "_", src.stem)
             name, n = f"exgen_bank_{stem}.yaml", 1
-            while name in copies:
+            while name in names.values():
                 n += 1
                 name = f"exgen_bank_{stem}_{n}.yaml"
-            banks[src] = name
-            copies[name] = src
+            names[src] = name
+        original = _original_exercise_id(entry)
+        used.setdefault(src, set()).add(original)
         spec = entry.exercise.spec
-        item = {"bank": banks[src], "exercise": _original_exercise_id(entry), "id": spec.id,
+        item = {"bank": names[src], "exercise": original, "id": spec.id,
                 "points": {qid: json_number(float(q.get("points", 1))) for qid, q in spec.questions.items()}}
         exercises.append(item)
     doc = {"set": recipe.id, "title": dict(recipe.title), "languages": list(recipe.languages),
            "exercises": exercises}
     text = ("# Written by `exgen nbgrader`: the set of this assignment, with its banks beside it.\n"
             + yaml.safe_dump(doc, allow_unicode=True, sort_keys=False, width=100))
-    return text, copies
+    banks = {names[src]: trimmed_bank(src, used[src]) for src in names}
+    return text, banks
 
 
 def config_text(course_id: str) -> str:
@@ -240,18 +263,14 @@ c.IgnorePattern.pattern = r".*(Warning|warn\\().*"
 '''
 
 
-def write_assignment(course: Path, name: str, recipe: SetRecipe, *, seed: str, lang: str,
-                     course_id: str, questions: list[QuestionCell]) -> list[Path]:
-    """Write the config (when missing), the notebook and its data files; return what was written."""
+def write_files(folder: Path, name: str, recipe: SetRecipe, *, seed: str, lang: str,
+                questions: list[QuestionCell]) -> list[Path]:
+    """The notebook and its data files, in `folder` (a staging folder: see exgen.assignment)."""
     import nbformat
 
-    course = Path(course)
-    folder = course / "source" / name
-    written: list[Path] = []
-    config = course / "nbgrader_config.py"
-    if not config.exists():
-        written.append(atomic_write_text(config, config_text(course_id)))
-    set_text, copies = set_files(recipe)
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    set_text, banks = set_files(recipe)
     data = {
         "format": FORMAT, "version": VERSION, "assignment": name, "set": recipe.id,
         "set_file": SET_FILE, "seed": seed, "lang": lang,
@@ -261,21 +280,27 @@ def write_assignment(course: Path, name: str, recipe: SetRecipe, *, seed: str, l
     nb = build_notebook(recipe, questions, lang, {})
     nbformat.validate(nb)
     _validate_nbgrader(nb)
-    folder.mkdir(parents=True, exist_ok=True)
-    for old in folder.glob("exgen_bank_*.yaml"):  # banks of an earlier run of this assignment
-        if old.name not in copies:
-            old.unlink()
-    for fname, src in sorted(copies.items()):
-        target = folder / fname
-        tmp = target.with_name(f".{fname}.tmp")
-        shutil.copyfile(src, tmp)
-        os.replace(tmp, target)
-        written.append(target)
+    written = [atomic_write_text(folder / fname, text) for fname, text in sorted(banks.items())]
     written.append(atomic_write_text(folder / SET_FILE, set_text))
     written.append(atomic_write_text(folder / DATA_FILE,
                                      json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n"))
     written.append(atomic_write_text(folder / f"{name}.ipynb", nbformat.writes(nb, version=4)))
     return written
+
+
+def install(staged: list[Path], target: Path) -> list[Path]:
+    """Move the staged files into `target`, one atomic rename each; drop the banks an earlier
+    run wrote there that this one does not use."""
+    target.mkdir(parents=True, exist_ok=True)
+    names = {p.name for p in staged}
+    for old in target.glob("exgen_bank_*.yaml"):
+        if old.name not in names:
+            old.unlink()
+    out = []
+    for p in staged:
+        os.replace(p, target / p.name)
+        out.append(target / p.name)
+    return out
 
 
 def _validate_nbgrader(nb) -> None:
