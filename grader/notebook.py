@@ -22,6 +22,7 @@ Nothing here imports SymPy at import time, nor exgen, nor python-control.
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import sys
@@ -271,11 +272,27 @@ def answer_text(value: Any, lang: str = "en") -> str:
 # ------------------------------------------------------------------------------- grading
 
 
+_VERDICTS: dict[tuple[str, str, str], Verdict] = {}  # the self-check's verdict, reused by the test cell
+_VERDICTS_MAX = 512
+
+
 def _verdict(spec: dict, value: Any, lang: str, timeout: float) -> Verdict:
+    text = answer_text(value, lang)
+    try:
+        key = (json.dumps(spec, sort_keys=True, ensure_ascii=False), text, lang)
+    except (TypeError, ValueError):
+        key = None
+    if key is not None and key in _VERDICTS:
+        return _VERDICTS[key]
     with warnings.catch_warnings():
         # a warning is written to stderr, and nbgrader scores any stderr output as 0
         warnings.simplefilter("ignore")
-        return check(spec, answer_text(value, lang), lang=lang, timeout=timeout)
+        verdict = check(spec, text, lang=lang, timeout=timeout)
+    if key is not None and verdict.note not in ("timeout", "worker-error"):  # a timeout may pass next time
+        if len(_VERDICTS) >= _VERDICTS_MAX:
+            _VERDICTS.pop(next(iter(_VERDICTS)))
+        _VERDICTS[key] = verdict
+    return verdict
 
 
 def _points_text(x: float, lang: str) -> str:
@@ -315,7 +332,7 @@ def score_cell(spec: dict, value: Any, *, points: float, lang: str = "en", name:
 
 
 def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", notices: tuple[str, ...] = (),
-               timeout: float = 2.0) -> Verdict | None:
+               timeout: float = 2.0) -> None:
     """What a student runs to check an answer: prints right/wrong, what was understood and the
     feedback (the same feedback a test cell gives, which never states the expected value of a
     wrong answer). Returns nothing a notebook would display."""

@@ -145,10 +145,24 @@ def test_score_cell_prints_the_identity_notice_first(capsys):
 def test_timeout_is_could_not_grade_not_wrong(capsys, monkeypatch):
     from grader import compare
 
+    monkeypatch.setattr(gnb, "_VERDICTS", {})
     monkeypatch.setattr(gnb, "check", lambda spec, text, lang, timeout: compare.timeout_verdict(lang))
     with pytest.raises(gnb.CouldNotGrade, match="NOT judged wrong"):
         gnb.score_cell(NUMBER, "13.75", points=1)
     assert "could-not-grade" in capsys.readouterr().out
+    assert gnb._VERDICTS == {}  # a timeout is not remembered: the next run may grade it
+
+
+def test_the_test_cell_reuses_the_self_checks_verdict(capsys, monkeypatch):
+    calls = []
+    real = gnb.check
+    monkeypatch.setattr(gnb, "_VERDICTS", {})
+    monkeypatch.setattr(gnb, "check", lambda *a, **k: calls.append(a) or real(*a, **k))
+    gnb.self_check(RANGE, "K > 15/2")
+    assert gnb.score_cell(RANGE, "K > 15/2", points=2) == 2.0
+    assert len(calls) == 1
+    gnb.score_cell(RANGE, "K > 7.5", points=2)  # another text: graded again
+    assert len(calls) == 2
 
 
 def test_a_hostile_answer_is_bounded_and_scores_zero(capsys):
