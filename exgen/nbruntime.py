@@ -166,7 +166,7 @@ class Assignment:
 
     def exercise_markdown(self, exercise: str) -> str:
         from exgen.render.common import format_points, pick, question_id, question_letter
-        from exgen.render.markdown import table_markdown
+        from exgen.render.markdown import _prefixed, table_markdown
         from exgen.render.richtext import inline_markdown, to_markdown
 
         variant = self.variant(exercise)
@@ -182,12 +182,9 @@ class Assignment:
             qid = question_id(variant, q)
             if qid not in self.questions:
                 continue
-            prompt = to_markdown(pick(q.prompt, lang))
-            head = f"**({question_letter(index)})**"
-            text = f"{head}\n\n{prompt}" if prompt.startswith(("- ", "$$")) else f"{head} {prompt}"
-            text += (f" *({format_points(self.questions[qid]['points'], lang)}; "
-                     f"{_LABELS[lang]['answer_in']} `{self.questions[qid]['variable']}`)*")
-            parts.append(text)
+            tail = (f" *({format_points(self.questions[qid]['points'], lang)}; "
+                    f"{_LABELS[lang]['answer_in']} `{self.questions[qid]['variable']}`)*")
+            parts.append(_prefixed(f"**({question_letter(index)})**", to_markdown(pick(q.prompt, lang))) + tail)
         return "\n\n".join(parts)
 
     def statement_figures_png(self, exercise: str) -> list[bytes]:
