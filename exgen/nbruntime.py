@@ -125,7 +125,7 @@ class Assignment:
             from exgen.sampling import draw_variant
 
             entry = self._entries[exercise]
-            draw = draw_variant(entry.exercise, course_seed=str(self.data["seed"]), set_id=self.recipe.id,
+            draw = draw_variant(entry.exercise, course_seed=str(self.data["seed"]), set_id=self.data["set"],
                                 student_id=self.student_id, control_oracles=False)
             self._variants[exercise] = draw.variant
         return self._variants[exercise]

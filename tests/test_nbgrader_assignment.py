@@ -198,3 +198,18 @@ def test_banks_beside_the_notebook_hold_only_the_exercises_used(course):
     for bank in folder.glob("exgen_bank_*.yaml"):
         kept |= {e["id"] for e in yaml.safe_load(bank.read_text())["exercises"]}
     assert kept == used and len(used) == 6
+
+
+def test_banks_instead_of_a_set(tmp_path):
+    from exgen.bank import default_banks_dir
+
+    banks = [str(default_banks_dir() / "pd.yaml"), str(default_banks_dir() / "disturbance.yaml")]
+    assert main(["nbgrader", *banks, "--course", str(tmp_path / "c"), "--assignment", "mix", "--seed", "1",
+                 "--check-ids", "1"]) == 0
+    folder = tmp_path / "c" / "source" / "mix"
+    data = json.loads((folder / nbruntime.DATA_FILE).read_text())
+    assert data["set"] == "pd+disturbance"  # the generator's set id, which seeds the draws
+    hw = Assignment.load("ana", folder=folder, environ={})
+    entry = hw.recipe.entries[0]
+    full = draw_variant(entry.exercise, course_seed="1", set_id="pd+disturbance", student_id="ana")
+    assert hw.variant(entry.exercise.spec.id).key == full.key

@@ -239,7 +239,10 @@ def set_files(recipe: SetRecipe) -> tuple[str, dict[str, str]]:
         item = {"bank": names[src], "exercise": original, "id": spec.id,
                 "points": {qid: json_number(float(q.get("points", 1))) for qid, q in spec.questions.items()}}
         exercises.append(item)
-    doc = {"set": recipe.id, "title": dict(recipe.title), "languages": list(recipe.languages),
+    # a set made of several banks has an id like "routh+ess", which a set file cannot spell:
+    # the file gets a spelled-out id, and the runtime seeds with the real one (the data file's)
+    set_id = re.sub(r"[^A-Za-z0-9_.-]+", "-", recipe.id).strip("-.") or "set"
+    doc = {"set": set_id, "title": dict(recipe.title), "languages": list(recipe.languages),
            "exercises": exercises}
     text = ("# Written by `exgen nbgrader`: the set of this assignment, with its banks beside it.\n"
             + yaml.safe_dump(doc, allow_unicode=True, sort_keys=False, width=100))
