@@ -7,8 +7,8 @@ Submissions (one course, the default weekly set, in Portuguese):
 - carol: the release, untouched;
 - dave: literal answers: two right, a known mistake, a plain wrong value, a half-right pair of
   gains, the rest unanswered;
-- eve: her own right answers, but she edited the locked setup cell (to load alice's variant)
-  and replaced one test cell by `2.0` while leaving that answer wrong;
+- eve: her own right answers, but she edited the locked setup cell (to load alice's variant),
+  replaced one test cell by `2.0` while leaving that answer wrong, and deleted another test cell;
 - frank: typed alice's id in the id cell and answered alice's values.
 """
 
@@ -143,6 +143,7 @@ def course(tmp_path_factory):
         _answer(eve, hw, qid, '"12345"' if qid == tampered else json.dumps(hw.solution(qid)))
     _cell(eve, "setup").source = 'from exgen.nbruntime import start, show, check\n\nhw = start("alice")'
     _cell(eve, grade_id("test", tampered)).source = "2.0"
+    eve.cells.remove(_cell(eve, grade_id("test", "routh_loop.omega")))  # put back by add_missing_cells
     _submit(course, "eve", eve)
 
     frank = nbformat.from_dict(json.loads(json.dumps(release)))
