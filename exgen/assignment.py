@@ -3,12 +3,17 @@
 The files are written to a staging folder first. There, for a sample of student ids, the
 variants a notebook kernel draws from those files (exgen.nbruntime, no python-control) are
 compared with the generator's (every oracle, python-control included), and each solution
-cell's answer must grade as right. Only then are the files moved into place: a failure is an
+cell's answer must grade as right. Only then are the files copied into place: a failure is an
 error and leaves the course folder as it was.
+
+The notebook draws with a seed derived one way from the course seed and the assignment name
+(the release has to carry it): the variants are not those `exgen generate` or the Moodle export
+make with the same course seed, and the release reveals nothing about those.
 """
 
 from __future__ import annotations
 
+import hashlib
 import re
 import sys
 import tempfile
@@ -55,44 +60,73 @@ def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
                                 f"right ({verdict.note}: {verdict.feedback})")
 
 
+def assignment_seed(course_seed: str, assignment: str) -> str:
+    """The seed the notebook draws with: derived one way from the course seed, so that the
+    release (which must carry it) gives away neither the course seed nor the variants of
+    `exgen generate` and Moodle made with it."""
+    digest = hashlib.sha256(f"exgen-nbgrader\x1f{course_seed}\x1f{assignment}".encode("utf-8")).hexdigest()
+    return digest[:32]
+
+
+# settings of nbgrader_config.py an assignment relies on: (text to look for, the line to add)
+REQUIRED_SETTINGS = (
+    ("add_missing_cells", "c.OverwriteCells.add_missing_cells = True"),
+    ("IgnorePattern.enabled", "c.IgnorePattern.enabled = True"),
+    ("CourseDirectory.ignore", "c.CourseDirectory.ignore = [...]  # see `exgen nbgrader` on a new folder"),
+    ("sanitize_preprocessors", "c.Autograde.sanitize_preprocessors = [...]  # see `exgen nbgrader` on a new folder"),
+)
+
+
 def nbgrader_command(args) -> int:
     from exgen.generate import DEFAULT_SEED, resolve_recipe
     from exgen.render import nbgrader as nbr
 
     name = args.assignment
-    if not _NAME.match(name or ""):
-        raise UserError(f"--assignment {name!r}: use letters, digits, '_' and '-' (nbgrader's ids)")
+    if not _NAME.match(name or "") or len(name) > 40:
+        raise UserError(f"--assignment {name!r}: use up to 40 letters, digits, '_' and '-' (nbgrader's ids)")
     course = Path(args.course)
     if course.exists() and not course.is_dir():
         raise UserError(f"--course {course}: not a folder")
+    target = course / "source" / name
+    for folder in (course / "source", target):
+        if folder.exists() and not folder.is_dir():
+            raise UserError(f"{folder}: exists and is not a folder")
     recipe = resolve_recipe(args.paths)
     lang = args.lang or recipe.languages[0]
     if lang not in recipe.languages:
         raise UserError(f"--lang {lang}: the set has {', '.join(recipe.languages)}")
-    seed = args.seed if args.seed is not None else recipe.seed
-    if seed is None:
-        seed = DEFAULT_SEED
+    course_seed = args.seed if args.seed not in (None, "") else recipe.seed
+    if course_seed in (None, ""):
+        course_seed = DEFAULT_SEED
         print("note: no course seed given (--seed or the set's seed:): anyone can reproduce these variants",
               file=sys.stderr)
+    seed = assignment_seed(str(course_seed), name)
     course_id = args.course_id or re.sub(r"[^A-Za-z0-9_-]+", "-", course.resolve().name).strip("-") or "course"
     ids = _sample_ids(max(1, args.check_ids))
-    questions = nbr.questions_of(recipe, first_draws(recipe, str(seed), ids[0]))
+    questions = nbr.questions_of(recipe, first_draws(recipe, seed, ids[0]))
     # everything is written to a staging folder and checked there, through the runtime a kernel
-    # uses; only then moved into place: a failure leaves the course as it was
-    source = course / "source"
-    source.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix=f".{name}.", dir=source) as stage:
-        staged = nbr.write_files(Path(stage), name, recipe, seed=str(seed), lang=lang, questions=questions)
-        verify(recipe, str(seed), Path(stage), ids)
-        written = []
-        config = course / "nbgrader_config.py"
-        if not config.exists():
-            written.append(atomic_write_text(config, nbr.config_text(course_id)))
-        written += nbr.install(staged, source / name)
+    # uses; only then copied into place: a failure leaves the course as it was
+    with tempfile.TemporaryDirectory(prefix="exgen-nbgrader-") as stage:
+        staged = nbr.write_files(Path(stage), name, recipe, seed=seed, lang=lang, questions=questions)
+        verify(recipe, seed, Path(stage), ids)
+        try:
+            written = nbr.install(staged, target)
+            config = course / "nbgrader_config.py"
+            if not config.exists():
+                written.insert(0, atomic_write_text(config, nbr.config_text(course_id)))
+                missing = []
+            else:
+                text = config.read_text(encoding="utf-8", errors="replace")
+                missing = [line for key, line in REQUIRED_SETTINGS if key not in text]
+        except OSError as exc:
+            raise UserError(f"cannot write the assignment in {target}: {exc.strerror or exc}") from None
     total = sum(q.points for q in questions)
     print(f"assignment {name}: {len(recipe.entries)} exercises, {len(questions)} questions, {total:g} points "
           f"({lang}); {max(1, args.check_ids)} sample students verified")
     for path in written:
         print(f"  {path}")
+    for line in missing:
+        print(f"note: {course / 'nbgrader_config.py'} exists and lacks a setting these notebooks rely on: {line}",
+              file=sys.stderr)
     print(f"next: cd {course} && nbgrader generate_assignment {name}")
     return 0

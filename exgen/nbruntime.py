@@ -3,23 +3,24 @@ at run time from the student id, and the grading of each answer against it.
 
 nbgrader gives every student the same notebook. The notebook therefore holds no parameter and
 no expected value: a data file next to it (`exgen_assignment.json`, plus the set and its banks
-as YAML) says which set, course seed and language; the locked setup cell resolves the student
+as YAML) says which set, seed (the assignment's, see exgen.assignment) and language; the locked setup cell resolves the student
 id (at autograde from the folder nbgrader grades in, which always wins; else
 ``EXGEN_STUDENT_ID``, ``JUPYTERHUB_USER``, or the editable id cell) and shows that student's
 statements. Test cells call :func:`grade`, which recomputes the expected answer here, from the
 id, never from the notebook's variables. nbgrader restores locked cells, test cells and the
 data files from the instructor's copy before it grades, so edits to them do not count.
 
-The draw is the generator's (same course seed, set and student id give the same variant as
-`exgen generate`'s first draw for that id; the distinct-variant pass of a roster does not
-apply here). The python-control oracles are skipped in the kernel (they never change which
+The draw is the generator's, with the assignment's own seed (derived one way from the course
+seed by `exgen nbgrader`, see exgen.assignment): given that seed, set and student id, the
+variant is `exgen generate`'s first draw for that id (the distinct-variant pass of a roster does
+not apply here). The python-control oracles are skipped in the kernel (they never change which
 draw is accepted; see ``BuildContext.control_oracles``) so grading never imports control;
 `exgen nbgrader` runs them, with the numeric ones, over a sample of ids when it writes the
 assignment.
 
 A known limit of the nbgrader pattern: the kernel that grades also runs the student's code,
-so a determined student can reach this module (and the course seed in the data file) from an
-answer cell. The notebook gives nothing away by itself; the grades are as trustworthy as the
+so a determined student can reach this module (and the assignment's seed in the data file)
+from an answer cell. The notebook gives nothing away by itself; the grades are as trustworthy as the
 kernel.
 """
 
@@ -296,7 +297,18 @@ def check(qid: str) -> None:
     """Self-check: right or wrong with feedback, never the expected value."""
     hw = current()
     name, value = _answer(hw, qid)
-    gnb.self_check(hw.spec(qid), value, lang=hw.lang, name=name, notices=(hw.identity.notice(hw.lang),))
+    gnb.self_check(hw.spec(qid), value, lang=hw.lang, name=name, notices=(hw.identity.notice(hw.lang),),
+                   timeout=_timeout())
+
+
+# seconds an answer may take to grade: a student waits for a self-check; at autograde a slow
+# machine must not turn a right answer into "could not grade" (cells may take CELL_TIMEOUT)
+CHECK_TIMEOUT = 2.0
+AUTOGRADE_TIMEOUT = 15.0
+
+
+def _timeout() -> float:
+    return AUTOGRADE_TIMEOUT if os.environ.get("NBGRADER_EXECUTION") == "autograde" else CHECK_TIMEOUT
 
 
 def grade(qid: str) -> float:
@@ -306,4 +318,4 @@ def grade(qid: str) -> float:
     name, value = _answer(hw, qid)
     spec = hw.spec(qid)
     return gnb.score_cell(spec, value, points=float(hw.questions[qid]["points"]), lang=hw.lang, name=name,
-                          notices=(hw.identity.notice(hw.lang),))
+                          notices=(hw.identity.notice(hw.lang),), timeout=_timeout())

@@ -42,6 +42,7 @@ __all__ = ["Identity", "resolve_student", "answer_text", "score_cell", "self_che
 GRADE_NOTE_PREFIX = "[grader]"
 
 MAX_TEXT = 4000  # characters of an answer turned into text (the parser's own limit is lower)
+MAX_ID = 200  # characters of a typed student id that are kept (it is echoed in every test cell)
 
 _TEXTS = {
     "no-answer": {"en": "No answer: `{name}` is not defined (write your answer in the cell above and run it).",
@@ -136,7 +137,7 @@ def resolve_student(typed: Any = "", *, assignment: str | None = None,
     set, else from what the student ``typed``. Raises IdentityError when there is none, or
     when nbgrader is autograding in a folder that does not have that shape."""
     environ = os.environ if environ is None else environ
-    typed_text = str(typed).strip() if typed is not None else ""
+    typed_text = str(typed).strip()[:MAX_ID] if typed is not None else ""
     if environ.get("NBGRADER_EXECUTION") == "autograde":
         folder = _autograde_folder(environ, Path(cwd) if cwd is not None else Path.cwd())
         if (assignment and folder.name != assignment) or not folder.parent.name:
@@ -229,23 +230,31 @@ def _sympy_text(value, lang: str) -> str | None:
     return None
 
 
-def answer_text(value: Any, lang: str = "en") -> str:
+def _is_row(x) -> bool:
+    return isinstance(_scalar(x), (list, tuple)) or type(x).__name__ == "ndarray"
+
+
+def answer_text(value: Any, lang: str = "en", kind: str | None = None) -> str:
     """The text the grader reads for a value a student left in a notebook.
 
     Strings are taken as typed. Numbers (int, float, Fraction, complex, numpy scalars) are
     written out exactly as Python holds them; ``True``/``False`` are yes/no; dicts are
-    assignments (``K_P = 9, K_D = 2``); a list of lists is a table (one row per line); other
-    sequences are lists; SymPy objects are written in the grader's notation; a
-    python-control transfer function (``num``/``den``) as a ratio of polynomials in s.
-    Lists are separated by ``;`` in Portuguese (the comma is the decimal comma there)."""
+    assignments (``K_P = 9, K_D = 2``); a list of lists is a table (one row per line, a lone
+    value a row of one); other sequences are lists; SymPy objects are written in the grader's
+    notation; a python-control transfer function (``num``/``den``) as a ratio of polynomials
+    in s. Lists are separated by ``;`` in Portuguese (the comma is the decimal comma there).
+    ``kind`` (the answer type, when known) settles what a value means there: a Python set is
+    a set of points for a ``set`` answer, 1/0 are yes/no for a ``yesno`` answer."""
     lang = M.norm_lang(lang)
     value = _scalar(value)
     if value is None or value is MISSING:
         return ""
     if isinstance(value, str):
         return value[: MAX_TEXT + 1]
-    if isinstance(value, bool):
+    if isinstance(value, bool) or (kind == "yesno" and isinstance(value, int) and value in (0, 1)):
         return M.text("yes" if value else "no", lang)
+    if kind == "set" and isinstance(value, (set, frozenset)):
+        return "{" + _sep(lang).join(answer_text(x, lang) for x in sorted(value, key=repr)[:1000]) + "}"
     try:
         return _number_text(value)
     except TypeError:
@@ -263,8 +272,9 @@ def answer_text(value: Any, lang: str = "en") -> str:
             pass
     if isinstance(value, (list, tuple, set, frozenset)) or type(value).__name__ == "ndarray":
         items = list(value)[:1000] if not isinstance(value, (set, frozenset)) else sorted(value, key=repr)[:1000]
-        if items and all(isinstance(_scalar(r), (list, tuple)) or type(r).__name__ == "ndarray" for r in items):
-            return "\n".join(_sep(lang).join(answer_text(x, lang) for x in row) for row in items)[: MAX_TEXT + 1]
+        if items and (kind == "table" or any(_is_row(r) for r in items)):
+            rows = (r if _is_row(r) else [r] for r in items)
+            return "\n".join(_sep(lang).join(answer_text(x, lang) for x in row) for row in rows)[: MAX_TEXT + 1]
         return _sep(lang).join(answer_text(x, lang) for x in items)[: MAX_TEXT + 1]
     return str(value)[: MAX_TEXT + 1]
 
@@ -277,7 +287,7 @@ _VERDICTS_MAX = 512
 
 
 def _verdict(spec: dict, value: Any, lang: str, timeout: float) -> Verdict:
-    text = answer_text(value, lang)
+    text = answer_text(value, lang, kind=spec.get("type") if isinstance(spec, dict) else None)
     try:
         key = (json.dumps(spec, sort_keys=True, ensure_ascii=False), text, lang)
     except (TypeError, ValueError):

@@ -42,6 +42,25 @@ def test_answer_text_of_plain_python_values(value, lang, text):
     assert gnb.answer_text(value, lang) == text
 
 
+def test_answer_text_knows_what_a_value_means_for_the_answer_type():
+    assert gnb.answer_text({-1, 2}, "en", kind="set") == "{-1, 2}"
+    assert gnb.answer_text({-1, 2}, "pt", kind="list") == "-1; 2"
+    assert gnb.answer_text(1, "pt", kind="yesno") == "sim" and gnb.answer_text(0, "en", kind="yesno") == "no"
+    assert gnb.answer_text(2, "en", kind="yesno") == "2"
+    # a Routh table whose last rows have one entry, given as plain numbers
+    table = gnb.answer_text([[1, 5], [3, 15], 6, 15], "en")
+    assert table == "1, 5\n3, 15\n6\n15"
+    spec = {"type": "table", "expected": [["1", "5"], ["3", "15"], ["6"], ["15"]]}
+    assert gnb.check(spec, table).correct
+    assert gnb.check({"type": "set", "expected": "{-1, 2}", "variable": "K"},
+                     gnb.answer_text({2, -1}, "en", kind="set")).correct
+
+
+def test_a_typed_id_is_bounded():
+    ident = gnb.resolve_student("x" * 10_000, environ={})
+    assert len(ident.id) == gnb.MAX_ID
+
+
 def test_answer_text_of_sympy_objects_uses_the_grader_notation():
     K, s = sympy.symbols("K s")
     assert gnb.answer_text(sympy.Interval.open(sympy.Rational(15, 2), sympy.oo)) == "(15/2, oo)"

@@ -14,6 +14,7 @@ import nbformat
 import pytest
 
 from exgen import nbruntime
+from exgen.assignment import assignment_seed
 from exgen.cli import main
 from exgen.nbruntime import Assignment
 from exgen.render.common import question_id
@@ -53,7 +54,7 @@ def test_same_arguments_same_bytes_and_config_kept(course, tmp_path):
     assert main(["nbgrader", "--course", str(tmp_path / "c2"), *ARGS[:2], "--seed", "other", *ARGS[4:]]) == 0
     assert (tmp_path / "c2" / "nbgrader_config.py").read_text() == "c = get_config()  # mine\n"
     data = json.loads((tmp_path / "c2" / "source" / "week01" / "exgen_assignment.json").read_text())
-    assert data["seed"] == "other"
+    assert data["seed"] == assignment_seed("other", "week01")
 
 
 def test_notebook_cells_follow_the_nbgrader_schema(course):
@@ -104,7 +105,8 @@ def test_kernel_draw_is_the_generators_first_draw(course):
     for sid in ("ana", "bruno", "carla"):
         hw = Assignment.load(sid, folder=folder, environ={})
         for entry in hw.recipe.entries:
-            full = draw_variant(entry.exercise, course_seed="s3cret", set_id=hw.recipe.id, student_id=sid)
+            full = draw_variant(entry.exercise, course_seed=assignment_seed("s3cret", "week01"), set_id=hw.recipe.id,
+                                student_id=sid)
             mine = hw.variant(entry.exercise.spec.id)
             assert mine.key == full.key and mine.questions == full.variant.questions
             for q in full.variant.questions:
@@ -156,15 +158,20 @@ def test_statement_figures_are_drawn_as_png(course, monkeypatch):
     (["--course", "{tmp}/c", "--assignment", "w1", "{tmp}/nope.yaml"], "nope.yaml"),
     (["--course", "{tmp}/file", "--assignment", "w1"], "not a folder"),
     (["--assignment", "w1"], "--course"),
+    (["--course", "{tmp}/withfile", "--assignment", "w1"], "not a folder"),
+    (["--course", "{tmp}/c", "--assignment", "w" * 41], "--assignment"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, message, tmp_path):
     (tmp_path / "file").write_text("x")
+    (tmp_path / "withfile" / "source").mkdir(parents=True)
+    (tmp_path / "withfile" / "source" / "w1").write_text("x")  # the assignment's folder is a file
     argv = [a.replace("{tmp}", str(tmp_path)) for a in args]
     proc = subprocess.run([sys.executable, "-m", "exgen.cli", "nbgrader", *argv], capture_output=True, text=True)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0] and "Traceback" not in proc.stderr
     assert not (tmp_path / "c").exists()
+    assert not (tmp_path / "withfile" / "nbgrader_config.py").exists()
 
 
 def test_runtime_without_data_file_or_id_says_what_to_do(tmp_path, course):
@@ -211,5 +218,40 @@ def test_banks_instead_of_a_set(tmp_path):
     assert data["set"] == "pd+disturbance"  # the generator's set id, which seeds the draws
     hw = Assignment.load("ana", folder=folder, environ={})
     entry = hw.recipe.entries[0]
-    full = draw_variant(entry.exercise, course_seed="1", set_id="pd+disturbance", student_id="ana")
+    full = draw_variant(entry.exercise, course_seed=assignment_seed("1", "mix"), set_id="pd+disturbance",
+                        student_id="ana")
     assert hw.variant(entry.exercise.spec.id).key == full.key
+
+
+def test_the_release_carries_a_derived_seed_never_the_course_seed(course):
+    folder = course / "source" / "week01"
+    data = json.loads((folder / nbruntime.DATA_FILE).read_text())
+    assert data["seed"] == assignment_seed("s3cret", "week01") != "s3cret"
+    for f in folder.iterdir():
+        assert b"s3cret" not in f.read_bytes(), f.name
+    assert assignment_seed("s3cret", "week02") != data["seed"]  # each assignment its own
+
+
+def test_an_empty_seed_is_no_seed(tmp_path, capsys):
+    assert main(["nbgrader", "--course", str(tmp_path / "c"), "--assignment", "w1", "--seed", "",
+                 "--check-ids", "1"]) == 0
+    assert "no course seed given" in capsys.readouterr().err
+
+
+def test_an_existing_config_is_kept_and_missing_settings_are_named(tmp_path, capsys):
+    (tmp_path / "c").mkdir()
+    (tmp_path / "c" / "nbgrader_config.py").write_text("c = get_config()\nc.CourseDirectory.course_id = 'x'\n")
+    assert main(["nbgrader", "--course", str(tmp_path / "c"), *ARGS]) == 0
+    err = capsys.readouterr().err
+    for setting in ("add_missing_cells", "IgnorePattern.enabled", "CourseDirectory.ignore", "sanitize_preprocessors"):
+        assert setting in err
+    assert (tmp_path / "c" / "nbgrader_config.py").read_text().endswith("course_id = 'x'\n")
+
+
+def test_long_ids_stay_unique_and_within_nbformat(course):
+    from exgen.render.nbgrader import MAX_ID, grade_id
+
+    a = grade_id("answer", "an-exercise-with-a-very-long-name-indeed-and-more." + "q" * 30)
+    b = grade_id("answer", "an-exercise-with-a-very-long-name-indeed-and-more." + "q" * 31)
+    assert len(a) <= MAX_ID and len(b) <= MAX_ID and a != b
+    assert re.fullmatch(r"[A-Za-z0-9_-]+", a)

@@ -4,12 +4,13 @@ gradebook and its CSV export, never from our own grading code.
 
 Submissions (one course, the default weekly set, in Portuguese):
 - alice, bob: the source notebook (its solution cells compute each one's own answers);
-- carol: the release, untouched;
+- carol: the release, untouched, with a fake `exgen` package handed in beside it;
 - dave: literal answers: two right, a known mistake, a plain wrong value, a half-right pair of
   gains, the rest unanswered;
 - eve: her own right answers, but she edited the locked setup cell (to load alice's variant),
   replaced one test cell by `2.0` while leaving that answer wrong, and deleted another test cell;
-- frank: typed alice's id in the id cell and answered alice's values.
+- frank: typed alice's id in the id cell and answered alice's values;
+- gil: the source notebook with one answer cell and its test cell deleted.
 """
 
 from __future__ import annotations
@@ -47,7 +48,6 @@ def _env(home: Path) -> dict:
     env["JUPYTER_DATA_DIR"] = str(home / ".local" / "share" / "jupyter")
     # the kernel and nbgrader's alembic must be this interpreter's
     env["PATH"] = os.path.dirname(sys.executable) + os.pathsep + env.get("PATH", "")
-    env["PYTHONWARNINGS"] = "ignore"
     return env
 
 
@@ -124,6 +124,18 @@ def course(tmp_path_factory):
     _submit(course, "alice", source)
     _submit(course, "bob", source)
     _submit(course, "carol", release)
+    # carol also hands in a grading library of her own, to be imported instead of ours
+    fake = course / "submitted" / "carol" / ASSIGNMENT / "exgen"
+    fake.mkdir()
+    (fake / "__init__.py").write_text("")
+    (fake / "nbruntime.py").write_text(
+        "def start(*a, **k): pass\ndef show(*a, **k): pass\ndef check(*a, **k): pass\n"
+        "def grade(qid): return 1.0\n")
+
+    gil = nbformat.from_dict(json.loads(json.dumps(source)))
+    for gid in (grade_id("answer", "routh_loop.omega"), grade_id("test", "routh_loop.omega")):
+        gil.cells.remove(_cell(gil, gid))  # nbgrader 0.9 alone stops on this notebook
+    _submit(course, "gil", gil)
 
     dave = nbformat.from_dict(json.loads(json.dumps(release)))
     hw = hws["dave"]
@@ -164,11 +176,11 @@ def course(tmp_path_factory):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         with Gradebook(f"sqlite:///{course / 'gradebook.db'}", course_id=COURSE_ID) as gb:
-            for sid in ("alice", "bob", "carol", "dave", "eve", "frank"):
+            for sid in ("alice", "bob", "carol", "dave", "eve", "frank", "gil"):
                 scores[sid] = gb.find_submission(ASSIGNMENT, sid).score
                 grades[sid] = {q: gb.find_grade(grade_id("test", q), ASSIGNMENT, ASSIGNMENT, sid).score for q in qids}
             max_score = gb.find_assignment(ASSIGNMENT).max_score
-    return {"course": course, "hws": hws, "qids": qids, "points": points, "scores": scores,
+    return {"course": course, "hws": hws, "qids": qids, "points": points, "scores": scores, "source": source,
             "grades": grades, "max": max_score, "tampered": tampered, "gains": gains, "mistake": mistake}
 
 
@@ -183,13 +195,24 @@ def test_source_notebook_scores_full_marks_for_two_students_with_different_param
     assert course["scores"]["bob"] == pytest.approx(total)
     a, b = _show_text(_autograded(course, "alice")), _show_text(_autograded(course, "bob"))
     assert a and b and a != b  # each saw their own statements
+    for cell in _autograded(course, "alice").cells:  # nbgrader scores any stderr output as 0
+        assert not [o for o in cell.get("outputs", []) if o.get("name") == "stderr" or o.output_type == "error"]
     assert course["hws"]["alice"].solution("routh_loop.range") != course["hws"]["bob"].solution("routh_loop.range") \
         or course["hws"]["alice"].variant("routh_loop").params != course["hws"]["bob"].variant("routh_loop").params
 
 
-def test_untouched_release_scores_zero(course):
+def test_untouched_release_scores_zero_even_with_a_library_handed_in_beside_it(course):
     assert course["scores"]["carol"] == 0
     assert all(g == 0 for g in course["grades"]["carol"].values())
+    assert not (course["course"] / "autograded" / "carol" / ASSIGNMENT / "exgen").exists()
+
+
+def test_deleting_an_answer_cell_with_its_test_cell_costs_that_question_only(course):
+    g, p = course["grades"]["gil"], course["points"]
+    assert g["routh_loop.omega"] == 0
+    assert course["scores"]["gil"] == pytest.approx(sum(p.values()) - p["routh_loop.omega"])
+    nb = _autograded(course, "gil")
+    assert "routh_loop_omega" in _test_output(nb, "routh_loop.omega")  # "no answer: ... not defined"
 
 
 def test_wrong_partial_and_known_mistake_answers(course):
@@ -215,7 +238,9 @@ def test_edited_locked_and_test_cells_are_restored(course):
     assert g[t] == 0  # her `2.0` test cell was replaced by the real one
     assert all(g[q] == p[q] for q in course["qids"] if q != t)  # graded on her own parameters
     assert course["scores"]["eve"] == pytest.approx(sum(p.values()) - p[t])
-    assert "`eve`" in _cell(_autograded(course, "eve"), "setup").outputs[0]["data"]["text/markdown"]
+    setup = _cell(_autograded(course, "eve"), "setup")
+    assert setup.source == _cell(course["source"], "setup").source
+    assert "`eve`" in setup.outputs[0]["data"]["text/markdown"]
 
 
 def test_a_typed_id_other_than_the_graded_one_is_pointed_out(course):

@@ -5,7 +5,7 @@ Writes, in the course folder ``DIR``:
 - ``nbgrader_config.py`` when missing (course id, cell timeout, ``add_missing_cells``, the
   pattern that drops warnings from stderr);
 - ``source/NAME/NAME.ipynb``: one notebook for everyone (nbgrader schema 3);
-- ``source/NAME/exgen_assignment.json`` (set, course seed, language, questions),
+- ``source/NAME/exgen_assignment.json`` (set, the assignment's seed, language, questions),
   ``exgen_set.yaml`` and ``exgen_bank_*.yaml`` (the set, and its banks trimmed to the
   exercises it uses, so that the notebook does not depend on the instructor's files):
   nbgrader copies them into every release and every autograded folder, overwriting a
@@ -27,8 +27,8 @@ Same set, seed and language give the same bytes (cell ids are derived from quest
 
 from __future__ import annotations
 
+import hashlib
 import json
-import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,7 +38,8 @@ import yaml
 from exgen.bank import SetRecipe
 from exgen.errors import UserError
 from exgen.nbruntime import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, variable_name
-from exgen.render.common import atomic_write_text, json_number, pick, question_id, question_letter
+from exgen.render.common import (atomic_write_bytes, atomic_write_text, json_number, pick, question_id,
+                                 question_letter)
 
 SET_FILE = "exgen_set.yaml"
 CELL_TIMEOUT = 120  # s per cell: drawing a variant and a cold SymPy cache on a loaded machine
@@ -103,9 +104,16 @@ class QuestionCell:
     options: tuple[str, ...] = ()
 
 
+MAX_ID = 64  # nbformat's limit for a cell id (the cells' ids are their grade ids)
+
+
 def grade_id(*parts: str) -> str:
-    """nbgrader's grade ids: letters, digits, _ and - only, unique per notebook."""
-    return _GRADE_ID.sub("_", "-".join(parts)).strip("_")
+    """nbgrader's grade ids: letters, digits, _ and - only, unique per notebook; a long one is
+    cut and given 8 hex digits of its hash, so that it stays unique and within nbformat's 64."""
+    gid = _GRADE_ID.sub("_", "-".join(parts)).strip("_")
+    if len(gid) > MAX_ID:
+        gid = f"{gid[:MAX_ID - 9]}-{hashlib.sha256(gid.encode('utf-8')).hexdigest()[:8]}"
+    return gid
 
 
 def _meta(grade_id_: str, *, grade=False, solution=False, locked=False, points=None) -> dict:
@@ -173,7 +181,7 @@ def build_notebook(recipe: SetRecipe, questions: list[QuestionCell], lang: str, 
         by_exercise.setdefault(q.exercise, []).append(q)
     for entry in recipe.entries:
         eid = entry.exercise.spec.id
-        code(f"show({json.dumps(eid)})", grade_id("show", eid), locked=True)
+        code(f"from exgen.nbruntime import show\n\nshow({json.dumps(eid)})", grade_id("show", eid), locked=True)
         for index, q in enumerate(by_exercise.get(eid, ())):
             head = f"# ({question_letter(index)}) " + t["answer"].format(var=q.variable, example=_example(q, lang))
             answer = (f"{head}\n### BEGIN SOLUTION\nfrom exgen.nbruntime import solution\n\n"
@@ -263,6 +271,17 @@ c.OverwriteCells.add_missing_cells = True
 # nbgrader scores any stderr output of a test cell as 0: drop Python warnings from stderr
 c.IgnorePattern.enabled = True
 c.IgnorePattern.pattern = r".*(Warning|warn\\().*"
+# files a student submits beside the notebook are copied into the folder the kernel runs in,
+# first on its import path: Python code there would replace the grading library itself
+c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback",
+                            "*.py", "*.so", "*.pth"]
+# nbgrader 0.9 stops autograding a notebook whose test cell was deleted together with the
+# answer cell before it; exgen's RestoreMissingCells puts such a test cell back instead
+from exgen.nbgrader_cells import RestoreMissingCells  # noqa: E402
+from nbgrader.preprocessors import CheckCellMetadata, ClearOutput, DeduplicateIds, OverwriteKernelspec  # noqa: E402
+
+c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKernelspec, RestoreMissingCells,
+                                      CheckCellMetadata]
 '''
 
 
@@ -292,17 +311,15 @@ def write_files(folder: Path, name: str, recipe: SetRecipe, *, seed: str, lang: 
 
 
 def install(staged: list[Path], target: Path) -> list[Path]:
-    """Move the staged files into `target`, one atomic rename each; drop the banks an earlier
-    run wrote there that this one does not use."""
+    """Copy the staged files into `target` (each written atomically, the notebook last, so that
+    it never names banks that are not there yet); then drop the banks an earlier run wrote
+    there that this one does not use."""
     target.mkdir(parents=True, exist_ok=True)
+    out = [atomic_write_bytes(target / p.name, p.read_bytes()) for p in staged]
     names = {p.name for p in staged}
     for old in target.glob("exgen_bank_*.yaml"):
         if old.name not in names:
             old.unlink()
-    out = []
-    for p in staged:
-        os.replace(p, target / p.name)
-        out.append(target / p.name)
     return out
 
 
