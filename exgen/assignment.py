@@ -14,6 +14,7 @@ make with the same course seed, and the release reveals nothing about those.
 from __future__ import annotations
 
 import hashlib
+import json
 import re
 import sys
 import tempfile
@@ -43,8 +44,11 @@ def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
     generator's, and every solution cell's answer grades as right."""
     from grader.compare import evaluate
 
-    from exgen.nbruntime import Assignment
+    from exgen.bank import load_set
+    from exgen.nbruntime import DATA_FILE, Assignment
 
+    # the kernel loads these files without the schema checks: check them here, once
+    load_set(folder / json.loads((folder / DATA_FILE).read_text(encoding="utf-8"))["set_file"])
     for sid in ids:
         hw = Assignment.load(sid, folder=folder, environ={})
         for eid, full in first_draws(recipe, seed, sid).items():

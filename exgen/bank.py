@@ -18,6 +18,7 @@ Every expression in a bank is parsed with ``grader.parse`` (never eval/sympify).
 
 from __future__ import annotations
 
+import contextvars
 import difflib
 import math
 import os
@@ -614,8 +615,16 @@ def _jsonschema():
     return jsonschema
 
 
+# True while loading files exgen wrote itself from banks it had validated (a notebook kernel
+# reading its assignment's set: see exgen.nbruntime): the schema and template checks are
+# skipped there, as they cost a kernel more than a tenth of a second per submission
+_TRUSTED = contextvars.ContextVar("exgen_bank_trusted", default=False)
+
+
 def check_schema(doc: Doc, instance, schema: dict, base: tuple = ()) -> None:
     """Raise the first (in document order) schema error as a one-line BankError."""
+    if _TRUSTED.get():
+        return
     jsonschema = _jsonschema()
     validator = jsonschema.Draft202012Validator(schema)
     errors = list(validator.iter_errors(instance))
@@ -836,6 +845,8 @@ def _line_offset(text: str, lineno: int) -> int:
 
 def check_template(doc: Doc, path: tuple, text: str, context: dict | None, params) -> None:
     """Syntax, then names: every variable a template uses must exist (static, all branches)."""
+    if _TRUSTED.get():
+        return
     import jinja2
     from jinja2 import meta, nodes
 
@@ -1268,7 +1279,7 @@ def load_bank(path: str | os.PathLike) -> Bank:
 def _load_bank_cached(path: Path) -> Bank:
     try:
         st = path.stat()
-        key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+        key = (str(path.resolve()), st.st_mtime_ns, st.st_size, _TRUSTED.get())
     except OSError:
         return load_bank(path)
     bank = _BANK_CACHE.get(key)
@@ -1344,7 +1355,15 @@ def _set_from_doc(doc: Doc, file: Path) -> SetRecipe:
     )
 
 
-def load_set(path: str | os.PathLike) -> SetRecipe:
+def load_set(path: str | os.PathLike, trusted: bool = False) -> SetRecipe:
+    """Load and validate a set recipe and its banks; ``trusted`` skips the schema and template
+    checks (for files exgen wrote from validated banks: see ``_TRUSTED``)."""
+    if trusted:
+        token = _TRUSTED.set(True)
+        try:
+            return load_set(path)
+        finally:
+            _TRUSTED.reset(token)
     doc = load_yaml(path)
     if isinstance(doc.data, dict) and "bank" in doc.data and "set" not in doc.data:
         raise doc.error((), "this is a bank (key 'bank'), expected a set recipe (key 'set')")

@@ -90,7 +90,8 @@ class Assignment:
         self.data = data
         self.lang = data["lang"]
         self.identity = identity
-        self.recipe = load_set(folder / data["set_file"])
+        # files `exgen nbgrader` wrote from validated banks (and nbgrader restores at autograde)
+        self.recipe = load_set(folder / data["set_file"], trusted=True)
         self._entries = {e.exercise.spec.id: e for e in self.recipe.entries}
         self._variants: dict[str, Any] = {}
         self.questions: dict[str, dict] = data["questions"]  # qid -> {exercise, variable, points}

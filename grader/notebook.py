@@ -25,7 +25,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import sys
 import warnings
 from dataclasses import dataclass
 from fractions import Fraction
@@ -335,7 +334,6 @@ def score_cell(spec: dict, value: Any, *, points: float, lang: str = "en", name:
     print(verdict.feedback)
     got = min(points, max(0.0, round(points * float(verdict.score), 4)))
     print(_t("points", lang, got=_points_text(got, lang), total=_points_text(points, lang)))
-    sys.stdout.flush()
     if got <= 0:
         raise NoCredit(_t("no-credit", lang))
     return float(got)
