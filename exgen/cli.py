@@ -75,6 +75,7 @@ def build_parser() -> argparse.ArgumentParser:
     val.add_argument("banks", nargs="*", metavar="BANK", help="bank or set files (default: every shipped bank)")
     val.add_argument("--samples", type=int, default=200)
     val.add_argument("--seed", default="validate")
+    val.add_argument("--jobs", type=int, default=1, help="worker processes (the report does not depend on it)")
 
     nbg = sub.add_parser("nbgrader", help="an nbgrader assignment where every student gets their own variant")
     nbg.add_argument("paths", nargs="*", metavar="SET", help="set recipe or banks (default: the weekly set)")

@@ -557,6 +557,17 @@ def generate(
     jobs = max(1, int(jobs or 1))
     pool = None
     try:
+        if jobs > 1 and FIGURE_FORMATS.intersection(fmts) and len(pset.sheets) > 1:
+            # the figures of md, tex and pdf first, each distinct picture once, split across
+            # the workers; the renderers then find them on disk (fingerprints match)
+            from exgen.render import plots
+
+            started = time.perf_counter()
+            groups = plots.plan(pset, out)
+            pool = _render_pool(pset, groups, jobs)
+            for fut in [pool.submit(_draw_figures, k, jobs) for k in range(jobs)]:
+                fut.result()
+            timings["figures"] = time.perf_counter() - started
         for fmt in fmts:
             module = renderers[fmt]
             started = time.perf_counter()
@@ -566,7 +577,7 @@ def generate(
                 written = module.write(pset, out, jobs=jobs)
             elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
                 if pool is None:
-                    pool = ProcessPoolExecutor(max_workers=jobs)
+                    pool = _render_pool(pset, [], jobs)
                 written = _render_in_chunks(pool, fmt, module, pset, out, jobs)
             else:
                 written = module.write(pset, out)
@@ -585,19 +596,42 @@ def generate(
 WHOLE_SET_FORMATS = frozenset({"json", "pdf", "moodle"})
 
 
-def _render_chunk(fmt: str, pset: ProblemSet, out: Path) -> list[Path]:
+# Formats that show figures (drawn by exgen.render.plots before they are rendered, with --jobs).
+FIGURE_FORMATS = frozenset({"md", "tex", "pdf"})
+
+_RENDER: dict[str, Any] = {}
+
+
+def _init_render(pset: ProblemSet, groups: list) -> None:
+    # given to the workers once (inherited, not pickled, when they are forked): tasks name
+    # only slices of it
+    _RENDER["pset"] = pset
+    _RENDER["groups"] = groups
+
+
+def _render_pool(pset: ProblemSet, groups: list, jobs: int) -> ProcessPoolExecutor:
+    return ProcessPoolExecutor(max_workers=jobs, initializer=_init_render, initargs=(pset, groups))
+
+
+def _draw_figures(part: int, parts: int) -> None:
+    from exgen.render import plots
+
+    plots.draw(_RENDER["groups"][part::parts])
+
+
+def _render_chunk(fmt: str, start: int, stop: int, out: Path) -> list[Path]:
+    from dataclasses import replace
+
     from exgen.render import RENDERERS
 
-    return list(RENDERERS[fmt].write(pset, out))
+    pset = _RENDER["pset"]
+    return list(RENDERERS[fmt].write(replace(pset, sheets=pset.sheets[start:stop]), out))
 
 
 def _render_in_chunks(pool, fmt: str, module, pset: ProblemSet, out: Path, jobs: int) -> list[Path]:
-    from dataclasses import replace
-
-    sheets = pset.sheets
-    size = max(1, math.ceil(len(sheets) / jobs))  # one chunk per worker: a renderer's setup is not free
-    parts = [replace(pset, sheets=sheets[i : i + size]) for i in range(0, len(sheets), size)]
-    futures = [pool.submit(_render_chunk, fmt, part, out) for part in parts]
+    n = len(pset.sheets)
+    size = max(1, math.ceil(n / jobs))  # one chunk per worker: a renderer's setup is not free
+    futures = [pool.submit(_render_chunk, fmt, i, min(i + size, n), out) for i in range(0, n, size)]
     written: list[Path] = []
     for fut in futures:
         written += fut.result()

@@ -26,7 +26,7 @@ from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_v
 
 VALIDATION_SEED = "validate"
 DEFAULT_SAMPLES = 200
-CHUNK = 25  # samples per task: fixed, so the report does not depend on --jobs
+CHUNK = 25  # samples per block (an unsatisfiable draw ends its block): fixed, so the report does not depend on --jobs
 LOW_ACCEPTANCE = 0.05
 
 NUMERIC_TYPES = ("number", "integer", "list", "assignments", "table", "set")
@@ -59,6 +59,7 @@ class ExerciseReport:
     unsatisfied: str = ""  # the error message when no draw was accepted
     spreads: list[QuestionSpread] = field(default_factory=list)
     max_variants: int | None = None
+    variants: list = field(default_factory=list)  # the first `keep` accepted Variants, in sample order
 
     @property
     def acceptance(self) -> float:
@@ -169,10 +170,12 @@ def _shown(v, f: float) -> str:
     return text if len(text) <= 16 else f"~{f:.4g}"
 
 
-def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int) -> dict:
-    """Samples start..stop-1 of one exercise: stats, keys, answers (plain, picklable)."""
+def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int, keep: int = 0) -> dict:
+    """Samples start..stop-1 of one exercise: stats, keys, answers (plain, picklable), and the
+    Variants of the samples numbered below `keep`."""
     stats = DrawStats()
     keys: list[str] = []
+    variants = []
     answers: dict[str, dict] = {}
     unsat = ""
     for i in range(start, stop):
@@ -182,6 +185,8 @@ def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int) -
             unsat = str(exc)
             break
         keys.append(d.key)
+        if i < keep:
+            variants.append(d.variant)
         for q in d.variant.questions:
             a = answers.setdefault(q.id, {"type": q.answer.get("type", ""), "expected": [], "low": None, "high": None})
             a["expected"].append(json.dumps(q.answer.get("expected"), sort_keys=True, ensure_ascii=False))
@@ -198,7 +203,7 @@ def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int) -
                         a["low"] = (f, _shown(v, f))
                     if a["high"] is None or f > a["high"][0]:
                         a["high"] = (f, _shown(v, f))
-    return {"stats": stats, "keys": keys, "answers": answers, "unsat": unsat}
+    return {"stats": stats, "keys": keys, "answers": answers, "unsat": unsat, "variants": variants}
 
 
 _WORKER: dict[str, Any] = {}
@@ -212,9 +217,11 @@ def _init_worker(exercises, kind_modules):
     _WORKER["exercises"] = exercises
 
 
-def _worker(index: int, start: int, stop: int, seed: str):
+def _worker(index: int, blocks: list[tuple[int, int]], seed: str, keep: int) -> list[dict]:
+    # every block of one exercise in one worker: the kinds memoize their builds, and an
+    # exercise's draws repeat (a few hundred distinct variants in 500 samples)
     ex, set_id = _WORKER["exercises"][index]
-    return _sample_chunk(ex, set_id, seed, start, stop)
+    return [_sample_chunk(ex, set_id, seed, start, stop, keep) for start, stop in blocks]
 
 
 def _targets(paths: Sequence) -> list[tuple[Exercise, str, str, str]]:
@@ -241,26 +248,30 @@ def validate(
     seed: str = VALIDATION_SEED,
     jobs: int = 1,
     progress: bool | None = None,
+    keep: int = 0,
 ) -> Report:
-    """Sample every exercise of the banks (or sets) `samples` times and report."""
+    """Sample every exercise of the banks (or sets) `samples` times and report.
+
+    ``keep``: also return the Variants of the first `keep` samples of each exercise
+    (`ExerciseReport.variants`; the kinds' tests grade them)."""
     if not isinstance(samples, int) or samples < 1:
         raise UserError(f"--samples: expected a positive number, got {samples}")
     seed = VALIDATION_SEED if seed is None else str(seed)
     targets = _targets(list(bank_paths))
-    tasks = [(i, s, min(s + CHUNK, samples)) for i in range(len(targets)) for s in range(0, samples, CHUNK)]
+    blocks = [(s, min(s + CHUNK, samples)) for s in range(0, samples, CHUNK)]
     from tqdm import tqdm
 
     enabled = sys.stderr.isatty() and len(targets) * samples >= 50 if progress is None else progress
     bar = tqdm(total=len(targets) * samples, desc="validating", unit="sample", file=sys.stderr,
                disable=not enabled, leave=False)
-    results = []
+    by_target: dict[int, list[dict]] = {}
     jobs = max(1, int(jobs or 1))
     try:
-        if jobs == 1 or len(tasks) == 1:
-            for i, s, t in tasks:
-                ex, set_id, _, _ = targets[i]
-                results.append(_sample_chunk(ex, set_id, seed, s, t))
-                bar.update(t - s)
+        if jobs == 1 or len(targets) == 1:
+            for i, (ex, set_id, _, _) in enumerate(targets):
+                for s, t in blocks:
+                    by_target.setdefault(i, []).append(_sample_chunk(ex, set_id, seed, s, t, keep))
+                    bar.update(t - s)
         else:
             from exgen import kinds
 
@@ -268,10 +279,10 @@ def validate(
             pool = ProcessPoolExecutor(max_workers=jobs, initializer=_init_worker,
                                        initargs=(payload, dict(kinds.KIND_MODULES)))
             try:
-                futures = [pool.submit(_worker, i, s, t, seed) for i, s, t in tasks]
-                for fut, (_, s, t) in zip(futures, tasks):
-                    results.append(fut.result())
-                    bar.update(t - s)
+                futures = [pool.submit(_worker, i, blocks, seed, keep) for i in range(len(targets))]
+                for i, fut in enumerate(futures):
+                    by_target[i] = fut.result()
+                    bar.update(samples)
             except BaseException:
                 pool.shutdown(wait=True, cancel_futures=True)
                 raise
@@ -280,16 +291,15 @@ def validate(
         bar.close()
 
     reports = []
-    by_target: dict[int, list[dict]] = {}
-    for (i, _, _), res in zip(tasks, results):
-        by_target.setdefault(i, []).append(res)
     for i, (ex, set_id, bank_id, shown) in enumerate(targets):
         stats = DrawStats()
         keys: set[str] = set()
         answers: dict[str, dict] = {}
         order: list[str] = []
         unsat = ""
+        kept = []
         for res in by_target.get(i, []):
+            kept += res["variants"]
             stats.merge(res["stats"])
             keys.update(res["keys"])
             unsat = unsat or res["unsat"]
@@ -330,6 +340,7 @@ def validate(
             unsatisfied=unsat,
             spreads=spreads,
             max_variants=ex.max_variants,
+            variants=kept,
         ))
     return Report(exercises=reports, samples=samples, seed=seed)
 

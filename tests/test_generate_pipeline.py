@@ -233,6 +233,16 @@ def test_validate_report_does_not_depend_on_jobs():
     assert one == two
 
 
+def test_validate_hands_back_the_first_variants_whatever_the_jobs():
+    # the kinds' tests grade these (tests/conftest.py)
+    one = validate([BANKS / "toy.yaml"], samples=30, jobs=1, keep=12)
+    two = validate([BANKS / "toy.yaml"], samples=30, jobs=2, keep=12)
+    keys = [[v.key for v in e.variants] for e in one.exercises]
+    assert keys == [[v.key for v in e.variants] for e in two.exercises]
+    assert max(len(k) for k in keys) == 12 and all(len(k) <= 12 for k in keys)
+    assert validate([BANKS / "toy.yaml"], samples=30).exercises[0].variants == []
+
+
 def test_list_shows_kinds_banks_exercises_and_sets(capsys, monkeypatch):
     monkeypatch.setenv("EXGEN_BANKS", str(BANKS))
     monkeypatch.chdir(BANKS)

@@ -10,6 +10,7 @@ import pytest
 import sympy
 
 import grader
+from conftest import KEPT, kept_variants
 from exgen import bank
 from exgen.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
@@ -21,7 +22,7 @@ from exgen.variant import ProblemSet, Student, StudentSheet
 
 ROOT = Path(__file__).resolve().parents[1]
 BANK = ROOT / "banks" / "ess.yaml"
-SEEDS = 200
+SEEDS = KEPT
 LANGS = ("pt", "en")
 
 
@@ -31,13 +32,15 @@ def ess_bank():
 
 
 @pytest.fixture(scope="module")
-def drawn(ess_bank):
+def drawn(ess_bank, validated):
+    """exercise id -> (exercise, distinct variants among the first SEEDS samples of
+    `exgen validate --samples 500` of the bank; tests/test_validate_banks.py asserts its report)."""
+    kept = kept_variants(validated("ess"))
     out = {}
     for ex in ess_bank.exercises:
         variants = {}
-        for i in range(SEEDS):
-            d = draw_variant(ex, course_seed="test-ess", set_id="tests", student_id=f"s{i:03d}")
-            variants.setdefault(d.key, d.variant)
+        for v in kept[ex.id]:
+            variants.setdefault(v.key, v)
         out[ex.id] = (ex, list(variants.values()))
     return out
 

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 import grader
+from conftest import KEPT, kept_variants
 from exgen import bank
 from exgen.errors import UserError
 from exgen.render import markdown
@@ -16,7 +17,7 @@ from exgen.sampling import draw_variant
 from exgen.variant import ProblemSet, Student, StudentSheet
 
 BANK = Path(__file__).resolve().parents[1] / "banks" / "pd.yaml"
-SEEDS = 200
+SEEDS = KEPT
 
 
 # ---------------------------------------------------------------------------- helpers
@@ -29,15 +30,6 @@ def answer_text(spec: dict, value) -> str:
     if isinstance(value, bool):
         return "yes" if value else "no"
     return str(value)
-
-
-def draw_all(path: Path, seeds: int) -> dict:
-    b = bank.load_bank(path)
-    out = {}
-    for ex in b.exercises:
-        out[ex.id] = [draw_variant(ex, course_seed="tests", set_id="kinds", student_id=f"s{i:03d}").variant
-                      for i in range(seeds)]
-    return out
 
 
 def check_grading(variants) -> tuple[int, int]:
@@ -102,8 +94,10 @@ def by_id(variant):
 
 
 @pytest.fixture(scope="module")
-def drawn():
-    return draw_all(BANK, SEEDS)
+def drawn(validated):
+    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
+    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
+    return kept_variants(validated("pd"))
 
 
 def test_bank_has_every_design_family(drawn):

@@ -539,6 +539,47 @@ def test_a_figure_does_not_depend_on_the_figures_drawn_before_it(tmp_path, pset)
             (tmp_path / "all/figures/s002" / name).read_bytes()
 
 
+def test_a_picture_does_not_depend_on_the_pictures_drawn_before_it_in_the_same_canvas():
+    # the canvas reuses one Axes per kind of figure: limits, aspect, colours and labels of
+    # one picture must not leak into the next
+    figures = [_ess(3).figures[0], _pd(1).figures[0], _ess(7).figures[0], _pd(4).figures[0]]
+    canvas = plots._Canvas()
+    try:
+        in_a_row = [canvas.png(f, "en", "fp") for f in figures]
+        backwards = [canvas.png(f, "en", "fp") for f in reversed(figures)][::-1]
+    finally:
+        canvas.close()
+    alone = []
+    for f in figures:
+        fresh = plots._Canvas()
+        try:
+            alone.append(fresh.png(f, "en", "fp"))
+        finally:
+            fresh.close()
+    assert in_a_row == backwards == alone
+    assert len(set(in_a_row)) == len(figures)
+
+
+def test_students_with_the_same_figure_share_one_drawing(tmp_path):
+    same = (_ess(3), _pd(1))
+    sheets = (StudentSheet(Student("a1"), same), StudentSheet(Student("b2"), same),
+              StudentSheet(Student("c3"), (_ess(4), _pd(1))))
+    ps = ProblemSet("w", {"pt": "t", "en": "t"}, ("pt", "en"), sheets)
+    groups = plots.plan(ps, tmp_path)
+    paths = {fp: sorted(p.relative_to(tmp_path).as_posix() for p in group) for fp, _, _, group in groups}
+    assert sorted(paths.values()) == [
+        ["figures/a1/ex2-step.png", "figures/b2/ex2-step.png"],
+        ["figures/a1/ex3-pz.png", "figures/b2/ex3-pz.png", "figures/c3/ex3-pz.png"],
+        ["figures/c3/ex2-step.png"],
+    ]
+    written = plots.write(ps, tmp_path)
+    assert len(written) == 6 and all(p.is_file() for p in written)
+    assert (tmp_path / "figures/a1/ex2-step.png").read_bytes() == (tmp_path / "figures/b2/ex2-step.png").read_bytes()
+    assert (tmp_path / "figures/a1/ex2-step.png").read_bytes() != (tmp_path / "figures/c3/ex2-step.png").read_bytes()
+    # every student still gets their own file, as the sheets link it
+    assert "](../../figures/b2/ex2-step.png)" in markdown.render_solutions(ps, sheets[1], "en")
+
+
 def test_a_figure_no_step_names_belongs_to_the_statement(tmp_path):
     import nbformat
 

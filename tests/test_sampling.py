@@ -341,3 +341,16 @@ def test_a_statement_variable_the_kind_did_not_pass_is_located(toybank):
     with pytest.raises(UserError) as info:
         ctx.render(ex.spec.statement)  # the toy kind would pass p
     assert str(info.value).startswith("toy.yaml:48:11: exercises[1].statement.pt: 'p' is undefined (kind toy gives: nothing)")
+
+
+@pytest.mark.parametrize("bank_name, exercise", [("actions", "p-numeric"), ("ess", "ess_sensor_ramp")])
+def test_a_draw_built_without_the_control_oracles_is_never_served_to_one_that_wants_them(bank_name, exercise):
+    # the kinds memoize their builds: the key must tell the two apart (a notebook kernel draws
+    # without python-control; the generator, in the same process in tests, with it)
+    ex = bank.load_bank(Path(__file__).resolve().parents[1] / "banks" / f"{bank_name}.yaml").exercise(exercise)
+    args = dict(course_seed="memo", set_id="tests", student_id="s1")
+    without = sampling.draw_variant(ex, control_oracles=False, **args)
+    with_ = sampling.draw_variant(ex, **args)
+    assert without.key == with_.key and without.variant.questions == with_.variant.questions
+    assert not any("python-control" in c.detail for c in without.variant.checks)
+    assert any("python-control" in c.detail for c in with_.variant.checks)

@@ -31,6 +31,7 @@ from exgen import design, lti
 from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
+    display,
     S,
     CONTROLLER_TEX,
     Kit,
@@ -391,7 +392,7 @@ def _questions(ctx, kit, kind, values, rtol, b, a1, a0, kp, ki, kd, K, P, G, T, 
         prompt = t("Qual é a função de transferência do ramo direto $G(s) = K(s)P(s)$?",
                    "What is the forward-path transfer function $G(s) = K(s)P(s)$?")
         qs.append(make_question(ctx, kit, "forward", prompt, answer,
-                                kit.same_text(f"$G(s) = {tex(G.display())}$"), values))
+                                kit.same_text(f"$G(s) = {tex(display(G))}$"), values))
 
     if ctx.asked("closed_loop"):
         c = [cand("open-loop", G.expr,
@@ -407,7 +408,7 @@ def _questions(ctx, kit, kind, values, rtol, b, a1, a0, kp, ki, kd, K, P, G, T, 
         prompt = t("Qual é a função de transferência de malha fechada $T(s) = Y(s)/R(s)$?",
                    "What is the closed-loop transfer function $T(s) = Y(s)/R(s)$?")
         qs.append(make_question(ctx, kit, "closed_loop", prompt, answer,
-                                kit.same_text(f"$T(s) = {tex(T.display())}$"), values))
+                                kit.same_text(f"$T(s) = {tex(display(T))}$"), values))
 
     if ctx.asked("characteristic"):
         dexpr = delta.as_expr()
@@ -596,17 +597,17 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
     steps, figures = [], []
     steps.append(Step(
         title=t("Ramo direto", "Forward path"),
-        body=kit.same_text(f"$$K(s) = {CONTROLLER_TEX[kind]} = {tex(K.display())}, \\qquad "
-                           f"G(s) = K(s)P(s) = {tex(G.display())}$$"),
+        body=kit.same_text(f"$$K(s) = {CONTROLLER_TEX[kind]} = {tex(display(K))}, \\qquad "
+                           f"G(s) = K(s)P(s) = {tex(display(G))}$$"),
     ))
     body = {}
     for lang in L:
         if lang == "pt":
-            body[lang] = (f"$$T(s) = \\frac{{G(s)}}{{1 + G(s)}} = {tex(T.display())}$$\n\n"
+            body[lang] = (f"$$T(s) = \\frac{{G(s)}}{{1 + G(s)}} = {tex(display(T))}$$\n\n"
                           f"O polinômio característico ${tex(delta.as_expr())}$ tem grau {order}: o sistema em malha "
                           f"fechada é de ordem {order} (a planta é de ordem 2).")
         else:
-            body[lang] = (f"$$T(s) = \\frac{{G(s)}}{{1 + G(s)}} = {tex(T.display())}$$\n\n"
+            body[lang] = (f"$$T(s) = \\frac{{G(s)}}{{1 + G(s)}} = {tex(display(T))}$$\n\n"
                           f"The characteristic polynomial ${tex(delta.as_expr())}$ has degree {order}: the closed "
                           f"loop is of order {order} (the plant is of order 2).")
     steps.append(Step(title=t("Malha fechada", "Closed loop"), body=body))

@@ -39,6 +39,7 @@ from exgen import lti
 from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
+    display,
     S,
     CONTROLLER_TEX,
     Kit,
@@ -398,7 +399,7 @@ def _questions(ctx, kit, kind, values, rtol, res, lg, amps, names, aliases, kp):
         if aliases:
             spec["aliases"] = {k: v for k, v in aliases.items() if v in spec["names"]}
         prompt = t(f"Qual é a função de transferência $Y(s)/{label}(s)$?", f"What is the transfer function $Y(s)/{label}(s)$?")
-        qs.append(make_question(ctx, kit, key, prompt, spec, kit.same_text(f"$Y/{label} = {tex(T.display())}$"), values))
+        qs.append(make_question(ctx, kit, key, prompt, spec, kit.same_text(f"$Y/{label} = {tex(display(T))}$"), values))
 
     if ctx.asked("characteristic"):
         ch = res.characteristic.as_expr()
@@ -529,8 +530,8 @@ def _steps(ctx, kit, kind, res, lg, amps, plant, K, symbolic_loop):
     tf = res.tf
     body = kit.same_text(
         "$$Y(s) = \\frac{P}{1 + PK} D_u + \\frac{PK}{1 + PK}\\,(R - D_n) + \\frac{1}{1 + PK} D_y$$\n\n"
-        f"$$\\frac{{Y}}{{D_u}} = {tex(tf['du'].display())}, \\quad \\frac{{Y}}{{R}} = {tex(tf['r'].display())}, "
-        f"\\quad \\frac{{Y}}{{D_y}} = {tex(tf['dy'].display())}$$")
+        f"$$\\frac{{Y}}{{D_u}} = {tex(display(tf['du']))}, \\quad \\frac{{Y}}{{R}} = {tex(display(tf['r']))}, "
+        f"\\quad \\frac{{Y}}{{D_y}} = {tex(display(tf['dy']))}$$")
     steps.append(Step(title=t("Saída com distúrbios", "Output with disturbances"), body=body))
     body = {}
     for lang in L:

@@ -170,7 +170,7 @@ _TF_TEX: dict = {}
 
 def _tf_tex(tf: lti.TF) -> str:
     """LaTeX of a transfer function, factored (memoized: the same few recur in a build)."""
-    key = (sympy.srepr(tf.num.as_expr()), sympy.srepr(tf.den.as_expr()))
+    key = (tf.num, tf.den)  # Polys hash cheaply; srepr of both expressions was a large part of a build
     hit = _TF_TEX.get(key)
     if hit is None:
         hit = latex(tf_display(tf))

@@ -126,6 +126,13 @@ def poly_tex(p, var=S) -> str:
     return "".join(parts) or "0"
 
 
+@functools.lru_cache(maxsize=2048)
+def display(tf):
+    """``tf.display()`` (both polynomials factored), memoized: a build shows the same transfer
+    functions in several questions, steps and languages, and factoring is its costliest part."""
+    return tf.display()
+
+
 def tf_tex(expr, var=S) -> str:
     """A rational function of s written as the bank wrote it (numerator over denominator, each
     a polynomial with coefficients in front); falls back to SymPy's LaTeX."""
@@ -604,9 +611,12 @@ def memoized(build_fn):
     def build(ctx):
         ex = ctx.exercise
         try:
+            # control_oracles too: a variant built without the python-control checks (a
+            # notebook kernel) must never be handed to a caller that wants them
             key = json.dumps([build_fn.__module__, ex.bank, ex.source, ex.id, ex.kind, ex.setup, ex.filters,
                               ex.questions, ex.statement, ex.title, list(ctx.languages),
-                              sorted((k, sympy.srepr(v)) for k, v in ctx.params.items())],
+                              sorted((k, sympy.srepr(v)) for k, v in ctx.params.items()),
+                              bool(getattr(ctx, "control_oracles", True))],
                              sort_keys=True, ensure_ascii=False)
         except (TypeError, ValueError):
             return build_fn(ctx)

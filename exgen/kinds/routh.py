@@ -386,9 +386,11 @@ def cached_build(build_fn, size: int = 256):
     def wrapper(ctx):
         ex = ctx.exercise
         try:
+            # control_oracles too: see exgen.kinds.pd.memoized
             key = json.dumps([ex.source, ex.bank, ex.id, ex.kind, ex.setup, ex.filters, ex.questions,
                               ex.statement, ex.title, list(ctx.languages),
-                              sorted((k, sympy.srepr(v)) for k, v in ctx.params.items())],
+                              sorted((k, sympy.srepr(v)) for k, v in ctx.params.items()),
+                              bool(getattr(ctx, "control_oracles", True))],
                              sort_keys=True, default=str)
         except (TypeError, ValueError):  # pragma: no cover - unusual setup values
             return build_fn(ctx)

@@ -14,7 +14,8 @@ Kinds of figure (see `exgen.variant.Figure`):
 Same data, same bytes: fixed size and dpi, matplotlib's default style whatever the user's
 matplotlibrc says, PNG written without the Software (or any time) metadata. Each PNG carries a
 fingerprint of its data (a PNG text chunk); a file whose fingerprint matches is not drawn again,
-so `--format md,tex,ipynb` draws each figure once.
+so `--format md,tex,ipynb` draws each figure once, and students whose figures are identical
+(a shared variant) get one drawing written to each of their paths (`plan`, `draw`).
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from exgen.variant import Figure, ProblemSet, Student, Variant
 
 WIDTH_IN, HEIGHT_IN, DPI = 5.0, 3.2, 100
 FINGERPRINT_KEY = "exgen-figure"
-_STYLE_VERSION = "1"  # bump when the drawing code changes the pictures
+_STYLE_VERSION = "2"  # bump when the drawing code changes the pictures
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.12, 0.97, 0.15, 0.96  # axes box in figure fractions
 MAX_POINTS = 600  # longer series are thinned for drawing (figures are illustrations)
 
@@ -88,7 +89,8 @@ def _fingerprint(figure: Figure, lang: str | None) -> str:
 def _png_text(path: Path, key: str) -> str | None:
     """The value of a tEXt chunk of a PNG file (None if absent or unreadable)."""
     try:
-        data = path.read_bytes()
+        with open(path, "rb") as handle:
+            data = handle.read(4096)  # the text chunks come before the image data
     except OSError:
         return None
     if not data.startswith(b"\x89PNG\r\n\x1a\n"):
@@ -104,7 +106,7 @@ def _png_text(path: Path, key: str) -> str | None:
             if name == want:
                 return value.decode("latin-1")
         if ctype in (b"IDAT", b"IEND"):
-            return None  # matplotlib writes text chunks before the image data
+            return None  # text chunks come before the image data
         pos += 12 + length
     return None
 
@@ -113,21 +115,25 @@ def _png_text(path: Path, key: str) -> str | None:
 
 
 class _Canvas:
-    """One matplotlib Figure reused for every picture of a run."""
+    """One matplotlib Figure and Axes per kind of picture, reused for every picture of a run.
+
+    Creating an Axes (and its tick objects) costs more than drawing it, so each picture only
+    replaces the data artists of the last one. Everything a picture sets (limits, aspect,
+    labels, colour cycle, axes box) is reset before it is drawn, so the bytes never depend on
+    the pictures drawn before (tests/test_render.py checks it)."""
 
     def __init__(self):
         import matplotlib
         import matplotlib.style
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure as MplFigure
 
         self._style = matplotlib.style.context("default")
         self._style.__enter__()
-        self.fig = MplFigure(figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI)
-        FigureCanvasAgg(self.fig)
+        self._axes: dict[str, tuple] = {}  # kind -> (figure, axes, kept artists, axes box)
 
     def close(self):
-        self.fig.clear()
+        for fig, *_ in self._axes.values():
+            fig.clear()
+        self._axes.clear()
         self._style.__exit__(None, None, None)
 
     def png(self, figure: Figure, lang: str, fingerprint: str) -> bytes:
@@ -137,26 +143,66 @@ class _Canvas:
             # a label matplotlib's mathtext cannot parse: draw it as plain text
             return self._png(figure, lang, fingerprint, safe=True)
 
+    def _fresh_axes(self, kind: str):
+        """The Axes for `kind`, emptied of the previous picture's artists and settings."""
+        if kind not in self._axes:
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from matplotlib.figure import Figure as MplFigure
+
+            fig = MplFigure(figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI)
+            FigureCanvasAgg(fig)
+            fig.subplots_adjust(left=_LEFT, right=_RIGHT, bottom=_BOTTOM, top=_TOP)
+            ax = fig.add_subplot(1, 1, 1)
+            if kind == "pole-zero":  # the axes through the origin are in every pole-zero map
+                ax.axhline(0.0, color="0.4", linewidth=0.8, zorder=1)
+                ax.axvline(0.0, color="0.4", linewidth=0.8, zorder=1)
+                ax.grid(True, linewidth=0.5, alpha=0.4)
+            else:
+                ax.grid(True, linewidth=0.5, alpha=0.5)
+            keep = frozenset(ax.lines)
+            self._axes[kind] = (fig, ax, keep, ax.get_position(original=True).frozen())
+        fig, ax, keep, box = self._axes[kind]
+        for artist in [*ax.lines, *ax.texts, *ax.patches, *ax.collections]:
+            if artist not in keep:
+                artist.remove()
+        if ax.get_legend() is not None:
+            ax.get_legend().remove()
+        ax.set_prop_cycle(None)  # colours start again at C0
+        ax.set_aspect("auto")
+        ax.set_position(box)
+        ax.set_autoscale_on(True)
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        return fig, ax
+
     def _png(self, figure: Figure, lang: str, fingerprint: str, safe: bool) -> bytes:
-        # a new Axes each time: Axes.clear() keeps state (the box shrunk by an equal aspect)
-        # that would make a picture depend on the one drawn before it
-        self.fig.clear()
-        self.fig.subplots_adjust(left=_LEFT, right=_RIGHT, bottom=_BOTTOM, top=_TOP)
-        ax = self.fig.add_subplot(1, 1, 1)
+        if figure.kind not in ("response", "pole-zero"):
+            raise ValueError(f"unknown figure kind {figure.kind!r} (figure {figure.name!r})")
+        fig, ax = self._fresh_axes(figure.kind)
         if figure.kind == "response":
             _draw_response(ax, figure.data, lang, safe)
-        elif figure.kind == "pole-zero":
-            _draw_pole_zero(ax, figure.data, lang, safe)
         else:
-            raise ValueError(f"unknown figure kind {figure.kind!r} (figure {figure.name!r})")
-        buf = io.BytesIO()
-        self.fig.savefig(
-            buf,
-            format="png",
-            dpi=DPI,
-            metadata={"Software": None, FINGERPRINT_KEY: fingerprint},
-        )
-        return buf.getvalue()
+            _draw_pole_zero(ax, figure.data, lang, safe)
+        ax.relim()  # data limits of this picture's artists only
+        ax.autoscale_view()
+        fig.canvas.draw()
+        return _encode_png(fig, fingerprint)
+
+
+def _encode_png(fig, fingerprint: str) -> bytes:
+    """The Agg buffer as an RGB PNG with one text chunk (the fingerprint): no Software, no
+    time, no matplotlib version. Pillow is what matplotlib itself writes PNGs with."""
+    from PIL import Image
+    from PIL.PngImagePlugin import PngInfo
+
+    width, height = fig.canvas.get_width_height()
+    image = Image.frombuffer("RGBA", (width, height), fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    info = PngInfo()
+    info.add_text(FINGERPRINT_KEY, fingerprint)
+    buf = io.BytesIO()
+    # the figure is opaque: RGB is a quarter smaller and faster to compress than RGBA
+    image.convert("RGB").save(buf, format="png", pnginfo=info, dpi=(DPI, DPI), compress_level=6)
+    return buf.getvalue()
 
 
 def _text(value: Any, lang: str, safe: bool) -> str:
@@ -217,7 +263,6 @@ def _draw_response(ax, data: dict, lang: str, safe: bool) -> None:
         ax.set_ylabel(_text(data["ylabel"], lang, safe))
     if t:
         ax.set_xlim(min(t), max(t))
-    ax.grid(True, linewidth=0.5, alpha=0.5)
     if labelled:
         ax.legend(loc="lower right", fontsize="small")
 
@@ -234,8 +279,6 @@ def _points(values) -> list[tuple[float, float]]:
 
 def _draw_pole_zero(ax, data: dict, lang: str, safe: bool) -> None:
     poles, zeros = _points(data.get("poles")), _points(data.get("zeros"))
-    ax.axhline(0.0, color="0.4", linewidth=0.8, zorder=1)
-    ax.axvline(0.0, color="0.4", linewidth=0.8, zorder=1)
     if poles:
         ax.plot([p[0] for p in poles], [p[1] for p in poles], "x", color="tab:blue",
                 markersize=9, markeredgewidth=2, linestyle="none", zorder=3)
@@ -271,16 +314,16 @@ def _draw_pole_zero(ax, data: dict, lang: str, safe: bool) -> None:
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel(_text(data.get("xlabel") or "Re(s)", lang, safe))
     ax.set_ylabel(_text(data.get("ylabel") or "Im(s)", lang, safe))
-    ax.grid(True, linewidth=0.5, alpha=0.4)
 
 
 # ---------------------------------------------------------------------------- writing
 
 
 def _wanted(pset: ProblemSet, out_dir: Path, figures=None):
-    """(path, figure, lang) for every PNG the set needs, each path once, sorted by path."""
+    """(path, figure, fingerprint language, drawing language) for every PNG the set needs,
+    each path once, sorted by path."""
     langs = tuple(pset.languages) or ("en",)
-    jobs: dict[Path, tuple[Figure, str | None]] = {}
+    jobs: dict[Path, tuple[Figure, str | None, str]] = {}
     for sheet in pset.sheets:
         for variant in sheet.variants:
             for figure in variant.figures:
@@ -293,23 +336,43 @@ def _wanted(pset: ProblemSet, out_dir: Path, figures=None):
     return [(path, *jobs[path]) for path in sorted(jobs)]
 
 
+def plan(pset: ProblemSet, out_dir: Path, figures=None) -> list[tuple[str, Figure, str, list[Path]]]:
+    """The distinct pictures of the set: (fingerprint, figure, language, paths), in the order
+    of their first path. Students who share a variant (or only a figure) share a picture: it
+    is drawn once and written to each of their paths."""
+    groups: dict[str, tuple[str, Figure, str, list[Path]]] = {}
+    for path, figure, fp_lang, lang in _wanted(pset, Path(out_dir), figures):
+        fingerprint = _fingerprint(figure, fp_lang)
+        if fingerprint not in groups:
+            groups[fingerprint] = (fingerprint, figure, lang, [])
+        groups[fingerprint][3].append(path)
+    return list(groups.values())
+
+
+def draw(groups, canvas: _Canvas | None = None) -> None:
+    """Write each group's PNG to its paths, drawing it only when some path lacks it (a PNG
+    whose fingerprint matches is kept as it is)."""
+    own = canvas is None
+    try:
+        for fingerprint, figure, lang, paths in groups:
+            stale = [p for p in paths if _png_text(p, FINGERPRINT_KEY) != fingerprint]
+            if not stale:
+                continue
+            if canvas is None:
+                canvas = _Canvas()
+            png = canvas.png(figure, lang, fingerprint)
+            for path in stale:
+                atomic_write_bytes(path, png)
+    finally:
+        if own and canvas is not None:
+            canvas.close()
+
+
 def write(pset: ProblemSet, out_dir: Path, figures=None) -> list[Path]:
     """Draw every figure of the set (or only `figures`: a set of (student, exercise, name)).
 
     PNGs already on disk with the same fingerprint are kept as they are.
     """
-    out_dir = Path(out_dir)
-    written: list[Path] = []
-    canvas = None
-    try:
-        for path, figure, fp_lang, lang in _wanted(pset, out_dir, figures):
-            fingerprint = _fingerprint(figure, fp_lang)
-            if _png_text(path, FINGERPRINT_KEY) != fingerprint:
-                if canvas is None:
-                    canvas = _Canvas()
-                atomic_write_bytes(path, canvas.png(figure, lang, fingerprint))
-            written.append(path)
-    finally:
-        if canvas is not None:
-            canvas.close()
-    return written
+    groups = plan(pset, Path(out_dir), figures)
+    draw(groups)
+    return sorted(path for group in groups for path in group[3])
