@@ -295,7 +295,10 @@ def _answer(hw: Assignment, qid: str):
 
 
 def check(qid: str) -> None:
-    """Self-check: right or wrong with feedback, never the expected value."""
+    """Self-check: right or wrong with feedback, never the expected value. Silent at autograde,
+    where the test cell that follows gives the same feedback (and the grade)."""
+    if os.environ.get("NBGRADER_EXECUTION") == "autograde":
+        return
     hw = current()
     name, value = _answer(hw, qid)
     gnb.self_check(hw.spec(qid), value, lang=hw.lang, name=name, notices=(hw.identity.notice(hw.lang),),
