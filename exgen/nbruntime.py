@@ -168,18 +168,13 @@ class Assignment:
 
     def exercise_markdown(self, exercise: str) -> str:
         from exgen.render.common import format_points, pick, question_id, question_letter
-        from exgen.render.markdown import _prefixed, table_markdown
-        from exgen.render.richtext import inline_markdown, to_markdown
+        from exgen.render.markdown import _prefixed, statement_blocks
+        from exgen.render.richtext import to_markdown
 
         variant = self.variant(exercise)
         lang = self.lang
         number = list(self._entries).index(exercise) + 1
-        parts = [f"## {number}. {inline_markdown(pick(variant.title, lang))}"]
-        body = to_markdown(pick(variant.statement, lang))
-        if body:
-            parts.append(body)
-        for table in variant.tables:
-            parts.append(table_markdown(table, lang))
+        parts = statement_blocks(variant, number, lang)
         for index, q in enumerate(variant.questions):
             qid = question_id(variant, q)
             if qid not in self.questions:

@@ -101,13 +101,21 @@ def _header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> lis
     return out
 
 
-def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[str]:
-    out = [f"## {number}. {inline_markdown(pick(variant.title, lang))}", ""]
+def statement_blocks(variant: Variant, number: int, lang: str) -> list[str]:
+    """The Markdown blocks of an exercise's statement: its numbered title, its text, its tables
+    (figures are linked or embedded by each renderer its own way)."""
+    out = [f"## {number}. {inline_markdown(pick(variant.title, lang))}"]
     body = to_markdown(pick(variant.statement, lang))
     if body:
-        out += [body, ""]
-    for table in variant.tables:
-        out += [table_markdown(table, lang), ""]
+        out.append(body)
+    out += [table_markdown(table, lang) for table in variant.tables]
+    return out
+
+
+def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[str]:
+    out = []
+    for block in statement_blocks(variant, number, lang):
+        out += [block, ""]
     for figure in statement_figures(variant):
         out += [_figure_markdown(sheet, variant, figure, lang, langs), ""]
     return out

@@ -28,7 +28,7 @@ from exgen.render.common import (
     safe_stem,
     statement_figures,
 )
-from exgen.render.markdown import _header, table_markdown
+from exgen.render.markdown import _header, statement_blocks
 from exgen.render.richtext import inline_markdown, to_markdown
 from exgen.variant import ProblemSet, StudentSheet
 
@@ -83,12 +83,7 @@ def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None
     cells.append(v4.new_code_cell("answers = {}", id=ids("setup")))
     for number, variant in enumerate(sheet.variants, 1):
         try:
-            parts = [f"## {number}. {inline_markdown(pick(variant.title, lang))}"]
-            body = to_markdown(pick(variant.statement, lang))
-            if body:
-                parts.append(body)
-            for table in variant.tables:
-                parts.append(table_markdown(table, lang))
+            parts = statement_blocks(variant, number, lang)
             attachments = {}
             for figure in statement_figures(variant):
                 rel = plots.figure_relpath(sheet.student, variant, figure, lang, langs)
