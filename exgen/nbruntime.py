@@ -200,24 +200,15 @@ class Assignment:
 
 
 def expected_text(spec: dict, lang: str) -> str:
-    """An answer spec's expected value as a student would type it in ``lang``."""
-    sep = "; " if lang == "pt" else ", "
-    expected = spec.get("expected")
-    kind = spec.get("type")
-    if isinstance(expected, dict):
-        return sep.join(f"{k} = {v}" for k, v in expected.items())
-    if isinstance(expected, list):
-        if kind == "table":
-            return "\n".join(sep.join(str(x) for x in row) for row in expected)
-        return sep.join(str(x) for x in expected)
-    if isinstance(expected, bool):
-        return gnb.answer_text(expected, lang)
-    text = str(expected)
-    if lang == "pt" and kind in ("list", "complex") and "," in text:
+    """An answer spec's expected value as a student would type it in ``lang``: the same text a
+    notebook value becomes (grader.notebook.answer_text), except that a list written with
+    commas in the key is rewritten with ``;`` for Portuguese (there the comma is decimal)."""
+    expected, kind = spec.get("expected"), spec.get("type")
+    if isinstance(expected, str) and lang == "pt" and kind in ("list", "complex") and "," in expected:
         from grader.parse import parse_list
 
-        return sep.join(str(x) for x in parse_list(text, lang="en"))
-    return text
+        return "; ".join(str(x) for x in parse_list(expected, lang="en"))
+    return gnb.answer_text(expected, lang, kind=kind)
 
 
 # ------------------------------------------------------------------- what the cells call

@@ -209,7 +209,7 @@ def gen_brazilian_class(tmp_path, n=300, seed=7):
         for q in QIDS:
             expect[(sid, q)] = cats[q]
     # trouble, kept and reported
-    emit(f"01/03/2024 11:00:00;Ana;s900;7,5;]7,5; +oo[;x;K_P=1;sim", "malformed")  # ';' unquoted
+    emit("01/03/2024 11:00:00;Ana;s900;7,5;]7,5; +oo[;x;K_P=1;sim", "malformed")  # ';' unquoted
     emit("01/03/2024 11:00:00;Beto;s002;7,5", "malformed")                       # truncated
     emit(row_text(["01/03/2024 11:00:00", "Sem Id", "", "1", "2", "3", "4", "5"]), "malformed")
     emit(";".join(header), "repeated-header")

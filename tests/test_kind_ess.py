@@ -10,7 +10,8 @@ import pytest
 import sympy
 
 import grader
-from conftest import KEPT, kept_variants
+from conftest import KEPT
+from kindcheck import answer, distinct_by_exercise, grade
 from exgen import bank
 from exgen.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
@@ -35,14 +36,7 @@ def ess_bank():
 def drawn(ess_bank, validated):
     """exercise id -> (exercise, distinct variants among the first SEEDS samples of
     `exgen validate --samples 500` of the bank; tests/test_validate_banks.py asserts its report)."""
-    kept = kept_variants(validated("ess"))
-    out = {}
-    for ex in ess_bank.exercises:
-        variants = {}
-        for v in kept[ex.id]:
-            variants.setdefault(v.key, v)
-        out[ex.id] = (ex, list(variants.values()))
-    return out
+    return distinct_by_exercise(ess_bank, validated("ess"))
 
 
 def exercise_ids():
@@ -58,14 +52,6 @@ def ctx_for(ess_bank, exercise_id, spec_changes=None, **params):
 
 def build_with(ess_bank, exercise_id, spec_changes=None, **params):
     return kind.build.__wrapped__(ctx_for(ess_bank, exercise_id, spec_changes, **params))
-
-
-def answer(variant, qid):
-    return next(q.answer for q in variant.questions if q.id == qid)
-
-
-def grade(variant, qid, text, lang="en"):
-    return grader.evaluate(answer(variant, qid), text, lang)
 
 
 # ------------------------------------------------------------------------------ the bank

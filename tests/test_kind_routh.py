@@ -9,7 +9,8 @@ import pytest
 import sympy
 
 import grader
-from conftest import KEPT, kept_variants
+from conftest import KEPT
+from kindcheck import answer, distinct_by_exercise, grade
 from exgen import bank
 from exgen.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
@@ -41,14 +42,7 @@ def routh_bank():
 def drawn(routh_bank, validated):
     """exercise id -> (exercise, distinct variants among the first SEEDS samples of
     `exgen validate --samples 500` of the bank; tests/test_validate_banks.py asserts its report)."""
-    kept = kept_variants(validated("routh"))
-    out = {}
-    for ex in routh_bank.exercises:
-        variants = {}
-        for v in kept[ex.id]:
-            variants.setdefault(v.key, v)
-        out[ex.id] = (ex, list(variants.values()))
-    return out
+    return distinct_by_exercise(routh_bank, validated("routh"))
 
 
 def exercise_ids():
@@ -61,14 +55,6 @@ def build_with(routh_bank, exercise_id, **params):
     ctx = BuildContext(exercise=ex.spec, params={k: sympy.sympify(v) for k, v in params.items()},
                        languages=ex.spec.languages, helpers=ContextHelpers(ex))
     return kind.build.__wrapped__(ctx)
-
-
-def answer(variant, qid):
-    return next(q.answer for q in variant.questions if q.id == qid)
-
-
-def grade(variant, qid, text, lang="en"):
-    return grader.evaluate(answer(variant, qid), text, lang)
 
 
 # ------------------------------------------------------------------------------ the bank

@@ -6,10 +6,9 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-import sympy
 from sympy import Poly, Rational, Symbol, expand, oo, sqrt
 
-from exgen.oracle import (NumericCounts, OracleInconclusive, axis_frequencies_numeric,
+from exgen.oracle import (OracleInconclusive, axis_frequencies_numeric,
                           check_crossings, check_stability_set, count_roots_numeric)
 from exgen.stability import CriticalPoint, Span
 

@@ -9,7 +9,7 @@ import time
 
 import pytest
 import sympy
-from sympy import I, Poly, Rational, Symbol, expand, sqrt
+from sympy import I, Poly, Rational, Symbol, expand
 
 from exgen.errors import UserError
 from exgen.oracle import count_roots_numeric
