@@ -37,7 +37,7 @@ from exgen.bank import (
     shipped_sets,
 )
 from exgen.errors import UserError
-from exgen.sampling import Distinctness, Draw, assign_distinct, draw_variant, seed_fingerprint
+from exgen.sampling import Built, ContextHelpers, Distinctness, DistinctDraws, Draw, build_try, seed_fingerprint
 from exgen.variant import ProblemSet, Student, StudentSheet
 
 DEFAULT_FORMATS = ("md", "json")
@@ -203,31 +203,30 @@ def _init_worker(recipe: SetRecipe, kind_modules: dict) -> None:
     kinds.KIND_MODULES.clear()
     kinds.KIND_MODULES.update(kind_modules)
     _WORKER["recipe"] = recipe
+    _WORKER["helpers"] = {}
 
 
-def _draw_chunk(recipe: SetRecipe, entry: int, student_ids: list[str], course_seed: str) -> list[tuple[str, Draw]]:
-    ex = recipe.entries[entry].exercise
-    return [
-        (sid, draw_variant(ex, course_seed=course_seed, set_id=recipe.id, student_id=sid))
-        for sid in student_ids
-    ]
+def _build_chunk(recipe: SetRecipe, helpers: dict, chunk: list[tuple[int, dict]]) -> list[Built]:
+    out = []
+    for entry, raw in chunk:
+        ex = recipe.entries[entry].exercise
+        if entry not in helpers:
+            helpers[entry] = ContextHelpers(ex)
+        out.append(build_try(ex, raw, helpers[entry]))
+    return out
 
 
-def _worker_chunk(entry: int, student_ids: list[str], course_seed: str):
-    return _draw_chunk(_WORKER["recipe"], entry, student_ids, course_seed)
+def _worker_build(chunk: list[tuple[int, dict]]) -> list[Built]:
+    import pickle
 
-
-def _distinct_pass(recipe: SetRecipe, entry: int, ids: list[str], keys: dict[str, str], course_seed: str):
-    ex = recipe.entries[entry].exercise
-
-    def redraw(sid, avoid):
-        return draw_variant(ex, course_seed=course_seed, set_id=recipe.id, student_id=sid, attempt=1, avoid=avoid)
-
-    return assign_distinct(ex, ids, keys, redraw)
-
-
-def _worker_distinct(entry: int, ids: list[str], keys: dict[str, str], course_seed: str):
-    return _distinct_pass(_WORKER["recipe"], entry, ids, keys, course_seed)
+    built = _build_chunk(_WORKER["recipe"], _WORKER["helpers"], chunk)
+    for i, b in enumerate(built):
+        if b.error is not None:
+            try:
+                pickle.dumps(b.error)
+            except Exception:  # sent back as text: the parent raises it as the sampler would
+                built[i] = Built(error=RuntimeError(f"{type(b.error).__name__}: {b.error}"))
+    return built
 
 
 def _progress(total: int, desc: str, enabled: bool | None):
@@ -238,13 +237,15 @@ def _progress(total: int, desc: str, enabled: bool | None):
     return tqdm(total=total, desc=desc, unit="variant", file=sys.stderr, disable=not enabled, leave=False)
 
 
-class _Runner:
-    """Runs tasks in this process (jobs=1) or in a pool; results always in task order."""
+class _Builder:
+    """Builds tries in this process (jobs=1) or in a pool of workers; results in task order."""
 
     def __init__(self, recipe: SetRecipe, jobs: int):
         from exgen import kinds
 
         self.recipe = recipe
+        self.jobs = jobs
+        self.helpers: dict = {}
         self.pool = None
         for entry in recipe.entries:  # imported once here: forked workers inherit them
             kinds.get_kind(entry.exercise.kind)
@@ -253,20 +254,26 @@ class _Runner:
                 max_workers=jobs, initializer=_init_worker, initargs=(recipe, dict(kinds.KIND_MODULES))
             )
 
-    def map(self, local, remote, tasks: list[tuple], done=None) -> list:
-        results = []
+    def build(self, tasks: list[tuple[int, dict]], done=None) -> tuple[list[Built], bool]:
+        """What each task (exercise entry, drawn values) gives, and whether the variants are
+        fresh objects (unpickled from a worker) rather than ones a kind's memo also holds."""
         if self.pool is None or len(tasks) <= 1:
+            results = []
             for task in tasks:
-                results.append(local(self.recipe, *task))
+                results += _build_chunk(self.recipe, self.helpers, [task])
                 if done:
-                    done(task)
-            return results
-        futures = [self.pool.submit(remote, *task) for task in tasks]
-        for fut, task in zip(futures, tasks):
-            results.append(fut.result())
+                    done(1)
+            return results, False
+        # small chunks: builds cost 5-100 ms depending on the kind, the pool balances them
+        size = max(1, math.ceil(len(tasks) / (self.jobs * 8)))
+        chunks = [tasks[i : i + size] for i in range(0, len(tasks), size)]
+        futures = [self.pool.submit(_worker_build, chunk) for chunk in chunks]
+        results = []
+        for fut, chunk in zip(futures, chunks):
+            results += fut.result()
             if done:
-                done(task)
-        return results
+                done(len(chunk))
+        return results, True
 
     def close(self, cancel: bool = False) -> None:
         if self.pool is not None:
@@ -283,42 +290,44 @@ def draw_all(
 ) -> tuple[dict[tuple[int, str], Draw], list[Distinctness]]:
     """Every student's draw of every exercise of the recipe, kept distinct per exercise.
 
-    Phase 1: every (exercise, student) attempt-0 draw, in chunks. Phase 2: for each exercise
-    where two students got the same variant, the sequential distinct pass (sampling.
-    assign_distinct); exercises are independent, so these run in parallel too."""
+    The draws are those of `draw_variant` per student and then `assign_distinct` (see
+    exgen.sampling), computed by `DistinctDraws` in rounds: each round replays the procedure
+    with the builds known so far and builds what it is missing, every exercise at once, each
+    distinct set of parameters once, in parallel with --jobs. The result does not depend on
+    --jobs."""
     ids = sorted(s.id for s in students)
     jobs = max(1, int(jobs or 1))
-    n = len(ids)
-    chunk = max(1, math.ceil(n / (jobs * 4))) if jobs > 1 else n
-    tasks = [(e, ids[i : i + chunk], course_seed) for e in range(len(recipe.entries)) for i in range(0, n, chunk)]
-    bar = _progress(len(recipe.entries) * n, "drawing", progress)
-    runner = _Runner(recipe, jobs)
+    exercises = [
+        DistinctDraws(entry.exercise, course_seed=course_seed, set_id=recipe.id, student_ids=ids)
+        for entry in recipe.entries
+    ]
+    bar = _progress(len(recipe.entries) * len(ids), "drawing", progress)
+    builder = _Builder(recipe, jobs)
     try:
-        chunks = runner.map(_draw_chunk, _worker_chunk, tasks, done=lambda t: bar.update(len(t[1])))
-        first: dict[int, dict[str, Draw]] = {e: {} for e in range(len(recipe.entries))}
-        for (entry, _, _), result in zip(tasks, chunks):
-            for sid, d in result:
-                first[entry][sid] = d
-        colliding = [e for e in range(len(recipe.entries)) if len({d.key for d in first[e].values()}) < n]
-        passes = [(e, ids, {sid: d.key for sid, d in first[e].items()}, course_seed) for e in colliding]
-        outcomes = dict(zip(colliding, runner.map(_distinct_pass, _worker_distinct, passes)))
+        while True:
+            tasks, owners = [], []
+            for e, draws in enumerate(exercises):
+                for ident, raw in draws.needs().items():
+                    tasks.append((e, raw))
+                    owners.append((e, ident))
+            if not tasks:
+                break
+            if bar.total < bar.n + len(tasks):
+                bar.total = bar.n + len(tasks)
+            built, fresh = builder.build(tasks, done=bar.update)
+            for (e, ident), one in zip(owners, built):
+                exercises[e].record(ident, one, fresh=fresh)
     except BaseException:
-        runner.close(cancel=True)
+        builder.close(cancel=True)
         raise
     finally:
         bar.close()
-    runner.close()
+    builder.close()
     draws: dict[tuple[int, str], Draw] = {}
-    reports = []
-    for e, entry in enumerate(recipe.entries):
-        replaced, report = outcomes.get(e, ({}, None))
-        if report is None:
-            report = Distinctness(exercise=entry.exercise.id, students=n, distinct=n,
-                                  max_variants=entry.exercise.max_variants)
-        reports.append(report)
+    for e, ex_draws in enumerate(exercises):
         for sid in ids:
-            draws[(e, sid)] = replaced.get(sid, first[e][sid])
-    return draws, reports
+            draws[(e, sid)] = ex_draws.draws[sid]
+    return draws, [ex_draws.report for ex_draws in exercises]
 
 
 def build_problem_set(

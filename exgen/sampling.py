@@ -548,6 +548,144 @@ def unsatisfiable_error(ex: Exercise, reasons: Counter, tries: int) -> Unsatisfi
     )
 
 
+class Try:
+    """One try of a draw: the parameters it drew, or why the draw itself failed.
+
+    What a try draws depends only on the seed of (student, attempt) and the tries before it,
+    never on what was built or given to other students: a sequence of tries can be drawn once
+    and walked again (`DistinctDraws`)."""
+
+    __slots__ = ("number", "raw", "reason", "key", "ident", "_constraint")
+    _UNCHECKED = object()
+
+    def __init__(self, number: int, raw: dict | None, reason: str | None = None):
+        self.number = number  # 1-based
+        self.raw = raw  # drawn values (Fraction or SymPy); None when the draw was rejected
+        self.reason = reason
+        self.key = None  # variant_key of the values (set by Tries)
+        # the exact values as text: two tries with the same ident build the same variant
+        self.ident = None if raw is None else "".join(f"\x1f{n}={canonical(raw[n])}" for n in sorted(raw))
+        self._constraint = Try._UNCHECKED
+
+    def skip_reason(self, ex: Exercise, avoid) -> str | None:
+        """Why this try gives no variant before anything is built, or None (in the order the
+        sampler checks: the draw, a key already given, the constraints)."""
+        if self.raw is None:
+            return self.reason
+        if self.key in avoid:
+            return "a variant already given to another student"
+        if self._constraint is Try._UNCHECKED:
+            self._constraint = failed_constraint(ex, self.raw)
+        return None if self._constraint is None else f"constraint '{self._constraint}'"
+
+
+class Tries:
+    """The tries of one (exercise, student, attempt), drawn lazily and remembered."""
+
+    def __init__(self, ex: Exercise, digest: bytes, max_tries: int = MAX_TRIES):
+        self.ex = ex
+        self.digest = digest
+        self.max_tries = max_tries
+        self._rng = make_rng(digest)
+        self._items: list[Try] = []
+
+    def __getitem__(self, index: int) -> Try:
+        while len(self._items) <= index:
+            number = len(self._items) + 1
+            try:
+                raw = _draw_values(self.ex, self._rng)
+            except _Rejected as r:
+                item = Try(number, None, r.reason)
+            else:
+                item = Try(number, raw)
+                item.key = variant_key(self.ex.id, raw)
+            self._items.append(item)
+        return self._items[index]
+
+    def __len__(self) -> int:
+        return self.max_tries
+
+    def __iter__(self):
+        for index in range(self.max_tries):
+            yield self[index]
+
+
+@dataclass(frozen=True)
+class Built:
+    """What building one try gave: a variant that passed the kind's and the bank's filters, or
+    the filter that rejected it, or the error (an oracle disagreement, a bug) it raised. A
+    pure function of the exercise and the parameters (`DistinctDraws` builds each once)."""
+
+    variant: Any = None  # exgen.variant.Variant without the per-student fields
+    reason: str | None = None  # "filter <name>"
+    error: BaseException | None = None
+
+
+def build_try(ex: Exercise, raw: dict, helpers: "ContextHelpers | None" = None,
+              control_oracles: bool = True) -> Built:
+    """Build the variant of drawn values `raw` and apply the generic filters. A bank error
+    (UserError) is raised; every other failure is returned in `Built.error`."""
+    from exgen.kinds import BuildContext, OracleDisagreement, Reject, get_kind
+    from exgen.variant import Variant
+
+    kind = get_kind(ex.kind)
+    values = {n: _to_sympy(v) for n, v in raw.items()}
+    ctx = BuildContext(exercise=ex.spec, params=dict(values), languages=ex.spec.languages,
+                       helpers=helpers or ContextHelpers(ex), control_oracles=control_oracles)
+    try:
+        variant = kind.build(ctx)
+    except Reject as r:
+        return Built(reason=f"filter {r.filter_name}")
+    except OracleDisagreement as exc:
+        return Built(error=exc)
+    except UserError:
+        raise
+    except Exception as exc:
+        return Built(error=exc)
+    if not isinstance(variant, Variant):
+        raise TypeError(f"kind {ex.kind}: build() returned {type(variant).__name__}, expected a Variant")
+    bad_filter = failed_filter(ex, variant)
+    if bad_filter is not None:
+        return Built(reason=f"filter {bad_filter[0]}")
+    return Built(variant=variant)
+
+
+def raise_build_error(ex: Exercise, raw: dict, error: BaseException):
+    """Raise the error a build returned as the sampler reports it: an oracle disagreement is
+    a GenerationError (one line), anything else a bug, with the exercise and values noted."""
+    from exgen.kinds import OracleDisagreement
+
+    values = {n: _to_sympy(v) for n, v in raw.items()}
+    if isinstance(error, OracleDisagreement):
+        raise GenerationError(
+            f"{ex.path}: the oracle disagrees with the exact solution of exercise '{ex.id}' "
+            f"(kind {ex.kind}) for {_params_text(values)}: {str(error).splitlines()[0] if str(error) else 'no detail'}; "
+            "this is a bug, never a key (`exgen validate` shows how often)",
+            ex.where,
+        ) from None
+    error.add_note(f"while building exercise '{ex.id}' ({ex.where}) with {_params_text(values)}")
+    raise error
+
+
+def accepted_draw(ex: Exercise, built: Built, item: Try, digest: bytes, attempt: int, own: bool = True) -> Draw:
+    """The student's Draw of an accepted try: the built variant with its key, seed and
+    parameters. ``own``: answer specs of its own (plain dicts a caller might edit); False
+    when the built variant is not handed to anyone else."""
+    import copy
+
+    questions = copy.deepcopy(built.variant.questions) if own else built.variant.questions
+    variant = replace(
+        built.variant,
+        exercise=ex.id,
+        kind=ex.kind,
+        key=item.key,
+        seed=digest.hex(),
+        params={k: value_text(_to_sympy(v)) for k, v in item.raw.items()},
+        questions=questions,
+    )
+    return Draw(variant=variant, key=item.key, seed=digest.hex(), attempt=attempt, tries=item.number)
+
+
 def draw_variant(
     ex: Exercise,
     *,
@@ -569,79 +707,40 @@ def draw_variant(
     ``control_oracles``: False skips the python-control checks (a notebook kernel; see
     BuildContext.control_oracles): the same draw is accepted either way.
     """
-    from exgen.kinds import BuildContext, OracleDisagreement, Reject, get_kind
-    from exgen.variant import Variant
+    from exgen.kinds import OracleDisagreement
 
-    kind = get_kind(ex.kind)
     digest = derive_seed(course_seed, set_id, ex.id, student_id, attempt)
-    seed_hex = digest.hex()
-    rng = make_rng(digest)
     helpers = ContextHelpers(ex)
     reasons: Counter = Counter()
     local = DrawStats()
     try:
-        for t in range(1, max_tries + 1):
+        for item in Tries(ex, digest, max_tries):
             local.tries += 1
-            try:
-                raw = _draw_values(ex, rng)
-            except _Rejected as r:
-                reasons[r.reason] += 1
+            why = item.skip_reason(ex, avoid)
+            if why is not None:
+                reasons[why] += 1
                 continue
-            key = variant_key(ex.id, raw)
-            if key in avoid:
-                reasons["a variant already given to another student"] += 1
-                continue
-            bad = failed_constraint(ex, raw)
-            if bad is not None:
-                reasons[f"constraint '{bad}'"] += 1
-                continue
-            values = {n: _to_sympy(v) for n, v in raw.items()}
-            ctx = BuildContext(exercise=ex.spec, params=dict(values), languages=ex.spec.languages, helpers=helpers,
-                               control_oracles=control_oracles)
-            try:
-                variant = kind.build(ctx)
-            except Reject as r:
-                reasons[f"filter {r.filter_name}"] += 1
-                continue
-            except OracleDisagreement as exc:
-                if tolerate:
+            built = build_try(ex, item.raw, helpers, control_oracles)
+            if built.error is not None:
+                if not tolerate:
+                    raise_build_error(ex, item.raw, built.error)
+                exc = built.error
+                if isinstance(exc, OracleDisagreement):
                     local.oracle_failures += 1
                     if len(local.oracle_examples) < 3:
+                        values = {n: _to_sympy(v) for n, v in item.raw.items()}
                         local.oracle_examples.append(f"{_params_text(values)}: {exc}")
                     reasons["oracle disagreement"] += 1
-                    continue
-                raise GenerationError(
-                    f"{ex.path}: the oracle disagrees with the exact solution of exercise '{ex.id}' "
-                    f"(kind {ex.kind}) for {_params_text(values)}: {str(exc).splitlines()[0] if str(exc) else 'no detail'}; "
-                    "this is a bug, never a key (`exgen validate` shows how often)",
-                    ex.where,
-                ) from None
-            except UserError:
-                raise
-            except Exception as exc:
-                if tolerate:
+                else:
                     msg = str(exc).splitlines()[0] if str(exc) else ""
                     local.errors[f"{type(exc).__name__}: {msg}"[:160]] += 1
                     reasons["error in the kind"] += 1
-                    continue
-                exc.add_note(f"while building exercise '{ex.id}' ({ex.where}) with {_params_text(values)}")
-                raise
-            if not isinstance(variant, Variant):
-                raise TypeError(f"kind {ex.kind}: build() returned {type(variant).__name__}, expected a Variant")
-            bad_filter = failed_filter(ex, variant)
-            if bad_filter is not None:
-                reasons[f"filter {bad_filter[0]}"] += 1
                 continue
-            variant = replace(
-                variant,
-                exercise=ex.id,
-                kind=ex.kind,
-                key=key,
-                seed=seed_hex,
-                params={k: value_text(v) for k, v in values.items()},
-            )
+            if built.reason is not None:
+                reasons[built.reason] += 1
+                continue
             local.accepted += 1
-            return Draw(variant=variant, key=key, seed=seed_hex, attempt=attempt, tries=t)
+            return accepted_draw(ex, built, item, digest, attempt)
         local.unsatisfied += 1
         raise unsatisfiable_error(ex, reasons, max_tries)
     finally:
@@ -711,7 +810,163 @@ def assign_distinct(
     return replaced, report
 
 
+class DistinctDraws:
+    """Every student's draw of one exercise, kept distinct: the same draws as `draw_variant`
+    (attempt 0) for each student followed by `assign_distinct` with attempt-1 redraws, but
+    computed in rounds so that the builds of a round can run in parallel and each distinct
+    set of parameters is built once (`exgen.generate.draw_all`).
+
+    The tries depend only on the seeds (`Tries`), and a build only on the parameters
+    (`Built`), so the sequential procedure can be replayed cheaply over the tries with the
+    builds known so far. `needs()` replays it and returns the builds it is missing; the caller
+    builds them (`build_try`), hands them to `record()` and asks again, until nothing is
+    missing. For the first draws a missing build stops that student's walk. For the distinct
+    pass (sequential: each redraw avoids the keys given before) a missing build is assumed
+    accepted so that the whole pass is replayed at once; a rejection found later is replayed
+    in the next round. When nothing is missing the replay was done with real builds only, so
+    the result, the report and any error are exactly those of the sequential procedure.
+    """
+
+    def __init__(self, ex: Exercise, *, course_seed: str, set_id: str, student_ids: Iterable[str],
+                 max_tries: int = MAX_TRIES):
+        self.ex = ex
+        self.ids = sorted(student_ids)
+        self._seed = (course_seed, set_id)
+        self.max_tries = max_tries
+        self.results: dict[str, Built] = {}  # Try.ident -> what building it gave
+        self._fresh: set[str] = set()  # idents whose variant nobody has been given yet
+        self._tries: dict[tuple[str, int], Tries] = {}
+        self._walked: dict[str, int] = {}  # student -> index of the first try not yet ruled out
+        self._reasons: dict[str, Counter] = {}
+        self.first: dict[str, Draw] = {}
+        self.draws: dict[str, Draw] | None = None  # every student's final draw, once done
+        self.report: Distinctness | None = None
+
+    def tries(self, sid: str, attempt: int) -> Tries:
+        if (sid, attempt) not in self._tries:
+            digest = derive_seed(self._seed[0], self._seed[1], self.ex.id, sid, attempt)
+            self._tries[(sid, attempt)] = Tries(self.ex, digest, self.max_tries)
+        return self._tries[(sid, attempt)]
+
+    def record(self, ident: str, built: Built, fresh: bool = False) -> None:
+        """``fresh``: the built variant is this object's alone (unpickled from a worker), so
+        the first student to get it needs no copy of its answer specs."""
+        self.results[ident] = built
+        if fresh:
+            self._fresh.add(ident)
+
+    def _accept(self, built: Built, item: Try, digest: bytes, attempt: int) -> Draw:
+        own = item.ident not in self._fresh
+        self._fresh.discard(item.ident)
+        return accepted_draw(self.ex, built, item, digest, attempt, own=own)
+
+    @property
+    def done(self) -> bool:
+        return self.draws is not None
+
+    def needs(self) -> dict[str, dict]:
+        """The builds the procedure is missing ({ident: raw values}); empty once `done`. Raises
+        the error the sequential procedure would raise, once it is certain to."""
+        if self.draws is not None:
+            return {}
+        missing = self._first_draws()
+        if missing or len(self.first) < len(self.ids):
+            return missing
+        return self._distinct_pass()
+
+    def _first_draws(self) -> dict[str, dict]:
+        missing: dict[str, dict] = {}
+        for sid in self.ids:
+            if sid in self.first:
+                continue
+            tries = self.tries(sid, 0)
+            reasons = self._reasons.setdefault(sid, Counter())
+            index, state = self._walked.get(sid, 0), "unsatisfiable"
+            while index < len(tries):
+                item = tries[index]
+                why = item.skip_reason(self.ex, frozenset())
+                if why is None:
+                    built = self.results.get(item.ident)
+                    if built is None:
+                        missing.setdefault(item.ident, item.raw)
+                        state = "waiting"
+                        break
+                    if built.error is not None:
+                        state = "error"
+                        break
+                    if built.variant is not None:
+                        self.first[sid] = self._accept(built, item, tries.digest, 0)
+                        state = "accepted"
+                        break
+                    why = built.reason
+                reasons[why] += 1
+                index += 1
+            self._walked[sid] = index
+            if state in ("error", "unsatisfiable"):
+                if missing:  # raised only once every student before this one has its draw
+                    break
+                if state == "error":
+                    raise_build_error(self.ex, tries[index].raw, self.results[tries[index].ident].error)
+                raise unsatisfiable_error(self.ex, reasons, self.max_tries)
+        return missing
+
+    def _redraw(self, sid: str, avoid: frozenset, missing: dict) -> tuple[str, Try | None]:
+        """("accepted", try) for the attempt-1 try the student would get (a missing build is
+        taken as accepted and added to `missing`), ("error", try) when that try's build
+        raised, ("unsatisfiable", None) when no try is left."""
+        for item in self.tries(sid, 1):
+            if item.skip_reason(self.ex, avoid) is not None:
+                continue
+            built = self.results.get(item.ident)
+            if built is None:
+                missing.setdefault(item.ident, item.raw)
+                return "accepted", item
+            if built.error is not None:
+                return "error", item
+            if built.variant is not None:
+                return "accepted", item
+        return "unsatisfiable", None
+
+    def _distinct_pass(self) -> dict[str, dict]:
+        ex = self.ex
+        first = {sid: self.first[sid].key for sid in self.ids}
+        missing: dict[str, dict] = {}
+        used: dict[str, str] = {}
+        chosen: dict[str, Try] = {}
+        report = Distinctness(exercise=ex.id, students=len(self.ids), distinct=0, max_variants=ex.max_variants)
+        for sid in self.ids:
+            key = first[sid]
+            if key in used and not report.exhausted:
+                if ex.max_variants is not None and len(used) >= ex.max_variants:
+                    report.exhausted = True
+                else:
+                    state, item = self._redraw(sid, frozenset(used), missing)
+                    if state == "error":
+                        if missing:  # the replay may go elsewhere once the missing builds are known
+                            return missing
+                        raise_build_error(ex, item.raw, self.results[item.ident].error)
+                    if state == "unsatisfiable":
+                        report.exhausted = True
+                    else:
+                        chosen[sid] = item
+                        report.redrawn += 1
+                        key = item.key
+            used.setdefault(key, sid)
+        if missing:
+            return missing
+        report.distinct = len(used)
+        draws = dict(self.first)
+        for sid, item in chosen.items():
+            draws[sid] = self._accept(self.results[item.ident], item, self.tries(sid, 1).digest, 1)
+        self.draws, self.report = draws, report
+        return {}
+
+
 __all__ = [
+    "Built",
+    "DistinctDraws",
+    "Tries",
+    "build_try",
     "MAX_TRIES",
     "derive_seed",
     "make_rng",

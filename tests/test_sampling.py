@@ -354,3 +354,85 @@ def test_a_draw_built_without_the_control_oracles_is_never_served_to_one_that_wa
     assert without.key == with_.key and without.variant.questions == with_.variant.questions
     assert not any("python-control" in c.detail for c in without.variant.checks)
     assert any("python-control" in c.detail for c in with_.variant.checks)
+
+
+# ----------------------------------------------------------------------------- rounds (DistinctDraws)
+
+
+def _sequential(ex, ids, course_seed, set_id="set"):
+    """The reference: draw_variant for everyone, then assign_distinct with attempt-1 redraws."""
+    first = {s: draw(ex, s, course_seed=course_seed, set_id=set_id) for s in ids}
+
+    def redraw(sid, avoid):
+        return draw(ex, sid, course_seed=course_seed, set_id=set_id, attempt=1, avoid=avoid)
+
+    replaced, report = sampling.assign_distinct(ex, ids, first, redraw)
+    return {**first, **replaced}, report
+
+
+def _in_rounds(ex, ids, course_seed, rng):
+    """DistinctDraws driven as exgen.generate does, but with each round's builds handed back in
+    a random order and some rounds only partly built (a replay must not depend on either)."""
+    dd = sampling.DistinctDraws(ex, course_seed=course_seed, set_id="set", student_ids=ids)
+    rounds = 0
+    while True:
+        needs = list(dd.needs().items())
+        if not needs:
+            break
+        rounds += 1
+        rng.shuffle(needs)
+        if len(needs) > 1 and rng.random() < 0.3:
+            needs = needs[: len(needs) // 2]
+        for ident, raw in needs:
+            dd.record(ident, sampling.build_try(ex, raw), fresh=rng.random() < 0.5)
+    assert dd.done and rounds <= 50
+    return dd.draws, dd.report
+
+
+def _outcome(fn):
+    try:
+        return "ok", fn()
+    except Exception as exc:  # the same error, with the same message, is part of the contract
+        return "raised", (type(exc).__name__, str(exc).splitlines()[0])
+
+
+@pytest.mark.parametrize("exercise, students", [("linear", 40), ("odd", 12), ("odd", 30), ("small", 7)])
+def test_rounds_give_exactly_the_sequential_draws(toybank, exercise, students):
+    ex = toybank.exercise(exercise)
+    rng = random.Random(7)
+    for seed in ("a", "b", "c"):
+        ids = [f"s{i:03d}" for i in rng.sample(range(1, 500), students)]
+        want_draws, want_report = _sequential(ex, ids, seed)
+        got_draws, got_report = _in_rounds(ex, ids, seed, rng)
+        assert got_report == want_report
+        assert got_draws == want_draws
+
+
+@pytest.mark.parametrize("exercise", ["flaky", "broken", "impossible"])
+def test_rounds_raise_the_error_the_sequential_draws_raise(toy, monkeypatch, exercise):
+    monkeypatch.chdir(DATA / "banks")
+    ex = bank.load_bank("flaky.yaml").exercise(exercise)
+    rng = random.Random(3)
+    for seed in ("a", "b", "c", "d"):
+        ids = [f"s{i:03d}" for i in range(1, 9)]
+        want = _outcome(lambda: _sequential(ex, ids, seed))
+        got = _outcome(lambda: _in_rounds(ex, ids, seed, rng))
+        assert got == want and want[0] == "raised"
+
+
+def test_draw_all_in_parallel_gives_the_sequential_draws(toybank):
+    from exgen import generate as gen
+    from exgen.variant import Student
+
+    recipe = bank.recipe_from_banks([toybank])
+    students = [Student(id=f"s{i:03d}") for i in range(1, 26)]
+    ids = sorted(s.id for s in students)
+    expected = {}
+    for e, entry in enumerate(recipe.entries):
+        draws, report = _sequential(entry.exercise, ids, "par", set_id=recipe.id)
+        expected[e] = (draws, report)
+    for jobs in (1, 2):
+        draws, reports = gen.draw_all(recipe, students, "par", jobs=jobs)
+        for e in expected:
+            assert reports[e] == expected[e][1]
+            assert {sid: draws[(e, sid)] for sid in ids} == expected[e][0]
