@@ -13,6 +13,7 @@ An unclosed `$` or `$$` is a UserError: it comes from a bank's statement templat
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -49,6 +50,10 @@ def _find_close(text: str, start: int, delim: str) -> int:
         return j
 
 
+# what ends a run of plain text: an escaped dollar, display or inline math, bold
+_SPECIAL = re.compile(r"\\\$|\$\$|\$|\*\*")
+
+
 def _tokens(text: str) -> list[tuple[str, str]]:
     """Flat tokens: ("text", s), ("math", s), ("display", s), ("bold", "")."""
     out: list[tuple[str, str]] = []
@@ -61,31 +66,34 @@ def _tokens(text: str) -> list[tuple[str, str]]:
             buf.clear()
 
     while i < n:
-        c = text[i]
-        if c == "\\" and i + 1 < n and text[i + 1] == "$":
+        m = _SPECIAL.search(text, i)
+        if m is None:
+            buf.append(text[i:])
+            break
+        if m.start() > i:
+            buf.append(text[i : m.start()])
+        i, token = m.start(), m.group()
+        if token == "\\$":
             buf.append("$")
             i += 2
-        elif text.startswith("$$", i):
+        elif token == "$$":
             j = _find_close(text, i + 2, "$$")
             if j < 0:
                 raise UserError(f"unclosed '$$' (display math) in text: \"{_snippet(text, i)}\"")
             flush()
             out.append(("display", text[i + 2 : j].strip()))
             i = j + 2
-        elif c == "$":
+        elif token == "$":
             j = _find_close(text, i + 1, "$")
             if j < 0:
                 raise UserError(f"unclosed '$' (inline math) in text: \"{_snippet(text, i)}\"")
             flush()
             out.append(("math", text[i + 1 : j]))
             i = j + 1
-        elif text.startswith("**", i):
+        else:
             flush()
             out.append(("bold", ""))
             i += 2
-        else:
-            buf.append(c)
-            i += 1
     flush()
     return out
 
@@ -206,6 +214,7 @@ def _md_nodes(nodes: tuple[Node, ...]) -> str:
     return text.strip("\n ")
 
 
+@functools.lru_cache(maxsize=8192)  # the same texts recur across students and sheets
 def to_markdown(text: str) -> str:
     """Rich text -> Markdown (paragraphs separated by one blank line, `- ` bullets)."""
     out: list[str] = []
@@ -221,6 +230,7 @@ def to_markdown(text: str) -> str:
     return "\n\n".join(out)
 
 
+@functools.lru_cache(maxsize=8192)
 def inline_markdown(text: str) -> str:
     """Rich text on one line (titles, captions, table cells): no paragraphs, no bullets."""
     pieces = []
@@ -340,6 +350,7 @@ def _tex_nodes(nodes: tuple[Node, ...], display_inline: bool = False) -> str:
     return text.strip("\n ")
 
 
+@functools.lru_cache(maxsize=8192)
 def to_latex(text: str) -> str:
     """Rich text -> LaTeX body (paragraphs separated by one blank line, itemize lists)."""
     out: list[str] = []
@@ -356,6 +367,7 @@ def to_latex(text: str) -> str:
     return "\n\n".join(out)
 
 
+@functools.lru_cache(maxsize=8192)
 def inline_latex(text: str) -> str:
     """Rich text on one line (titles, captions, table cells): no paragraphs, no lists."""
     pieces = []
