@@ -1182,7 +1182,6 @@ class _Parser:
         return hres, (1.0 if se else 0.0), se, val
 
     def measure_call(self, node):
-        L = self.limits
         name, args, pos = node[1], node[2], node[3]
         if name == "CRootOf":
             return self.measure_rootof(node)

@@ -214,7 +214,7 @@ def test_dependent_ranges_and_exclusions_compile(toy, tmp_path):
 
 def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
     monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind", "routh": "exgen.kinds.nonexistent_module"})
-    p = write_bank(tmp_path, """\
+    write_bank(tmp_path, """\
         bank: k
         exercises:
           - id: e
