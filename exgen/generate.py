@@ -565,7 +565,26 @@ def generate(
     out.mkdir(parents=True, exist_ok=True)
     jobs = max(1, int(jobs or 1))
     pool = None
+
+    def write_format(fmt: str) -> None:
+        nonlocal pool
+        module = renderers[fmt]
+        started = time.perf_counter()
+        if fmt == "moodle":
+            written = module.write(moodle_pset, out)
+        elif fmt == "pdf" and jobs > 1:
+            written = module.write(pset, out, jobs=jobs)
+        elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
+            if pool is None:
+                pool = _render_pool(pset, [], jobs)
+            written = _render_in_chunks(pool, fmt, module, pset, out, jobs)
+        else:
+            written = module.write(pset, out)
+        summary.files[fmt] = sorted((Path(p) for p in written), key=lambda p: str(p))
+        timings[f"render {fmt}"] = time.perf_counter() - started
+
     try:
+        done: set[str] = set()
         if jobs > 1 and FIGURE_FORMATS.intersection(fmts) and len(pset.sheets) > 1:
             # the figures of md, tex and pdf first, each distinct picture once, split across
             # the workers; the renderers then find them on disk (fingerprints match)
@@ -574,24 +593,18 @@ def generate(
             started = time.perf_counter()
             groups = plots.plan(pset, out)
             pool = _render_pool(pset, groups, jobs)
-            for fut in [pool.submit(_draw_figures, k, jobs) for k in range(jobs)]:
+            futures = [pool.submit(_draw_figures, k, jobs) for k in range(jobs)]
+            # meanwhile, here: the formats written whole that show no figure (the key)
+            for fmt in fmts:
+                if fmt in WHOLE_SET_FORMATS and fmt not in FIGURE_FORMATS and fmt != "moodle":
+                    write_format(fmt)
+                    done.add(fmt)
+            for fut in futures:
                 fut.result()
             timings["figures"] = time.perf_counter() - started
         for fmt in fmts:
-            module = renderers[fmt]
-            started = time.perf_counter()
-            if fmt == "moodle":
-                written = module.write(moodle_pset, out)
-            elif fmt == "pdf" and jobs > 1:
-                written = module.write(pset, out, jobs=jobs)
-            elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
-                if pool is None:
-                    pool = _render_pool(pset, [], jobs)
-                written = _render_in_chunks(pool, fmt, module, pset, out, jobs)
-            else:
-                written = module.write(pset, out)
-            summary.files[fmt] = sorted((Path(p) for p in written), key=lambda p: str(p))
-            timings[f"render {fmt}"] = time.perf_counter() - started
+            if fmt not in done:
+                write_format(fmt)
     finally:
         if pool is not None:
             pool.shutdown(wait=True, cancel_futures=True)
