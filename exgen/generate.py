@@ -257,7 +257,9 @@ class _Builder:
     def build(self, tasks: list[tuple[int, dict]], done=None) -> tuple[list[Built], bool]:
         """What each task (exercise entry, drawn values) gives, and whether the variants are
         fresh objects (unpickled from a worker) rather than ones a kind's memo also holds."""
-        if self.pool is None or len(tasks) <= 1:
+        # with a pool every build runs in a worker, even a lone one: the workers have already
+        # paid for the imports a first build makes (python-control)
+        if self.pool is None:
             results = []
             for task in tasks:
                 results += _build_chunk(self.recipe, self.helpers, [task])
