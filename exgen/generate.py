@@ -640,7 +640,7 @@ def _render_pool(pset: ProblemSet, groups: list, jobs: int) -> ProcessPoolExecut
 def _draw_figures(part: int, parts: int) -> None:
     from exgen.render import plots
 
-    plots.draw(_RENDER["groups"][part::parts])
+    plots.draw(plots.split(_RENDER["groups"], parts)[part])
 
 
 def _render_chunk(fmt: str, start: int, stop: int, out: Path) -> list[Path]:

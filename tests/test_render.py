@@ -602,3 +602,96 @@ def test_a_step_naming_a_missing_figure_is_a_bug_not_a_silent_gap(tmp_path):
     ps = ProblemSet("w", {"en": "t"}, ("en",), (StudentSheet(Student("s7"), (broken,)),))
     with pytest.raises(ValueError, match="figure 'step'"):
         markdown.write(ps, tmp_path)
+
+
+def test_layout_is_round_limits_around_the_data_and_shared_by_similar_pictures():
+    ess3, ess4 = _ess(3).figures[0], _ess(4).figures[0]
+    lay = plots.layout(ess3, "en")
+    assert lay == plots.layout(ess3, "en")  # a pure function of the data
+    assert lay.kind == "response" and lay.xlim == (0.0, 10.0)  # the window is [min t, max t]
+    ys = [v for s in ess3.data["series"] for v in s["y"]]
+    assert lay.ylim[0] < min(ys) and max(ys) < lay.ylim[1]  # a margin: no line on a spine
+    assert lay.yticks[0] >= lay.ylim[0] and lay.yticks[-1] <= lay.ylim[1]
+    assert set(lay.xticks) == {float(k) for k in range(11)}
+    assert plots.layout(ess4, "en") == lay  # another gain, the same background
+    pz = plots.layout(_pd(1).figures[0], "en")
+    (x0, x1), (y0, y1) = pz.xlim, pz.ylim
+    box = ((plots._RIGHT - plots._LEFT) * plots.WIDTH_IN) / ((plots._TOP - plots._BOTTOM) * plots.HEIGHT_IN)
+    assert (x1 - x0) / (y1 - y0) == pytest.approx(box)  # equal aspect, filling the axes box
+    for re_, im_ in _pd(1).figures[0].data["poles"] + _pd(1).figures[0].data["zeros"]:
+        assert x0 < re_ < x1 and y0 < im_ < y1
+    (step,) = {round(b - a, 9) for a, b in zip(pz.xticks, pz.xticks[1:])}
+    assert x0 / step == round(x0 / step) and x1 / step == round(x1 / step)  # on the ticks
+    flat = Figure("f", "response", {"t": [0.0, 1.0], "series": [{"y": [2.0, 2.0]}]}, {})
+    low, high = plots.layout(flat, "en").ylim
+    assert low < 2.0 < high
+
+
+def test_split_keeps_each_background_in_one_part_and_the_pictures_do_not_change(tmp_path):
+    sheets = tuple(StudentSheet(Student(f"s{k:02}"), (_ess(k % 5 + 2), _pd(k % 3)))
+                   for k in range(12))
+    ps = ProblemSet("w", {"en": "t"}, ("en",), sheets)
+    groups = plots.plan(ps, tmp_path / "parts")
+    parts = plots.split(groups, 3)
+    assert plots.split(groups, 3) == parts  # deterministic
+    assert sorted(g[0] for part in parts for g in part) == sorted(g[0] for g in groups)
+    homes: dict = {}
+    for i, part in enumerate(parts):
+        for group in part:
+            homes.setdefault(plots.layout(group[1], group[2]), set()).add(i)
+    assert all(len(h) == 1 for h in homes.values())
+    assert sum(1 for part in parts if part) > 1  # the work is shared
+    for part in parts:  # each part in its own canvas, as the --jobs workers do
+        plots.draw(part)
+    plots.write(ps, tmp_path / "one")
+    assert _tree(tmp_path / "parts") == _tree(tmp_path / "one")
+
+
+def test_png_is_an_rgb_png_with_its_fingerprint_and_density():
+    from io import BytesIO
+
+    from PIL import Image
+
+    canvas = plots._Canvas()
+    try:
+        data = canvas.png(_ess(3).figures[0], "en", "f" * 64)
+    finally:
+        canvas.close()
+    image = Image.open(BytesIO(data))
+    image.load()
+    assert image.mode == "RGB" and image.size == (500, 320)
+    assert image.info[plots.FINGERPRINT_KEY] == "f" * 64
+    assert image.info["dpi"] == pytest.approx((100, 100), abs=0.01)
+    assert image.getpixel((2, 2)) == (255, 255, 255)  # the opaque white figure
+
+
+def test_a_label_mathtext_cannot_read_is_drawn_as_plain_text_and_leaks_into_nothing():
+    good = _ess(3).figures[0]
+    data = dict(good.data)
+    data["series"] = [dict(data["series"][1], label="$\\frac{a$")]
+    bad = Figure(good.name, good.kind, data, good.caption)
+    assert plots.layout(bad, "en", safe=True).xlabel == "t (s)"  # every label, plain
+    canvas = plots._Canvas()
+    try:
+        in_a_row = [canvas.png(f, "en", "fp") for f in (good, bad, good, bad)]
+    finally:
+        canvas.close()
+    assert in_a_row[0] == in_a_row[2] != in_a_row[1] == in_a_row[3]
+    fresh = plots._Canvas()
+    try:
+        assert fresh.png(bad, "en", "fp") == in_a_row[1]
+    finally:
+        fresh.close()
+
+
+def test_a_background_drawn_again_is_the_same_pixels():
+    figures = [_ess(3).figures[0], _pd(1).figures[0], _ess(9).figures[0], _pd(2).figures[0]]
+    many, one = plots._Canvas(), plots._Canvas()
+    one.KEEP = 1  # every background is drawn again when it comes back
+    try:
+        kept = [many.png(f, "en", "fp") for f in figures + figures]
+        redrawn = [one.png(f, "en", "fp") for f in figures + figures]
+    finally:
+        many.close()
+        one.close()
+    assert kept == redrawn and kept[:4] == kept[4:]

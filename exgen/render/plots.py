@@ -16,23 +16,29 @@ matplotlibrc says, PNG written without the Software (or any time) metadata. Each
 fingerprint of its data (a PNG text chunk); a file whose fingerprint matches is not drawn again,
 so `--format md,tex,ipynb` draws each figure once, and students whose figures are identical
 (a shared variant) get one drawing written to each of their paths (`plan`, `draw`).
+
+Speed: a picture is a background (axes, grid, ticks and their labels, axis labels) that depends
+only on its `layout` — round limits, so that a class's pictures share a few hundred — drawn once
+per canvas and restored, with the data drawn on top (`_Canvas`). `split` shares the pictures
+among parallel `draw`s keeping each background in one of them.
 """
 
 from __future__ import annotations
 
 import hashlib
-import io
 import json
+import math
 import struct
+import zlib
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Iterable, NamedTuple
 
 from exgen.render.common import atomic_write_bytes, pick, safe_stem
 from exgen.variant import Figure, ProblemSet, Student, Variant
 
 WIDTH_IN, HEIGHT_IN, DPI = 5.0, 3.2, 100
 FINGERPRINT_KEY = "exgen-figure"
-_STYLE_VERSION = "2"  # bump when the drawing code changes the pictures
+_STYLE_VERSION = "3"  # bump when the drawing code changes the pictures
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.12, 0.97, 0.15, 0.96  # axes box in figure fractions
 MAX_POINTS = 600  # longer series are thinned for drawing (figures are illustrations)
 
@@ -111,16 +117,193 @@ def _png_text(path: Path, key: str) -> str | None:
     return None
 
 
+# ---------------------------------------------------------------------------- layout
+#
+# A picture is its static background (axes, grid, ticks, tick labels, axis labels, the
+# pole-zero map's axes through the origin) under its data (lines, markers, the error mark,
+# multiplicity labels, legend). The layout — limits, ticks, axis labels — is a pure function of
+# the figure's data and language (`layout`), with the limits snapped to a small set of round
+# values, so that the ~2,000 pictures of a class share a few hundred backgrounds: each is drawn
+# once per canvas and every picture is that background restored plus its data drawn on top.
+
+_BOX = ((_RIGHT - _LEFT) * WIDTH_IN) / ((_TOP - _BOTTOM) * HEIGHT_IN)  # axes width / height
+_STEPS = (1.0, 2.0, 5.0)  # tick steps: these × 10^k (short tick labels)
+_PZ_X_STEPS = (1.0, 2.0, 2.5, 5.0)  # the pole-zero map's x axis has room for 2.5
+_X_BINS, _Y_BINS = 10, 8  # at most this many tick intervals
+_PZ_X_BINS, _PZ_X_MAX_BINS, _PZ_Y_BINS = 8, 10, 6  # pole-zero x: aimed at, accepted; y
+_Y_MARGIN = 0.02  # of the data's span, above and below: no line lies on a spine
+_PZ_PAD = 0.12  # of the points' span, around the points of a pole-zero map
+
+
+class Layout(NamedTuple):
+    """What a picture's background is made of. Two pictures with equal layouts share one."""
+
+    kind: str  # "response" or "pole-zero"
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    xticks: tuple[float, ...]
+    yticks: tuple[float, ...]
+    xlabel: str
+    ylabel: str
+
+
+def _decimal(m: float, e: int) -> float:
+    """The float nearest m × 10^e (m a small multiple of 1/2, exact in binary)."""
+    return m * 10.0**e if e >= 0 else m / 10.0 ** (-e)
+
+
+def _steps_from(raw: float, steps=_STEPS):
+    """Nice tick steps (mantissa, exponent), from the smallest one ≥ raw upward."""
+    e = math.floor(math.log10(raw)) if raw > 0 else 0
+    while True:
+        for s in steps:
+            if _decimal(s, e) >= raw * (1 - 1e-9):
+                yield s, e
+        e += 1
+
+
+def _ticks(lo: float, hi: float, raw: float, steps=_STEPS) -> tuple[float, ...]:
+    """The multiples in [lo, hi] (inclusive, up to rounding) of the smallest nice step ≥ raw."""
+    s, e = next(_steps_from(raw, steps))
+    step = _decimal(s, e)
+    k0, k1 = math.ceil(lo / step - 1e-9), math.floor(hi / step + 1e-9)
+    return tuple(_decimal(k * s, e) for k in range(k0, k1 + 1))
+
+
+def _finite(values) -> list[float]:
+    """The finite numbers among `values`."""
+    try:
+        out = [float(v) for v in values or ()]
+        if math.isfinite(sum(out)):
+            return out
+    except (TypeError, ValueError):
+        out = []
+        for v in values or ():
+            try:
+                out.append(float(v))
+            except (TypeError, ValueError):
+                pass
+    return [v for v in out if math.isfinite(v)]
+
+
+def _response_layout(data: dict, lang: str, safe: bool) -> Layout:
+    """x: the time window (the kinds end it at a round time); y: the data (series and mark)
+    and a small margin, widened to half-multiples of the tick step."""
+    t = _finite(data.get("t"))
+    x0, x1 = (min(t), max(t)) if t else (0.0, 1.0)
+    if not x1 > x0:
+        x1 = x0 + 1.0
+    n = len(data.get("t") or ())
+    ys: list[float] = []
+    for series in data.get("series", ()) or ():
+        ys += _finite(list(series.get("y", ()) or ())[:n])
+    mark = data.get("mark")
+    if isinstance(mark, dict):
+        ys += _finite([mark.get("y0"), mark.get("y1")])
+    lo, hi = (min(ys), max(ys)) if ys else (0.0, 1.0)
+    if hi - lo <= 1e-9 * max(1.0, abs(lo), abs(hi)):  # flat data: a range around it
+        d = 0.5 * abs(lo) if lo else 1.0
+        lo, hi = lo - d, hi + d
+    margin = _Y_MARGIN * (hi - lo)
+    lo, hi = lo - margin, hi + margin
+    for s, e in _steps_from((hi - lo) / _Y_BINS):
+        half = _decimal(s / 2, e)  # the limits are on multiples of half a step
+        k0, k1 = math.floor(lo / half), math.ceil(hi / half)
+        if k1 - k0 <= 2 * _Y_BINS:
+            break
+    ylim = (_decimal(k0 * s / 2, e), _decimal(k1 * s / 2, e))
+    return Layout("response", (x0, x1), ylim,
+                  _ticks(x0, x1, (x1 - x0) / _X_BINS), _ticks(*ylim, _decimal(s, e)),
+                  _text(data.get("xlabel") or "$t$ (s)", lang, safe),
+                  _text(data.get("ylabel") or "", lang, safe))
+
+
+def _pole_zero_layout(data: dict, lang: str, safe: bool) -> Layout:
+    """The points and the origin with some room, x on multiples of a nice step, y centred on
+    the points with the height that makes the aspect equal, filling the axes box."""
+    points = [p for p in _points(data.get("poles")) + _points(data.get("zeros"))
+              if math.isfinite(p[0]) and math.isfinite(p[1])]
+    xs = [p[0] for p in points] + [0.0]
+    ys = [p[1] for p in points] + [0.0]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
+    pad = _PZ_PAD * span
+    lo_x, hi_x = min(xs) - pad, max(xs) + pad
+    lo_y, hi_y = min(ys) - pad, max(ys) + pad
+    need = max(hi_x - lo_x, (hi_y - lo_y) * _BOX)
+    for s, e in _steps_from(need / _PZ_X_BINS, _PZ_X_STEPS):
+        step = _decimal(s, e)
+        k0, k1 = math.floor(lo_x / step), math.ceil(hi_x / step)
+        c = math.floor((lo_y + hi_y) / 2 / step + 0.5)  # the y range is centred on a multiple
+        while True:  # equal aspect filling the box: widen x in whole steps until y fits
+            half = (k1 - k0) * step / _BOX / 2
+            if c * step - half <= lo_y and c * step + half >= hi_y:
+                break
+            if lo_x - k0 * step <= k1 * step - hi_x:
+                k0 -= 1
+            else:
+                k1 += 1
+        if k1 - k0 <= _PZ_X_MAX_BINS:
+            break
+    xlim = (_decimal(k0 * s, e), _decimal(k1 * s, e))
+    ylim = (c * step - half, c * step + half)
+    return Layout("pole-zero", xlim, ylim,
+                  _ticks(*xlim, step, _PZ_X_STEPS), _ticks(*ylim, 2 * half / _PZ_Y_BINS),
+                  _text(data.get("xlabel") or "Re(s)", lang, safe),
+                  _text(data.get("ylabel") or "Im(s)", lang, safe))
+
+
+def layout(figure: Figure, lang: str, safe: bool = False) -> Layout:
+    """The background of the picture of `figure` in `lang`: a pure function of the figure's
+    data and language. `safe`: labels drawn as plain text (see `_Canvas.png`)."""
+    if figure.kind == "response":
+        return _response_layout(figure.data or {}, lang, safe)
+    if figure.kind == "pole-zero":
+        return _pole_zero_layout(figure.data or {}, lang, safe)
+    raise ValueError(f"unknown figure kind {figure.kind!r} (figure {figure.name!r})")
+
+
+def _group_key(group) -> str:
+    """The background a group's picture is drawn on, as a sortable string."""
+    fingerprint, figure, lang, _paths = group
+    try:
+        return repr(layout(figure, lang))
+    except Exception:  # noqa: BLE001 - drawing it will say what is wrong
+        return f"~{fingerprint}"
+
+
+_BACKGROUND_COST = 4.0  # drawing a background costs about as much as this many pictures
+
+
+def split(groups, parts: int) -> list[list]:
+    """The groups of `plan` in `parts` lists for parallel `draw`s: the groups of one background
+    in the same list (each list draws its backgrounds once), the lists balanced in estimated
+    drawing cost (pictures, plus the backgrounds). Deterministic: the same groups give the same
+    lists (and `draw` writes the same bytes whichever list a group lands in)."""
+    parts = max(1, int(parts))
+    buckets: dict[str, list] = {}
+    for group in groups:
+        buckets.setdefault(_group_key(group), []).append(group)
+    out: list[list] = [[] for _ in range(parts)]
+    load = [0.0] * parts
+    for key in sorted(buckets, key=lambda k: (-len(buckets[k]), k)):
+        i = min(range(parts), key=lambda j: (load[j], j))
+        out[i].extend(buckets[key])
+        load[i] += len(buckets[key]) + _BACKGROUND_COST
+    return out
+
+
 # ---------------------------------------------------------------------------- drawing
 
 
 class _Canvas:
-    """One matplotlib Figure and Axes per kind of picture, reused for every picture of a run.
+    """One matplotlib Figure and Axes per kind of picture, reused for every picture of a run,
+    and the backgrounds drawn so far (the last few, by layout).
 
-    Creating an Axes (and its tick objects) costs more than drawing it, so each picture only
-    replaces the data artists of the last one. Everything a picture sets (limits, aspect,
-    labels, colour cycle, axes box) is reset before it is drawn, so the bytes never depend on
-    the pictures drawn before (tests/test_render.py checks it)."""
+    Every picture is drawn the same way: its background (drawn now, or kept from an earlier
+    picture with the same layout: the same pixels) restored, then its data artists drawn on
+    top, so the bytes never depend on the pictures drawn before (tests/test_render.py)."""
+
+    KEEP = 16  # backgrounds kept (640 KB each); `draw` sorts its groups by background
 
     def __init__(self):
         import matplotlib
@@ -128,24 +311,29 @@ class _Canvas:
 
         self._style = matplotlib.style.context("default")
         self._style.__enter__()
-        self._axes: dict[str, tuple] = {}  # kind -> (figure, axes, kept artists, axes box)
+        self._axes: dict[tuple, tuple] = {}  # (kind, y label?) -> (figure, axes)
+        self._backgrounds: dict[Layout, Any] = {}  # layout -> Agg buffer region, oldest first
+        self._legends: dict[tuple, tuple] = {}  # entries -> (row, column, RGBA pixels)
 
     def close(self):
-        for fig, *_ in self._axes.values():
+        for fig, _ax in self._axes.values():
             fig.clear()
         self._axes.clear()
+        self._backgrounds.clear()
+        self._legends.clear()
         self._style.__exit__(None, None, None)
 
     def png(self, figure: Figure, lang: str, fingerprint: str) -> bytes:
         try:
             return self._png(figure, lang, fingerprint, safe=False)
         except ValueError:
-            # a label matplotlib's mathtext cannot parse: draw it as plain text
+            # a label matplotlib's mathtext cannot parse: draw every label as plain text
             return self._png(figure, lang, fingerprint, safe=True)
 
-    def _fresh_axes(self, kind: str):
-        """The Axes for `kind`, emptied of the previous picture's artists and settings."""
-        if kind not in self._axes:
+    def _axes_for(self, kind: str, ylabel: bool = True):
+        """The Figure and Axes of `kind` ("response", "pole-zero" or "legend"); `ylabel`:
+        whether the pictures have a y label (placed by matplotlib, left of the tick labels)."""
+        if (kind, ylabel) not in self._axes:
             from matplotlib.backends.backend_agg import FigureCanvasAgg
             from matplotlib.figure import Figure as MplFigure
 
@@ -153,56 +341,137 @@ class _Canvas:
             FigureCanvasAgg(fig)
             fig.subplots_adjust(left=_LEFT, right=_RIGHT, bottom=_BOTTOM, top=_TOP)
             ax = fig.add_subplot(1, 1, 1)
-            if kind == "pole-zero":  # the axes through the origin are in every pole-zero map
-                ax.axhline(0.0, color="0.4", linewidth=0.8, zorder=1)
-                ax.axvline(0.0, color="0.4", linewidth=0.8, zorder=1)
-                ax.grid(True, linewidth=0.5, alpha=0.4)
+            ax.set_autoscale_on(False)
+            if kind == "legend":  # only legends, over transparency (see `_legend`)
+                fig.patch.set_visible(False)
+                ax.set_axis_off()
             else:
-                ax.grid(True, linewidth=0.5, alpha=0.5)
-            keep = frozenset(ax.lines)
-            self._axes[kind] = (fig, ax, keep, ax.get_position(original=True).frozen())
-        fig, ax, keep, box = self._axes[kind]
-        for artist in [*ax.lines, *ax.texts, *ax.patches, *ax.collections]:
-            if artist not in keep:
-                artist.remove()
-        if ax.get_legend() is not None:
-            ax.get_legend().remove()
-        ax.set_prop_cycle(None)  # colours start again at C0
-        ax.set_aspect("auto")
-        ax.set_position(box)
-        ax.set_autoscale_on(True)
-        ax.set_xlabel("")
-        ax.set_ylabel("")
-        return fig, ax
+                if kind == "pole-zero":  # the axes through the origin are in every map
+                    ax.axhline(0.0, color="0.4", linewidth=0.8, zorder=1)
+                    ax.axvline(0.0, color="0.4", linewidth=0.8, zorder=1)
+                    ax.grid(True, linewidth=0.5, alpha=0.4)
+                else:
+                    ax.grid(True, linewidth=0.5, alpha=0.5)
+                # The x label goes where matplotlib puts it below the tick labels, which are
+                # one line of digits, as high whatever they read: found once here, then fixed
+                # (matplotlib would measure every tick label of every background for it).
+                ax.set_xticks([0.0, 1.0])
+                ax.set_xlabel("x")
+                fig.canvas.draw()
+                label = ax.xaxis.label
+                where = label.get_transform().transform(label.get_position())
+                ax.xaxis.set_label_coords(*ax.transAxes.inverted().transform(where))
+                ax.set_xlabel("")
+                if not ylabel:  # no y label to place
+                    ax.yaxis.set_label_coords(0.0, 0.5)
+            self._axes[(kind, ylabel)] = (fig, ax)
+        return self._axes[(kind, ylabel)]
+
+    def _legend(self, entries: tuple) -> tuple:
+        """The legend of response lines `entries` ((label, style, colour), ...) as RGBA pixels
+        over transparency, and where they go: its place ("lower right" of the axes box) and
+        looks depend on nothing else, so each is drawn once and composited onto the pictures."""
+        if entries not in self._legends:
+            import numpy as np
+
+            fig, ax = self._axes_for("legend")
+            try:
+                for label, style, color in entries:
+                    ax.plot([], [], style, color=color, linewidth=1.4, label=label)
+                ax.legend(loc="lower right", fontsize="small")
+                fig.canvas.draw()
+            finally:
+                for line in list(ax.lines):
+                    line.remove()
+                if ax.get_legend() is not None:
+                    ax.get_legend().remove()
+            pixels = np.asarray(fig.canvas.buffer_rgba())
+            rows = np.flatnonzero(pixels[:, :, 3].any(axis=1))
+            cols = np.flatnonzero(pixels[:, :, 3].any(axis=0))
+            r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+            self._legends[entries] = (r0, c0, pixels[r0:r1, c0:c1].copy())
+        return self._legends[entries]
 
     def _png(self, figure: Figure, lang: str, fingerprint: str, safe: bool) -> bytes:
-        if figure.kind not in ("response", "pole-zero"):
-            raise ValueError(f"unknown figure kind {figure.kind!r} (figure {figure.name!r})")
-        fig, ax = self._fresh_axes(figure.kind)
-        if figure.kind == "response":
-            _draw_response(ax, figure.data, lang, safe)
-        else:
-            _draw_pole_zero(ax, figure.data, lang, safe)
-        ax.relim()  # data limits of this picture's artists only
-        ax.autoscale_view()
-        fig.canvas.draw()
+        lay = layout(figure, lang, safe)
+        fig, ax = self._axes_for(lay.kind, bool(lay.ylabel))
+        if ax.get_xlim() != lay.xlim:
+            ax.set_xlim(*lay.xlim)
+        if ax.get_ylim() != lay.ylim:
+            ax.set_ylim(*lay.ylim)
+        background = self._backgrounds.pop(lay, None)
+        if background is None:
+            ax.set_xticks(lay.xticks)
+            ax.set_yticks(lay.yticks)
+            ax.set_xlabel(lay.xlabel)
+            ax.set_ylabel(lay.ylabel)
+            fig.canvas.draw()  # only the background artists are in the axes now
+            background = fig.canvas.copy_from_bbox(fig.bbox)
+        self._backgrounds[lay] = background  # the most recent last
+        while len(self._backgrounds) > self.KEEP:
+            del self._backgrounds[next(iter(self._backgrounds))]
+        fig.canvas.restore_region(background)
+        artists: list = []  # lines (not in the axes) and annotations (in the axes)
+        legend = None
+        try:
+            if lay.kind == "response":
+                entries = _draw_response(ax, figure.data or {}, lang, safe, artists)
+                if entries:
+                    legend = self._legend(entries)
+            else:
+                _draw_pole_zero(ax, figure.data or {}, artists)
+            renderer = fig.canvas.get_renderer()
+            for artist in sorted(artists, key=lambda a: a.get_zorder()):  # stable
+                artist.draw(renderer)
+        finally:
+            for artist in artists:
+                if artist.axes is not None:
+                    artist.remove()
+        if legend is not None:  # above everything, as matplotlib draws it
+            _composite(fig, *legend)
         return _encode_png(fig, fingerprint)
 
 
+def _composite(fig, row: int, col: int, over) -> None:
+    """Draw RGBA pixels `over` (not premultiplied) onto the opaque Agg buffer of `fig`, their
+    top left corner at (row, col): the "over" operator, rounded."""
+    import numpy as np
+
+    buffer = np.asarray(fig.canvas.buffer_rgba())
+    height, width = over.shape[:2]
+    under = buffer[row : row + height, col : col + width, :3].astype(np.uint32)
+    alpha = over[:, :, 3:4].astype(np.uint32)
+    mixed = (over[:, :, :3].astype(np.uint32) * alpha + under * (255 - alpha) + 127) // 255
+    buffer[row : row + height, col : col + width, :3] = mixed.astype(np.uint8)
+
+
+def _png_chunk(tag: bytes, body: bytes) -> bytes:
+    return struct.pack(">I", len(body)) + tag + body + struct.pack(">I", zlib.crc32(tag + body))
+
+
 def _encode_png(fig, fingerprint: str) -> bytes:
-    """The Agg buffer as an RGB PNG with one text chunk (the fingerprint): no Software, no
-    time, no matplotlib version. Pillow is what matplotlib itself writes PNGs with."""
-    from PIL import Image
-    from PIL.PngImagePlugin import PngInfo
+    """The Agg buffer as an RGB PNG (the figure is opaque) with the pixel density and one text
+    chunk, the fingerprint, before the image data: no Software, no time, no matplotlib version.
+    Rows unfiltered, deflated at level 6: as small as Pillow's adaptively filtered PNG of these
+    pictures (mostly flat white) at half the time."""
+    import numpy as np
 
     width, height = fig.canvas.get_width_height()
-    image = Image.frombuffer("RGBA", (width, height), fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-    info = PngInfo()
-    info.add_text(FINGERPRINT_KEY, fingerprint)
-    buf = io.BytesIO()
-    # the figure is opaque: RGB is a quarter smaller and faster to compress than RGBA
-    image.convert("RGB").save(buf, format="png", pnginfo=info, dpi=(DPI, DPI), compress_level=6)
-    return buf.getvalue()
+    rgba = np.asarray(fig.canvas.buffer_rgba())
+    rows = np.empty((height, 1 + 3 * width), dtype=np.uint8)
+    rows[:, 0] = 0  # each row's filter: None
+    rgb = rows[:, 1:].reshape(height, width, 3)
+    for channel in range(3):  # (faster than one strided copy)
+        rgb[:, :, channel] = rgba[:, :, channel]
+    ppm = int(DPI / 0.0254 + 0.5)  # pixels per metre
+    return b"".join((
+        b"\x89PNG\r\n\x1a\n",
+        _png_chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)),
+        _png_chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1)),
+        _png_chunk(b"tEXt", FINGERPRINT_KEY.encode("latin-1") + b"\x00" + fingerprint.encode("latin-1")),
+        _png_chunk(b"IDAT", zlib.compress(rows, 6)),
+        _png_chunk(b"IEND", b""),
+    ))
 
 
 def _text(value: Any, lang: str, safe: bool) -> str:
@@ -223,33 +492,50 @@ def _thin(t: list[float], y: list[float]) -> tuple[list[float], list[float]]:
     return [t[i] for i in idx], [y[i] for i in idx]
 
 
-def _draw_response(ax, data: dict, lang: str, safe: bool) -> None:
+def _line(ax, x, y, **props):
+    """A Line2D in the data coordinates of `ax`, clipped to it, drawn without being added to
+    it (adding updates the data limits, and removing it again costs as much)."""
+    from matplotlib.lines import Line2D
+
+    line = Line2D(x, y, **props)
+    line.set_figure(ax.figure)
+    line.set_transform(ax.transData)
+    line.set_clip_box(ax.bbox)
+    return line
+
+
+def _draw_response(ax, data: dict, lang: str, safe: bool, artists: list) -> tuple:
+    """Add the data artists of a response picture to `ax` (and to `artists`); the entries of
+    its legend: ((label, style, colour), ...)."""
     t = [float(v) for v in data.get("t", ())]
-    labelled = False
-    for series in data.get("series", ()):
+    entries = []  # of the legend
+    for k, series in enumerate(data.get("series", ())):
         y = [float(v) for v in series.get("y", ())]
         tt, yy = _thin(t, y)
         label = _text(series.get("label"), lang, safe)
         style = "--" if series.get("style") == "dashed" else "-"
-        ax.plot(tt, yy, style, linewidth=1.4, label=label or None)
-        labelled = labelled or bool(label)
+        color = f"C{k % 10}"
+        artists.append(_line(ax, tt, yy, linestyle=style, color=color, linewidth=1.4))
+        if label:
+            entries.append((label, style, color))
     mark = data.get("mark")
     if isinstance(mark, dict):
         mt, y0, y1 = float(mark["t"]), float(mark["y0"]), float(mark["y1"])
         color = "tab:red"
         if y0 != y1:
-            ax.annotate(
+            artists.append(ax.annotate(
                 "",
                 xy=(mt, y1),
                 xytext=(mt, y0),
                 arrowprops={"arrowstyle": "<->", "color": color, "linewidth": 1.2,
                             "shrinkA": 0, "shrinkB": 0},
-            )
+            ))
         else:
-            ax.plot([mt], [y0], "o", color=color, markersize=4)
+            artists.append(_line(ax, [mt], [y0], linestyle="none", marker="o", color=color,
+                                 markersize=4))
         label = _text(mark.get("label"), lang, safe)
         if label:
-            ax.annotate(
+            artists.append(ax.annotate(
                 label,
                 xy=(mt, (y0 + y1) / 2),
                 xytext=(-6, 0),
@@ -257,14 +543,8 @@ def _draw_response(ax, data: dict, lang: str, safe: bool) -> None:
                 ha="right",
                 va="center",
                 color=color,
-            )
-    ax.set_xlabel(_text(data.get("xlabel") or "$t$ (s)", lang, safe))
-    if data.get("ylabel"):
-        ax.set_ylabel(_text(data["ylabel"], lang, safe))
-    if t:
-        ax.set_xlim(min(t), max(t))
-    if labelled:
-        ax.legend(loc="lower right", fontsize="small")
+            ))
+    return tuple(entries)
 
 
 def _points(values) -> list[tuple[float, float]]:
@@ -277,15 +557,17 @@ def _points(values) -> list[tuple[float, float]]:
     return out
 
 
-def _draw_pole_zero(ax, data: dict, lang: str, safe: bool) -> None:
+def _draw_pole_zero(ax, data: dict, artists: list) -> None:
+    """Add the data artists of a pole-zero map to `ax` (and to `artists`)."""
     poles, zeros = _points(data.get("poles")), _points(data.get("zeros"))
     if poles:
-        ax.plot([p[0] for p in poles], [p[1] for p in poles], "x", color="tab:blue",
-                markersize=9, markeredgewidth=2, linestyle="none", zorder=3)
+        artists.append(_line(ax, [p[0] for p in poles], [p[1] for p in poles], marker="x",
+                             color="tab:blue", markersize=9, markeredgewidth=2,
+                             linestyle="none", zorder=3))
     if zeros:
-        ax.plot([z[0] for z in zeros], [z[1] for z in zeros], "o", color="tab:green",
-                markerfacecolor="none", markersize=9, markeredgewidth=2, linestyle="none",
-                zorder=3)
+        artists.append(_line(ax, [z[0] for z in zeros], [z[1] for z in zeros], marker="o",
+                             color="tab:green", markerfacecolor="none", markersize=9,
+                             markeredgewidth=2, linestyle="none", zorder=3))
     for group in (poles, zeros):
         counts: dict[tuple[float, float], int] = {}
         for re_, im_ in group:
@@ -293,27 +575,8 @@ def _draw_pole_zero(ax, data: dict, lang: str, safe: bool) -> None:
             counts[key] = counts.get(key, 0) + 1
         for (re_, im_), count in sorted(counts.items()):
             if count > 1:
-                ax.annotate(f"({count})", xy=(re_, im_), xytext=(6, 6),
-                            textcoords="offset points", fontsize="small")
-    xs = [p[0] for p in poles + zeros] + [0.0]
-    ys = [p[1] for p in poles + zeros] + [0.0]
-    span = max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
-    pad = 0.2 * span
-    x0, x1 = min(xs) - pad, max(xs) + pad
-    y0, y1 = min(ys) - pad, max(ys) + pad
-    # widen one range so that equal aspect fills the axes box exactly
-    box = ((_RIGHT - _LEFT) * WIDTH_IN) / ((_TOP - _BOTTOM) * HEIGHT_IN)
-    if (x1 - x0) / (y1 - y0) < box:
-        grow = ((y1 - y0) * box - (x1 - x0)) / 2
-        x0, x1 = x0 - grow, x1 + grow
-    else:
-        grow = ((x1 - x0) / box - (y1 - y0)) / 2
-        y0, y1 = y0 - grow, y1 + grow
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
-    ax.set_aspect("equal", adjustable="box")
-    ax.set_xlabel(_text(data.get("xlabel") or "Re(s)", lang, safe))
-    ax.set_ylabel(_text(data.get("ylabel") or "Im(s)", lang, safe))
+                artists.append(ax.annotate(f"({count})", xy=(re_, im_), xytext=(6, 6),
+                                           textcoords="offset points", fontsize="small"))
 
 
 # ---------------------------------------------------------------------------- writing
@@ -354,7 +617,8 @@ def draw(groups, canvas: _Canvas | None = None) -> None:
     whose fingerprint matches is kept as it is)."""
     own = canvas is None
     try:
-        for fingerprint, figure, lang, paths in groups:
+        # by background: each is drawn once (the order changes no byte of any picture)
+        for fingerprint, figure, lang, paths in sorted(groups, key=_group_key):
             stale = [p for p in paths if _png_text(p, FINGERPRINT_KEY) != fingerprint]
             if not stale:
                 continue
