@@ -23,9 +23,13 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-# wall s of the run recorded before the figure and draw speed-ups (bench/README.md, 300
-# students, default set, md+json), for the "vs before" line
-PREVIOUS_WALL_S = {1: 237.9, 2: 291.7}
+# wall s of recorded runs (bench/README.md; 300 students, default set, md+json, this machine),
+# for the "vs" lines: the first one, and the one before the background-blitted figures and
+# the draws in rounds
+BASELINES = {
+    "the first recorded run": {1: 237.9, 2: 291.7},
+    "the previous recorded run": {1: 146.3, 2: 77.9},
+}
 
 
 def _child(args) -> None:
@@ -149,11 +153,12 @@ def main(argv=None) -> int:
     print("wall s: the whole process (imports included); generate s: inside generate(); CPU s: user+system "
           "of the process and its workers; load: 1-minute load average at the end (other work on the machine)")
     if args.students == 300 and not args.set and args.formats == "md,json":
-        before = [f"--jobs {r['jobs']} {PREVIOUS_WALL_S[r['jobs']] / r['wall_s']:.1f}x faster "
-                  f"({PREVIOUS_WALL_S[r['jobs']]:.0f} s -> {r['wall_s']:.0f} s)"
-                  for r in rows if r["jobs"] in PREVIOUS_WALL_S]
-        if before:
-            print("vs the run before the speed-ups: " + "; ".join(before))
+        for name, walls in BASELINES.items():
+            ratios = [f"--jobs {r['jobs']} {walls[r['jobs']] / r['wall_s']:.1f}x faster "
+                      f"({walls[r['jobs']]:.0f} s -> {r['wall_s']:.0f} s)"
+                      for r in rows if r["jobs"] in walls]
+            if ratios:
+                print(f"vs {name}: " + "; ".join(ratios))
     if _sources_digest() != sources:
         print("the code or the banks changed during the benchmark: run it again")
         return 1

@@ -37,6 +37,7 @@ from typing import Any, Iterable
 
 import sympy
 from sympy import Poly, Symbol, oo
+from sympy.core.exprtools import _keep_coeff
 
 from exgen.errors import UserError
 
@@ -195,6 +196,8 @@ def display_poly(p: Poly) -> sympy.Expr:
     if p.is_zero:
         return sympy.Integer(0)
     if not (e.free_symbols - {s}):
+        if p.domain.is_ZZ or p.domain.is_QQ:
+            return _factor_rational(p)
         return sympy.factor(e)
     f = sympy.factor(e)
     in_s = [a for a in sympy.Mul.make_args(f) if a.has(s) and not (a == s or (a.is_Pow and a.base == s))]
@@ -211,6 +214,15 @@ def display_poly(p: Poly) -> sympy.Expr:
         content, p = -content, -p
     terms = [sympy.factor(c) * s ** (i - k) for (i,), c in p.terms()]
     return content * s**k * sympy.Add(*terms)
+
+
+def _factor_rational(p: Poly) -> sympy.Expr:
+    """``sympy.factor(p.as_expr())`` for rational coefficients, built as factor() builds it
+    (content times the product of the irreducible factors, `_keep_coeff`) from
+    `Poly.factor_list`, without factor()'s `together` pass over the expression (the
+    factorization into primitive irreducibles is unique, so the expression is the same)."""
+    c, fs = p.factor_list()
+    return _keep_coeff(sympy.sympify(c), sympy.Mul(*[f.as_expr() ** k for f, k in fs]))
 
 
 def _unify(a: Poly, b: Poly) -> tuple[Poly, Poly]:
@@ -313,6 +325,42 @@ def _tf(x: Any, name: str, **kw) -> TF:
     return x if isinstance(x, TF) else as_tf(x, name, **kw)
 
 
+# Memo of pure functions of exact inputs (Polys / TFs keyed on their generators, domain and
+# exact coefficients; never floats). Bounded: emptied when full. The values are immutable.
+_MEMO: dict = {}
+_MEMO_SIZE = 1024
+
+
+def _pkey(p: Poly) -> tuple:
+    return (p.gens, p.domain, tuple(p.rep.to_list()))
+
+
+def _tfkey(t: "TF | None"):
+    return None if t is None else (_pkey(t.num), _pkey(t.den))
+
+
+def _memo_get(key):
+    return _MEMO.get(key)
+
+
+def _memo_put(key, value):
+    if len(_MEMO) >= _MEMO_SIZE:
+        _MEMO.clear()
+    _MEMO[key] = value
+    return value
+
+
+_ONES: dict = {}
+
+
+def _one(s: Symbol) -> TF:
+    """TF.const(1, s), built once per variable (a TF is immutable)."""
+    one = _ONES.get(s)
+    if one is None:
+        one = _ONES[s] = TF.const(1, s)
+    return one
+
+
 # --------------------------------------------------------------------------------------------
 # Loop algebra
 # --------------------------------------------------------------------------------------------
@@ -378,17 +426,28 @@ def closed_loop(G: Any, H: Any = None, F: Any = None) -> Loop:
 
     G, H and F must be proper. Exact; the returned TFs are in lowest terms."""
     g = _tf(G, "G")
-    one = TF.const(1, g.s)
+    one = _one(g.s)
     h = one if H is None else _tf(H, "H")
     f = one if F is None else _tf(F, "F")
+    delta, L, E_R, Y_R, Z_R = _loop_core(g, h)
+    Y_Rhat = Y_R * f
+    Ehat_Rhat = one - Y_Rhat
+    return Loop(g, h, f, L, delta, Y_R, Z_R, E_R, Y_Rhat, Ehat_Rhat)
+
+
+def _loop_core(g: TF, h: TF) -> tuple:
+    """(Delta, H G, E/R, Y/R, Z/R) of the loop (g, h): memoized on the exact blocks (the same
+    loop recurs with another prefilter or input within a build)."""
+    key = ("loop", _tfkey(g), _tfkey(h))
+    hit = _memo_get(key)
+    if hit is not None:
+        return hit
     delta = characteristic_polynomial(g, h)
     L = h * g
     E_R = TF.reduce(L.den, L.den + L.num)
     Y_R = g * E_R
     Z_R = L * E_R
-    Y_Rhat = Y_R * f
-    Ehat_Rhat = one - Y_Rhat
-    return Loop(g, h, f, L, delta, Y_R, Z_R, E_R, Y_Rhat, Ehat_Rhat)
+    return _memo_put(key, (delta, L, E_R, Y_R, Z_R))
 
 
 def system_type(L: Any) -> int:
@@ -486,6 +545,16 @@ class Stability:
 
 
 def stability(delta: Poly) -> Stability:
+    """Exact stability of the closed loop whose characteristic polynomial is `delta` (memoized
+    on its exact coefficients; see `_stability`)."""
+    key = ("stability", _pkey(delta))
+    hit = _memo_get(key)
+    if hit is not None:
+        return hit
+    return _memo_put(key, _stability(delta))
+
+
+def _stability(delta: Poly) -> Stability:
     """Exact stability of the closed loop whose characteristic polynomial is `delta`.
 
     Rational coefficients: decided by `exgen.routh.root_counts` (verdict 'stable', 'marginal' or
@@ -500,6 +569,9 @@ def stability(delta: Poly) -> Stability:
     s = delta.gens[0]
     if delta.degree() == 0:
         return Stability(delta, "stable", True, 0, 0, 0)
+    if len(delta.gens) == 1 and (delta.domain.is_ZZ or delta.domain.is_QQ):  # the same Poly as below, built directly
+        rc = routh.root_counts(delta.set_domain(sympy.QQ))
+        return Stability(delta, rc.verdict, rc.stable, rc.rhp, rc.jw, rc.lhp)
     coeffs = [sympy.sympify(c) for c in delta.all_coeffs()]
     if all(_numeric_expr(c) for c in coeffs):
         if not all(c.is_Rational for c in coeffs):
@@ -643,7 +715,11 @@ def _input_tf(kind: str, s: Symbol) -> TF:
         k = INPUTS[kind]
     except KeyError:
         raise UserError(f"unknown input {kind!r}; use step, ramp or parabola") from None
-    return TF(Poly(1, s), Poly(s**k, s))
+    key = ("input", s, k)
+    hit = _memo_get(key)
+    if hit is None:
+        hit = _memo_put(key, TF(Poly(1, s), Poly(s**k, s)))
+    return hit
 
 
 @dataclass(frozen=True)
@@ -789,7 +865,9 @@ def _prefilter_ok(F: TF) -> bool | None:
         return None
     if not all(c.is_Rational for c in coeffs):
         raise UserError("F(s) has irrational coefficients; the exact stability test needs rational numbers")
-    return routh.is_hurwitz(list(coeffs))
+    # the coefficients are rational with a nonzero leading one and degree >= 1: is_hurwitz
+    # would rebuild exactly this list (through an expression); test it directly
+    return routh.is_hurwitz_coeffs(list(coeffs))
 
 
 def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
@@ -798,6 +876,16 @@ def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
     G (forward path), H (sensor, default 1), F (prefilter, default 1): SymPy expressions in s
     (or TF), proper, exact coefficients, possibly symbolic parameters."""
     g = _tf(G, "G")
+    h = None if H is None else _tf(H, "H")
+    f = None if F is None else _tf(F, "F")
+    key = ("ess", _tfkey(g), _tfkey(h), _tfkey(f), input)
+    hit = _memo_get(key)
+    if hit is None:
+        hit = _memo_put(key, _ess(g, h, f, input))
+    return hit
+
+
+def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
     s = g.s
     lp = closed_loop(g, H, F)
     Rk = _input_tf(input, s)

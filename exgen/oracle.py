@@ -777,13 +777,29 @@ def _lp_classify(poles, exact_coeffs) -> str:
     return "marginal" if c.marginal else "unstable"
 
 
+def _lp_times_s(X, k: int):
+    """``X * tf(s^k)`` (k > 0) or ``X * tf(1, s^-k)`` (k < 0): for a SISO transfer function
+    with float coefficients, the same coefficient arrays (bit for bit: what
+    `TransferFunction.__mul__` computes, its zero padding and additions included) built
+    without the generic MIMO product."""
+    ctl = _lp_ctl()
+    num, den = X.num_array[0, 0], X.den_array[0, 0]
+    if X.issiso() and num.dtype == _np.float64 and den.dtype == _np.float64:
+        if k >= 0:
+            return ctl.tf(_np.polymul(num, [1] + [0] * k) + 0.0, den + 0.0, X.dt)
+        return ctl.tf(num + 0.0, _np.polymul(den, [1] + [0] * -k) + 0.0, X.dt)
+    if k >= 0:
+        return X * ctl.tf([1] + [0] * k, [1])
+    return X * ctl.tf([1], [1] + [0] * -k)
+
+
 def _lp_limit0(X, k: int = 0):
     """lim_{s->0} s^k X(s) as a float: finite, 0.0, +inf/-inf (a pole remains at the origin;
     the sign is that of X on the small positive real axis). Returns (value, order) where order
     is the multiplicity of the remaining pole of s^k X at the origin (negative for a zero)."""
     ctl = _lp_ctl()
     if k:
-        X = X * ctl.tf([1] + [0] * k, [1])
+        X = _lp_times_s(X, k)
     Xm = X.minreal(_lp_ORIGIN_TOL)
     num = _np.atleast_1d(Xm.num_array[0, 0])
     if not _np.any(num):
@@ -811,31 +827,31 @@ def oracle_loop_stability(G, H=None) -> str:
 _lp_INPUT_K = {"step": 1, "ramp": 2, "parabola": 3}
 
 
-def oracle_ess(G, H=None, F=None, input: str = "step") -> dict:
+def oracle_ess(G, H=None, F=None, input: str = "step", outputs: bool = True) -> dict:
     """Steady state of the loop of the notes, numerically (python-control).
 
     Returns a dict: 'ill_posed' (bool; then nothing else), 'verdict' ('stable' | 'marginal' |
     'unstable'), 'type', 'Kp', 'Kv', 'Ka' (floats, inf for infinite), 'prefilter_ok', and
     'e_ss', 'e_y_ss', 'y_ss' (float, +-inf, or None when there is no limit). Unit inputs:
-    R = 1/s, 1/s^2, 1/s^3 (r = t^2/2)."""
+    R = 1/s, 1/s^2, 1/s^3 (r = t^2/2). With ``outputs=False`` (a caller that checks only the
+    error e = r - z) 'e_y_ss' and 'y_ss' are not computed (absent)."""
     ctl = _lp_ctl()
     g, h, f = _lp_block(G), _lp_block(H), _lp_block(F)
-    delta = _lp_fr_add(_lp_fr_mul(g[1], h[1]), _lp_fr_mul(g[0], h[0]))
-    open_deg = max(len(g[1]) + len(h[1]), len(g[0]) + len(h[0])) - 2
-    if delta == [0] or len(delta) - 1 < open_deg:
+    # the part that does not depend on F is computed once per exact (G, H, input): a kind
+    # checks the same loop with several prefilters
+    key = (tuple(g[0]), tuple(g[1]), tuple(h[0]), tuple(h[1]), input)
+    base = _lp_LOOPS.get(key)
+    if base is None:
+        base = _oracle_ess_loop(g, h, input)
+        if len(_lp_LOOPS) >= 256:
+            _lp_LOOPS.clear()
+        _lp_LOOPS[key] = base
+    if base is None:
         return {"ill_posed": True}
-    Gc, Hc, Fc = _lp_tfc(g), _lp_tfc(h), _lp_tfc(f)
-    T = ctl.feedback(Gc, Hc)  # Y/R
-    verdict = _lp_classify(T.poles(), delta)
-    L = Hc * Gc
-    out = {"ill_posed": False, "verdict": verdict}
-    kp, m = _lp_limit0(L, 0)
-    out["type"] = max(m, 0)
-    out["Kp"] = _math.inf if m > 0 else kp
-    kv, m1 = _lp_limit0(L, 1)
-    out["Kv"] = _math.inf if m1 > 0 else kv
-    ka, m2 = _lp_limit0(L, 2)
-    out["Ka"] = _math.inf if m2 > 0 else ka
+    out, T, e_ss = base
+    out = dict(out)
+    Fc = _lp_tfc(f)
+    verdict = out["verdict"]
     # prefilter: poles in the open LHP or at the origin
     fp = _np.atleast_1d(Fc.poles())
     fp = [p for p in fp if abs(p) >= _lp_ORIGIN_TOL]
@@ -851,17 +867,49 @@ def oracle_ess(G, H=None, F=None, input: str = "step") -> dict:
         f_ok = c is None or c.stable
     out["prefilter_ok"] = f_ok
     k = _lp_INPUT_K[input]
-    R = ctl.tf([1], [1] + [0] * k)
     one = ctl.tf([1], [1])
-    E_R = ctl.feedback(one, L)
+    out["e_ss"] = e_ss
+    if not outputs:
+        return out
     Y_Rhat = T * Fc
     Eh = one - Y_Rhat
-    for name, X in (("e_ss", E_R), ("e_y_ss", Eh), ("y_ss", Y_Rhat)):
-        if verdict != "stable" or (name != "e_ss" and not f_ok):
+    for name, X in (("e_y_ss", Eh), ("y_ss", Y_Rhat)):
+        if verdict != "stable" or not f_ok:
             out[name] = None
             continue
-        out[name] = _lp_limit0(X * R, 1)[0]
+        out[name] = _lp_limit0(_lp_times_s(X, -k), 1)[0]  # X R, R = 1/s^k
     return out
+
+
+_lp_LOOPS: dict = {}
+
+
+def _oracle_ess_loop(g, h, input):
+    """The F-independent part of `oracle_ess` for exact blocks g, h: None when ill-posed, else
+    ({'ill_posed', 'verdict', 'type', 'Kp', 'Kv', 'Ka'}, Y/R = feedback(G, H), e_ss)."""
+    ctl = _lp_ctl()
+    delta = _lp_fr_add(_lp_fr_mul(g[1], h[1]), _lp_fr_mul(g[0], h[0]))
+    open_deg = max(len(g[1]) + len(h[1]), len(g[0]) + len(h[0])) - 2
+    if delta == [0] or len(delta) - 1 < open_deg:
+        return None
+    Gc, Hc = _lp_tfc(g), _lp_tfc(h)
+    T = ctl.feedback(Gc, Hc)  # Y/R
+    verdict = _lp_classify(T.poles(), delta)
+    L = Hc * Gc
+    out = {"ill_posed": False, "verdict": verdict}
+    kp, m = _lp_limit0(L, 0)
+    out["type"] = max(m, 0)
+    out["Kp"] = _math.inf if m > 0 else kp
+    kv, m1 = _lp_limit0(L, 1)
+    out["Kv"] = _math.inf if m1 > 0 else kv
+    ka, m2 = _lp_limit0(L, 2)
+    out["Ka"] = _math.inf if m2 > 0 else ka
+    e_ss = None
+    if verdict == "stable":
+        k = _lp_INPUT_K[input]
+        E_R = ctl.feedback(ctl.tf([1], [1]), L)
+        e_ss = _lp_limit0(_lp_times_s(E_R, -k), 1)[0]  # E/R R, R = 1/s^k
+    return out, T, e_ss
 
 
 def simulate_final_value(num, den, input: str = "step", *, horizon: float | None = None,
@@ -1005,10 +1053,11 @@ def step_specs_batch(zetas, wns, points: int = 4001, settle: bool = True) -> dic
             "ts_envelope": env, "dt_settle": dt2}
 
 
-def oracle_pid(b, a1, a0, kp, ki, kd) -> dict:
+def oracle_pid(b, a1, a0, kp, ki, kd, errors: bool = True) -> dict:
     """PID K = kp + ki/s + kd s on b/(s^2 + a1 s + a0), unity feedback (python-control):
     'char' (monic closed-loop denominator of `feedback`, highest power first), 'verdict',
-    'e_ss_step', 'e_ss_ramp' (None when not stable)."""
+    'e_ss_step', 'e_ss_ramp' (None when not stable; not computed with ``errors=False``, for a
+    caller that checks the errors with `oracle_ess`)."""
     ctl = _lp_ctl()
     P = ((_as_fraction(b),), (1, _as_fraction(a1), _as_fraction(a0)))
     K = ((_as_fraction(kd), _as_fraction(kp), _as_fraction(ki)), (1, 0))
@@ -1018,12 +1067,14 @@ def oracle_pid(b, a1, a0, kp, ki, kd) -> dict:
     exact = _lp_fr_add(_lp_fr_mul(list(P[1]), list(K[1])), _lp_fr_mul(list(P[0]), list(K[0])))
     verdict = _lp_classify(T.poles(), exact)
     out = {"char": list(den / den[0]), "verdict": verdict}
+    if not errors:
+        return out
     if verdict != "stable":
         out["e_ss_step"] = out["e_ss_ramp"] = None
         return out
     E = ctl.feedback(ctl.tf([1], [1]), Pc * Kc)
-    out["e_ss_step"] = _lp_limit0(E * ctl.tf([1], [1, 0]), 1)[0]
-    out["e_ss_ramp"] = _lp_limit0(E * ctl.tf([1], [1, 0, 0]), 1)[0]
+    out["e_ss_step"] = _lp_limit0(_lp_times_s(E, -1), 1)[0]  # E/s
+    out["e_ss_ramp"] = _lp_limit0(_lp_times_s(E, -2), 1)[0]  # E/s^2
     return out
 
 

@@ -606,11 +606,11 @@ class StabilityResult:
     def positive_coefficients(self) -> RealSet:
         """{K : every coefficient a_i(K) > 0} (the necessary condition alone: a typical wrong
         answer for the range)."""
-        return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "all-positive")
+        return set_from_condition(list(self.coefficients), self.K, "all-positive")
 
     def same_sign_coefficients(self) -> RealSet:
         """{K : all coefficients nonzero with one sign} (the necessary condition)."""
-        return set_from_condition([c.as_expr() for c in self.coefficients], self.K, "same-sign")
+        return set_from_condition(list(self.coefficients), self.K, "same-sign")
 
     def first_column_positive(self) -> RealSet | None:
         """{K : every entry of the first column of the table in K is > 0} (entries as rational
@@ -645,13 +645,31 @@ def _spans_from_gaps(gaps, good) -> RealSet:
 def set_from_condition(exprs: list, K: Symbol, mode: str) -> RealSet:
     """The open set of K where the rational functions `exprs` of K are all > 0 (mode
     "all-positive") or all nonzero with one sign ("same-sign"); points where one of them is zero
-    or undefined are excluded."""
+    or undefined are excluded. An entry may be a Poly in K over QQ (or ZZ): it is used as it is
+    (the numerator of its expression is the same polynomial up to a nonzero constant factor,
+    with denominator that constant: the same zeros and the same exact values)."""
     factors: dict = {}
     evals = []
     for e in exprs:
-        num, den = sympy.fraction(sympy.cancel(sympy.together(sympy.sympify(e))))
-        N = Poly(num, K, domain=QQ)
-        Dn = Poly(den, K, domain=QQ)
+        if isinstance(e, Poly) and e.gens == (K,) and (e.domain.is_QQ or e.domain.is_ZZ):
+            N = e.set_domain(QQ)
+            Dn = Poly(1, K, domain=QQ)
+        else:
+            N = Dn = None
+            e = sympy.sympify(e)
+            if e.free_symbols <= {K} and not e.has(sympy.Float):
+                # lowest terms in QQ(K) directly (as cancel(together(e)) does, up to a constant)
+                try:
+                    x = QQ.frac_field(K).from_sympy(e)
+                except (sympy.PolynomialError, sympy.CoercionFailed, ValueError, TypeError):
+                    x = None
+                if x is not None:
+                    N = Poly(x.numer.as_expr(), K, domain=QQ)
+                    Dn = Poly(x.denom.as_expr(), K, domain=QQ)
+            if N is None:
+                num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+                N = Poly(num, K, domain=QQ)
+                Dn = Poly(den, K, domain=QQ)
         for P in (N, Dn):
             if P.is_zero:
                 continue

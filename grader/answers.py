@@ -349,6 +349,16 @@ class _SpecValue(Exception):
     """An instructor's value that parses but is not of the spec's type."""
 
 
+@functools.lru_cache(maxsize=4096)
+def _parse_trusted(text: str, names, aliases, imaginary: bool):
+    """``P.parse_expr`` of an instructor's value (English, default limits), memoized: a spec's
+    expected value and mistakes are read again whenever a spec that contains them is prepared.
+    `names` is a frozenset or None, `aliases` a sorted tuple of pairs or None."""
+    return P.parse_expr(text, names=None if names is None else set(names),
+                        aliases=None if aliases is None else dict(aliases), lang="en",
+                        imaginary=imaginary)
+
+
 def _spec_names(p: Prepared):
     names = p.spec.get("names")
     return None if names is None else set(names) | ({p.variable} if p.variable else set())
@@ -448,7 +458,7 @@ class NumberType(AnswerType):
     imaginary = False
 
     def expected_value(self, raw, p):
-        expr = P.parse_expr(str(raw), names=None, lang="en", imaginary=self.imaginary)
+        expr = _parse_trusted(str(raw), None, None, self.imaginary)
         if expr.free_symbols:
             raise _SpecValue(f"not a number (names {sorted(s.name for s in expr.free_symbols)})")
         try:
@@ -722,8 +732,9 @@ class ExpressionType(AnswerType):
     complex_variable = False
 
     def expected_value(self, raw, p):
-        expr = P.parse_expr(str(raw), names=_spec_names(p), aliases=p.aliases or None,
-                            lang="en")
+        names = _spec_names(p)
+        expr = _parse_trusted(str(raw), None if names is None else frozenset(names),
+                              tuple(sorted(p.aliases.items())) if p.aliases else None, True)
         return Expr(expr)
 
     def finish(self, p):
@@ -774,6 +785,43 @@ def _common_factor(expr, var):
     return sp.degree(g, var), g
 
 
+_VECTORS: dict = {}
+
+
+def _reduced_vectors(e, var):
+    """(numerator, denominator) coefficients of ``e`` in lowest terms, scaled to a unit leading
+    denominator coefficient, as complex numbers; None when there is none. Memoized for exact
+    expressions (no Float): the expected value of a spec is compared again and again."""
+    exact = not e.has(sp.Float)
+    if exact:
+        key = (e, var)
+        hit = _VECTORS.get(key)
+        if hit is not None:
+            return hit[0]
+    try:
+        field, element = sfield(e)
+        if tuple(field.symbols) != (var,):
+            raise ValueError("not a field over one symbol")
+        num, den = element.numer.as_expr(), element.denom.as_expr()
+    except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, ValueError,
+            TypeError, NotImplementedError):
+        num, den = sp.fraction(sp.cancel(sp.together(e)))
+    pn, pd = sp.Poly(num, var), sp.Poly(den, var)
+    lead = pd.LC()
+    out = None
+    if lead != 0:
+        try:
+            out = (tuple(_num(c / lead, {}) for c in pn.all_coeffs()),
+                   tuple(_num(c / lead, {}) for c in pd.all_coeffs()))
+        except _NotFinite:
+            out = None
+    if exact:
+        if len(_VECTORS) >= 2048:
+            _VECTORS.clear()
+        _VECTORS[key] = (out,)
+    return out
+
+
 def _coefficients_close(a, b, var, p: Prepared) -> bool:
     """Two rational functions of ``var`` with numeric coefficients whose reduced forms,
     scaled to the same leading denominator coefficient, agree coefficient by coefficient within
@@ -785,23 +833,10 @@ def _coefficients_close(a, b, var, p: Prepared) -> bool:
         return False
     vectors = []
     for e in (a, b):
-        try:
-            field, element = sfield(e)
-            if tuple(field.symbols) != (var,):
-                raise ValueError("not a field over one symbol")
-            num, den = element.numer.as_expr(), element.denom.as_expr()
-        except (sp.PolynomialError, sp.polys.polyerrors.PolificationFailed, ValueError,
-                TypeError, NotImplementedError):
-            num, den = sp.fraction(sp.cancel(sp.together(e)))
-        pn, pd = sp.Poly(num, var), sp.Poly(den, var)
-        lead = pd.LC()
-        if lead == 0:
+        v = _reduced_vectors(e, var)
+        if v is None:
             return False
-        try:
-            vectors.append(([_num(c / lead, {}) for c in pn.all_coeffs()],
-                            [_num(c / lead, {}) for c in pd.all_coeffs()]))
-        except _NotFinite:
-            return False
+        vectors.append(v)
     (na, da), (nb, db) = vectors
     if len(na) != len(nb) or len(da) != len(db):
         return False
@@ -1445,26 +1480,46 @@ def _exact_for(p: Prepared, lang: str) -> str:
     return p.kind.show(target, p, lang)
 
 
-def grade(spec: dict, text: str, lang: str) -> Verdict:
-    p = prepare(spec)
+def _decide(p: Prepared, text: str, lang: str):
+    """What `grade` decides, without its texts: (error, value, outcome, mistake). `error` is
+    the ParseError or Unreadable of a text that cannot be read (the rest None); `mistake` the
+    known mistake the answer matches when it is not correct (else None)."""
     kind = p.kind
     try:
         value = kind.read(text, p, lang)
-    except P.ParseError as exc:
-        return Verdict(False, 0.0, M.text("unparsable", lang, detail=exc.message_in(lang)),
-                       "unparsable", "")
-    except Unreadable as exc:
-        return Verdict(False, 0.0, M.text("unparsable", lang, detail=exc.message_in(lang)),
-                       "unparsable", "")
-    understood = M.text("understood", lang, value=kind.show(value, p, lang))
+    except (P.ParseError, Unreadable) as exc:
+        return exc, None, None, None
     outcome = kind.judge(value, p.expected, p)
     if not outcome.correct:
         for mistake in p.mistakes:
             if kind.judge(value, mistake.value, p).correct:
-                feedback = M.pick(mistake.feedback, lang) or M.text("mistake", lang)
-                return Verdict(False, _clip(mistake.score), feedback, mistake.note, understood)
+                return None, value, outcome, mistake
+    return None, value, outcome, None
+
+
+def grade(spec: dict, text: str, lang: str) -> Verdict:
+    p = prepare(spec)
+    error, value, outcome, mistake = _decide(p, text, lang)
+    if error is not None:
+        return Verdict(False, 0.0, M.text("unparsable", lang, detail=error.message_in(lang)),
+                       "unparsable", "")
+    understood = M.text("understood", lang, value=p.kind.show(value, p, lang))
+    if mistake is not None:
+        feedback = M.pick(mistake.feedback, lang) or M.text("mistake", lang)
+        return Verdict(False, _clip(mistake.score), feedback, mistake.note, understood)
     return Verdict(bool(outcome.correct), _clip(outcome.score), _render(outcome.message, lang, p),
                    outcome.note, understood)
+
+
+def classify(spec: dict, text: str, lang: str = "en") -> tuple[bool, str]:
+    """(correct, note) of ``grade(spec, text, lang)``, without building its feedback texts
+    (for a caller that only sorts answers: which known mistakes the grader tells apart)."""
+    error, _value, outcome, mistake = _decide(prepare(spec), text, lang)
+    if error is not None:
+        return False, "unparsable"
+    if mistake is not None:
+        return False, mistake.note
+    return bool(outcome.correct), outcome.note
 
 
 def _clip(score: float) -> float:

@@ -8,6 +8,7 @@ import textwrap
 from pathlib import Path
 
 import grader
+from grader.answers import classify
 from conftest import kept_variants
 from exgen import bank
 from exgen.render import markdown
@@ -38,12 +39,19 @@ def check_grading(variants) -> tuple[int, int]:
             seen.add(key)
             verdict = grader.evaluate(spec, answer_text(spec, spec["expected"]))
             assert verdict.correct and verdict.score == 1, (v.exercise, v.params, q.id, spec["expected"], verdict)
+            # the kinds sort their mistakes with classify: it must decide as grading does
+            assert classify(spec, answer_text(spec, spec["expected"])) == (True, verdict.note)
             n_expected += 1
             for m in spec.get("mistakes", []):
                 verdict = grader.evaluate(spec, answer_text(spec, m["expected"]))
                 assert verdict.note == m["note"] and not verdict.correct, (v.exercise, v.params, q.id, m, verdict)
                 assert verdict.score == m["score"]
+                assert classify(spec, answer_text(spec, m["expected"])) == (False, m["note"])
                 n_mistakes += 1
+            for wrong in ("0", "-1", "s", "K"):
+                verdict = grader.evaluate(spec, wrong)
+                if verdict.note != "timeout":
+                    assert classify(spec, wrong) == (verdict.correct, verdict.note), (q.id, wrong, verdict)
     return n_expected, n_mistakes
 
 

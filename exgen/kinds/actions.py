@@ -193,7 +193,8 @@ def build(ctx) -> Variant:
             raise bank_error(ctx, f"setup.{name}", "the gain must not be zero (use another controller)")
 
     # ---- exact engine
-    common = sympy.gcd(sympy.Poly(knum, S), P.den) if not symbolic else sympy.Integer(1)
+    knum_poly = sympy.Poly(knum, S)  # built once (a Poly is immutable)
+    common = sympy.gcd(knum_poly, P.den) if not symbolic else sympy.Integer(1)
     if not symbolic and sympy.Poly(common, S).degree() > 0:
         raise Reject("cancellation", f"a zero of K(s) cancels a pole of P(s): {sympy.factor(common.as_expr())}")
     G = lti.forward_path(K, P)
@@ -206,10 +207,10 @@ def build(ctx) -> Variant:
     if st.stable is False:
         if ctx.exercise.filters.get("stable_nominal") or ctx.asked("ess_ramp") or ctx.asked("ess_step"):
             raise Reject("stable_nominal", f"closed loop {st.verdict}")
-    added = sympy.Poly(knum, S).degree()
+    added = knum_poly.degree()
     zeros_exact = None
     if not symbolic:
-        zeros_exact = sympy.roots(sympy.Poly(knum, S), multiple=True)
+        zeros_exact = sympy.roots(knum_poly, multiple=True)
         if len(zeros_exact) != added:
             raise Reject("zeros", "zeros of K(s) not found exactly")
     ramp = lti.ess(G, input="ramp") if ctx.asked("ess_ramp") else None
@@ -277,7 +278,7 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
         sub = {}
     nb, na1, na0, nkp, nki, nkd = (sympy.sympify(v).xreplace(sub) for v in (b, a1, a0, kp, ki, kd))
     Gn = G.expr.xreplace(sub)
-    Tn = T.expr.xreplace(sub)
+    Tn = T if not sub else T.expr.xreplace(sub)  # numeric: T itself, not its expression re-read
     dn = sympy.Poly(delta.as_expr().xreplace(sub), S)
     detail = []
     if kind in ("P", "PD"):
@@ -291,17 +292,21 @@ def _oracle(kind, b, a1, a0, kp, ki, kd, G, T, delta, typ, zeros_exact, ramp, st
             raise OracleDisagreement("closed-loop T(0.3+0.7j) differs from python-control")
         detail.append("poles and T(0.3+0.7j) (feedback)")
     else:
-        res = oracle.oracle_pid(nb, na1, na0, nkp, nki, nkd)
+        # the ramp error is checked below with oracle_ess
+        res = oracle.oracle_pid(nb, na1, na0, nkp, nki, nkd, errors=False)
         monic = [cnum(c).real / cnum(dn.LC()).real for c in dn.all_coeffs()]
         if len(monic) != len(res["char"]) or not all(close(x, y, 1e-8, 1e-10) for x, y in zip(monic, res["char"])):
             raise OracleDisagreement(f"closed-loop denominator: exact {monic}, python-control {res['char']}")
         detail.append("characteristic polynomial (feedback)")
     from fractions import Fraction
 
-    num, den = sympy.fraction(sympy.together(Gn))
-    exact_blocks = tuple([Fraction(int(c.p), int(c.q)) for c in sympy.Poly(x, S).all_coeffs()]
-                         for x in (num, den))
-    o = oracle.oracle_ess(exact_blocks, None, None, "ramp")
+    if sub:
+        num, den = sympy.fraction(sympy.together(Gn))
+        num, den = sympy.Poly(num, S), sympy.Poly(den, S)
+    else:  # G in lowest terms: the coefficients together(G.expr) has, without re-reading it
+        num, den = G.num, G.den
+    exact_blocks = tuple([Fraction(int(c.p), int(c.q)) for c in x.all_coeffs()] for x in (num, den))
+    o = oracle.oracle_ess(exact_blocks, None, None, "ramp", outputs=False)
     if o.get("ill_posed"):
         raise OracleDisagreement("python-control finds the loop ill-posed")
     if o["type"] != typ:
@@ -655,7 +660,7 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
             import numpy as np
 
             num, den = T.num, T.den
-            from exgen.kinds.pd import float_coeffs
+            from exgen.kinds.pd import float_coeffs, nice_horizon
 
             d = float_coeffs(den)
             slow = min((-r.real for r in np.roots(d) if r.real < 0), default=1.0)
@@ -663,7 +668,7 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
             t_end = t_set
             if e not in (sympy.oo, -sympy.oo):
                 t_end = max(t_set, min(4 * t_set, 8 * cnum(e).real))
-            t_end = min(max(t_end, 1.0), 100.0)
+            t_end = nice_horizon(min(max(t_end, 1.0), 100.0))
             mark = None
             if e not in (sympy.oo, -sympy.oo):
                 tt = np.linspace(0.0, t_end, 241)

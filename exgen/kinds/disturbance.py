@@ -608,7 +608,9 @@ def _figure(kit, res, amps, plant, K):
         for root in np.roots(d) if len(d) > 1 else []:
             if root.real < -1e-9:
                 slow = -root.real if slow is None else min(slow, -root.real)
-    seg = min(max(5.0 / slow if slow else 5.0, 0.5), 50.0)
+    from exgen.kinds.pd import nice_horizon
+
+    seg = nice_horizon(min(max(5.0 / slow if slow else 5.0, 0.5), 50.0))  # each input's window
     starts = {"r": 0.0, "du": seg, "dy": 2 * seg, "dn": 3 * seg}
     points = 321
     tt = np.linspace(0.0, 4 * seg, points)

@@ -722,8 +722,9 @@ def _response_figure(ctx, name, T: lti.TF, kind, err, sensor, which):
     poles = np.roots(den) if len(den) > 1 else np.array([])
     slow = [abs(p.real) for p in poles if abs(p) > 1e-9]
     sigma = min(slow) if slow else 1.0
-    t_end = min(max(6.0 / sigma, 2.0), 200.0)
-    t_end = float(f"{t_end:.2g}")
+    from exgen.kinds.pd import nice_horizon
+
+    t_end = nice_horizon(min(max(6.0 / sigma, 2.0), 200.0))
     t = np.linspace(0.0, t_end, 301)
     k = lti.INPUTS[kind]
     u = t ** (k - 1) / math.factorial(k - 1)

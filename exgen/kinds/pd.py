@@ -474,6 +474,23 @@ def simulate(num: list, den: list, t, kind_input: str = "step"):
     return y
 
 
+_NICE_HORIZONS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0)
+
+
+def nice_horizon(t: float) -> float:
+    """t rounded up to 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 × 10^k: the end of a figure's time
+    axis (few distinct horizons: the pictures of a class share their backgrounds)."""
+    if not (t > 0 and math.isfinite(t)):
+        return t
+    e = math.floor(math.log10(t))
+    while True:
+        for m in _NICE_HORIZONS:
+            nice = m * 10.0**e if e >= 0 else m / 10.0 ** (-e)
+            if nice >= t * (1 - 1e-9):
+                return nice
+        e += 1
+
+
 def step_figure(name: str, systems: list, caption: dict, horizon: float | None = None,
                 points: int = 241, mark: dict | None = None, kind_input: str = "step",
                 extra: list | None = None) -> Figure:
@@ -491,7 +508,7 @@ def step_figure(name: str, systems: list, caption: dict, horizon: float | None =
         for r in roots:
             if r.real < -1e-9:
                 slow = -r.real if slow is None else min(slow, -r.real)
-    t_end = horizon or (6.0 / slow if slow else 10.0)
+    t_end = nice_horizon(horizon or (6.0 / slow if slow else 10.0))
     t = np.linspace(0.0, t_end, points)
     series = []
     for fn, label, style in extra or ():
@@ -938,7 +955,7 @@ def _oracle(b, a1, a0, kp, kd, zeta, wn, poles, zero, T, symbolic, need_specs, m
         if "zeta" in res:
             if not close(cnum(z_n), complex(res["zeta"]), 1e-6) or not close(cnum(w_n), complex(res["wn"]), 1e-6):
                 raise OracleDisagreement(f"zeta, wn: exact {z_n}, {w_n}; from the poles {res['zeta']}, {res['wn']}")
-        Tn = T.expr.xreplace(sub)
+        Tn = T if not sub else T.expr.xreplace(sub)  # numeric: T itself, not its expression re-read
         if not close(tf_value(Tn, 0.3 + 0.7j), res["T(s0)"], 1e-8):
             raise OracleDisagreement(f"T(0.3+0.7j): exact {tf_value(Tn, 0.3 + 0.7j)}, python-control {res['T(s0)']}")
     checks.append(OracleCheck("closed-loop-poles",

@@ -134,7 +134,7 @@ def latex(expr) -> str:
 
 
 def latex_poly(expr, s: Symbol = S) -> str:
-    key = (sympy.srepr(expr), s.name)
+    key = (type(expr), expr, s.name)  # SymPy equality is structural (as srepr), and cheaper
     hit = _LATEX_POLY_CACHE.get(key)
     if hit is None:
         hit = _latex_poly(expr, s)
@@ -256,14 +256,14 @@ def _rounded(z: complex, digits: int = 6) -> list[float]:
 def finalize_mistakes(spec: dict) -> dict:
     """Keep the known wrong answers the grader tells apart: a mistake graded as correct, or as
     a mistake listed before it, is dropped (it could never be reported as itself)."""
-    import grader
+    from grader.answers import classify  # grader.evaluate's verdict, without its texts
 
     kept: list = []
     for m in spec.get("mistakes", []):
         trial = dict(spec)
         trial["mistakes"] = kept
-        v = grader.evaluate(trial, m["expected"] if isinstance(m["expected"], str) else _table_text(m["expected"]))
-        if v.correct or v.note in {k["note"] for k in kept}:
+        correct, note = classify(trial, m["expected"] if isinstance(m["expected"], str) else _table_text(m["expected"]))
+        if correct or note in {k["note"] for k in kept}:
             continue
         kept.append(m)
     out = dict(spec)
@@ -313,7 +313,7 @@ _ENTRY_CACHE: dict = {}
 
 def _entry(e):
     """(factored entry, its LaTeX), memoized (the same entries recur in a build)."""
-    key = sympy.srepr(e)
+    key = (type(e), e)  # structural equality, as srepr
     hit = _ENTRY_CACHE.get(key)
     if hit is None:
         f = sympy.factor(e) if e.free_symbols else e
@@ -580,7 +580,7 @@ _FAMILY: dict = {}
 def _family(poly):
     """The coefficients (highest power of s first) of a polynomial in s and K as Fraction
     pairs (numerator, denominator coefficients in K), memoized."""
-    key = sympy.srepr(poly)
+    key = (type(poly), poly)  # structural equality, as srepr
     hit = _FAMILY.get(key)
     if hit is None:
         hit = [_qq_pair(c) for c in Poly(poly, S).all_coeffs()]
