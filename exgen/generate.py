@@ -266,8 +266,9 @@ class _Builder:
                 if done:
                     done(1)
             return results, False
-        # small chunks: builds cost 5-100 ms depending on the kind, the pool balances them
-        size = max(1, math.ceil(len(tasks) / (self.jobs * 8)))
+        # small chunks: builds cost 5-50 ms depending on the kind, the pool balances them and
+        # a round ends with little idle time
+        size = max(1, math.ceil(len(tasks) / (self.jobs * 32)))
         chunks = [tasks[i : i + size] for i in range(0, len(tasks), size)]
         futures = [self.pool.submit(_worker_build, chunk) for chunk in chunks]
         results = []

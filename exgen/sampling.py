@@ -821,9 +821,10 @@ class DistinctDraws:
     builds known so far. `needs()` replays it and returns the builds it is missing; the caller
     builds them (`build_try`), hands them to `record()` and asks again, until nothing is
     missing. For the first draws a missing build stops that student's walk. For the distinct
-    pass (sequential: each redraw avoids the keys given before) a missing build is assumed
-    accepted so that the whole pass is replayed at once; a rejection found later is replayed
-    in the next round. When nothing is missing the replay was done with real builds only, so
+    pass (sequential: each redraw avoids the keys given before) a missing build, and a first
+    draw still waiting for its build, is assumed accepted so that the whole pass is replayed
+    at once and its builds join the same round; a rejection found later is replayed in the
+    next round. When nothing is missing the replay was done with real builds only, so
     the result, the report and any error are exactly those of the sequential procedure.
     """
 
@@ -869,13 +870,19 @@ class DistinctDraws:
         the error the sequential procedure would raise, once it is certain to."""
         if self.draws is not None:
             return {}
-        missing = self._first_draws()
-        if missing or len(self.first) < len(self.ids):
-            return missing
-        return self._distinct_pass()
+        missing, waiting = self._first_draws()
+        if len(self.first) + len(waiting) < len(self.ids):
+            return missing  # a student's draw waits on an error or exhaustion being confirmed
+        # the distinct pass too, with a waiting student's try taken as accepted (speculative
+        # while any first draw waits): its builds join this round's
+        keys = {sid: self.first[sid].key if sid in self.first else waiting[sid].key for sid in self.ids}
+        more = self._distinct_pass(keys, final=not missing)
+        return {**missing, **{ident: raw for ident, raw in more.items() if ident not in missing}}
 
-    def _first_draws(self) -> dict[str, dict]:
+    def _first_draws(self) -> tuple[dict[str, dict], dict[str, Try]]:
+        """The builds the first draws are missing, and each waiting student's try."""
         missing: dict[str, dict] = {}
+        waiting: dict[str, Try] = {}
         for sid in self.ids:
             if sid in self.first:
                 continue
@@ -889,6 +896,7 @@ class DistinctDraws:
                     built = self.results.get(item.ident)
                     if built is None:
                         missing.setdefault(item.ident, item.raw)
+                        waiting[sid] = item
                         state = "waiting"
                         break
                     if built.error is not None:
@@ -908,7 +916,7 @@ class DistinctDraws:
                 if state == "error":
                     raise_build_error(self.ex, tries[index].raw, self.results[tries[index].ident].error)
                 raise unsatisfiable_error(self.ex, reasons, self.max_tries)
-        return missing
+        return missing, waiting
 
     def _redraw(self, sid: str, avoid: frozenset, missing: dict) -> tuple[str, Try | None]:
         """("accepted", try) for the attempt-1 try the student would get (a missing build is
@@ -927,9 +935,10 @@ class DistinctDraws:
                 return "accepted", item
         return "unsatisfiable", None
 
-    def _distinct_pass(self) -> dict[str, dict]:
+    def _distinct_pass(self, first: dict[str, str], final: bool) -> dict[str, dict]:
+        """The builds the distinct pass over the students' first keys is missing. `final`:
+        the first draws are known (else nothing is concluded: no draws, no error)."""
         ex = self.ex
-        first = {sid: self.first[sid].key for sid in self.ids}
         missing: dict[str, dict] = {}
         used: dict[str, str] = {}
         chosen: dict[str, Try] = {}
@@ -942,7 +951,7 @@ class DistinctDraws:
                 else:
                     state, item = self._redraw(sid, frozenset(used), missing)
                     if state == "error":
-                        if missing:  # the replay may go elsewhere once the missing builds are known
+                        if missing or not final:  # the replay may go elsewhere once they are known
                             return missing
                         raise_build_error(ex, item.raw, self.results[item.ident].error)
                     if state == "unsatisfiable":
@@ -952,7 +961,7 @@ class DistinctDraws:
                         report.redrawn += 1
                         key = item.key
             used.setdefault(key, sid)
-        if missing:
+        if missing or not final:
             return missing
         report.distinct = len(used)
         draws = dict(self.first)
