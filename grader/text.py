@@ -8,6 +8,7 @@
 
 from __future__ import annotations
 
+import functools
 import re
 from fractions import Fraction
 
@@ -91,7 +92,11 @@ def format_value(value) -> str:
     """An exact SymPy value in the grader's syntax: ``"15/2"``, ``"sqrt(5)/2 + 3/2"``,
     ``"oo"``, ``"-oo"``, ``"3 + 2*I"``, ``"CRootOf(x**5 - x - 1, 0)"``. Integers longer than
     the parser's literal limit are written as exact sums of powers of ten."""
-    expr = _exact(value)
+    return _format_exact(_exact(value))
+
+
+@functools.lru_cache(maxsize=4096)  # a generator writes the same values again and again
+def _format_exact(expr) -> str:
     _check(expr)
     text = sympy.sstr(expr)
     if len(text) > DEFAULT_LIMITS.max_literal_digits:

@@ -38,7 +38,7 @@ from exgen.variant import Figure, ProblemSet, Student, Variant
 
 WIDTH_IN, HEIGHT_IN, DPI = 5.0, 3.2, 100
 FINGERPRINT_KEY = "exgen-figure"
-_STYLE_VERSION = "3"  # bump when the drawing code changes the pictures
+_STYLE_VERSION = "4"  # bump when the drawing code changes the pictures
 _LEFT, _RIGHT, _BOTTOM, _TOP = 0.12, 0.97, 0.15, 0.96  # axes box in figure fractions
 MAX_POINTS = 600  # longer series are thinned for drawing (figures are illustrations)
 
@@ -445,6 +445,11 @@ def _composite(fig, row: int, col: int, over) -> None:
     buffer[row : row + height, col : col + width, :3] = mixed.astype(np.uint8)
 
 
+# zlib level 3: half the time of level 6 on these pictures (1.0 against 2.2 ms) for files a
+# fifth larger (about 14 KiB)
+_DEFLATE_LEVEL = 3
+
+
 def _png_chunk(tag: bytes, body: bytes) -> bytes:
     return struct.pack(">I", len(body)) + tag + body + struct.pack(">I", zlib.crc32(tag + body))
 
@@ -452,8 +457,8 @@ def _png_chunk(tag: bytes, body: bytes) -> bytes:
 def _encode_png(fig, fingerprint: str) -> bytes:
     """The Agg buffer as an RGB PNG (the figure is opaque) with the pixel density and one text
     chunk, the fingerprint, before the image data: no Software, no time, no matplotlib version.
-    Rows unfiltered, deflated at level 6: as small as Pillow's adaptively filtered PNG of these
-    pictures (mostly flat white) at half the time."""
+    Rows unfiltered and deflated (`_DEFLATE_LEVEL`): written here rather than by Pillow, whose
+    adaptive row filters cost more time than they save bytes on these mostly flat pictures."""
     import numpy as np
 
     width, height = fig.canvas.get_width_height()
@@ -469,7 +474,7 @@ def _encode_png(fig, fingerprint: str) -> bytes:
         _png_chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)),
         _png_chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1)),
         _png_chunk(b"tEXt", FINGERPRINT_KEY.encode("latin-1") + b"\x00" + fingerprint.encode("latin-1")),
-        _png_chunk(b"IDAT", zlib.compress(rows, 6)),
+        _png_chunk(b"IDAT", zlib.compress(rows, _DEFLATE_LEVEL)),
         _png_chunk(b"IEND", b""),
     ))
 
@@ -604,8 +609,11 @@ def plan(pset: ProblemSet, out_dir: Path, figures=None) -> list[tuple[str, Figur
     of their first path. Students who share a variant (or only a figure) share a picture: it
     is drawn once and written to each of their paths."""
     groups: dict[str, tuple[str, Figure, str, list[Path]]] = {}
+    known: dict[tuple[int, str | None], str] = {}  # students who share a variant share its Figures
     for path, figure, fp_lang, lang in _wanted(pset, Path(out_dir), figures):
-        fingerprint = _fingerprint(figure, fp_lang)
+        fingerprint = known.get((id(figure), fp_lang))
+        if fingerprint is None:
+            fingerprint = known[(id(figure), fp_lang)] = _fingerprint(figure, fp_lang)
         if fingerprint not in groups:
             groups[fingerprint] = (fingerprint, figure, lang, [])
         groups[fingerprint][3].append(path)
