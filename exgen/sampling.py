@@ -810,6 +810,10 @@ def assign_distinct(
     return replaced, report
 
 
+class _Replay(Exception):
+    """A replay of the distinct pass that cannot conclude before the missing builds are known."""
+
+
 class DistinctDraws:
     """Every student's draw of one exercise, kept distinct: the same draws as `draw_variant`
     (attempt 0) for each student followed by `assign_distinct` with attempt-1 redraws, but
@@ -937,33 +941,27 @@ class DistinctDraws:
 
     def _distinct_pass(self, first: dict[str, str], final: bool) -> dict[str, dict]:
         """The builds the distinct pass over the students' first keys is missing. `final`:
-        the first draws are known (else nothing is concluded: no draws, no error)."""
+        the first draws are known (else nothing is concluded: no draws, no error). The pass is
+        `assign_distinct` itself, with redraws replayed over the tries."""
         ex = self.ex
         missing: dict[str, dict] = {}
-        used: dict[str, str] = {}
-        chosen: dict[str, Try] = {}
-        report = Distinctness(exercise=ex.id, students=len(self.ids), distinct=0, max_variants=ex.max_variants)
-        for sid in self.ids:
-            key = first[sid]
-            if key in used and not report.exhausted:
-                if ex.max_variants is not None and len(used) >= ex.max_variants:
-                    report.exhausted = True
-                else:
-                    state, item = self._redraw(sid, frozenset(used), missing)
-                    if state == "error":
-                        if missing or not final:  # the replay may go elsewhere once they are known
-                            return missing
-                        raise_build_error(ex, item.raw, self.results[item.ident].error)
-                    if state == "unsatisfiable":
-                        report.exhausted = True
-                    else:
-                        chosen[sid] = item
-                        report.redrawn += 1
-                        key = item.key
-            used.setdefault(key, sid)
+
+        def redraw(sid: str, avoid: frozenset) -> Try:
+            state, item = self._redraw(sid, avoid, missing)
+            if state == "error":
+                if missing or not final:  # the replay may go elsewhere once they are known
+                    raise _Replay
+                raise_build_error(ex, item.raw, self.results[item.ident].error)
+            if state == "unsatisfiable":
+                raise Unsatisfiable(f"{ex.path}: no new variant of exercise '{ex.id}' for {sid}", ex.where)
+            return item
+
+        try:
+            chosen, report = assign_distinct(ex, self.ids, first, redraw)
+        except _Replay:
+            return missing
         if missing or not final:
             return missing
-        report.distinct = len(used)
         draws = dict(self.first)
         for sid, item in chosen.items():
             draws[sid] = self._accept(self.results[item.ident], item, self.tries(sid, 1).digest, 1)
