@@ -31,7 +31,7 @@ Everything is SymPy / Fraction arithmetic over the rationals; no floats.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 

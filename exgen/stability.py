@@ -533,7 +533,7 @@ def _positive_sqrt_roots(H: list[Poly], r: _Root, Kstar) -> tuple[list, bool]:
         if sd < 0:
             return [], True
         sb, sc = _sign_at_root(b, r), _sign_at_root(c, r)
-        be, ce = _eval_in_field(b, Kstar), _eval_in_field(c, Kstar)
+        be = _eval_in_field(b, Kstar)
         de = _eval_in_field(disc, Kstar)
         out = []
         # u = (-b - sqrt(disc))/2 > 0  iff  b < 0 and c > 0 ;  u = (-b + sqrt(disc))/2 > 0  iff  b < 0 or c < 0

@@ -328,7 +328,7 @@ def _questions(ctx, kit, kind, values, rtol, res, lg, amps, names, aliases, kp):
     L = kit.langs
     qs = []
     g = res.gains
-    r, du, dy, dn = amps["r"], amps["du"], amps["dy"], amps["dn"]
+    r, dy, dn = amps["r"], amps["dy"], amps["dn"]
     y = res.y_ss
     numeric_y = not sympy.sympify(y).free_symbols
 
@@ -562,7 +562,7 @@ def _steps(ctx, kit, kind, res, lg, amps, plant, K, symbolic_loop):
         if lang == "pt":
             txt = ("Rejeitados: " + ", ".join(names[x] for x in rej) + "." if rej else "Nenhum distúrbio é rejeitado.")
             txt += (" O integrador do controlador anula o ganho estático de $d_u$ e $d_y$." if _INTEGRAL[kind] else
-                    f" Sem integrador, $d_u$ e $d_y$ são só atenuados (tanto mais quanto maior $K_P$)"
+                    " Sem integrador, $d_u$ e $d_y$ são só atenuados (tanto mais quanto maior $K_P$)"
                     + ("; o termo derivativo não atua em regime ($K_D s \\to 0$)." if kind == "PD" else "."))
             txt += " O ruído $d_n$ nunca é rejeitado: entra como a referência."
         else:

@@ -35,7 +35,7 @@ from __future__ import annotations
 import cmath
 import functools
 import math
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import sympy
 from sympy import I, Rational, Symbol, exp, log, oo, pi, sqrt
@@ -44,6 +44,9 @@ from exgen import design
 from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.variant import Figure, OracleCheck, Question, Step, Variant
+
+if TYPE_CHECKING:
+    from collections import OrderedDict
 
 S = Symbol("s")
 ZETA = Symbol("zeta")
@@ -608,7 +611,7 @@ def make_question(ctx, kit: Kit, qid: str, default_prompt: dict, answer: dict, s
     return Question(id=qid, prompt=prompt, answer=answer, points=ctx.points(qid), solution=solution)
 
 
-_BUILD_CACHE: "OrderedDict[str, Any]" = None  # type: ignore[assignment]
+_BUILD_CACHE: "OrderedDict[str, Any] | None" = None
 _BUILD_CACHE_SIZE = 512
 
 

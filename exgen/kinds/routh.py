@@ -714,7 +714,7 @@ def _build_param(ctx, G=None, H=None, poly=None):
         raise Reject("oracle_inconclusive", chk.inconclusive[0])
     checks = [OracleCheck("stability-set", f"{chk.points} sampled gains agree with {fmt_set(spans)} (numeric roots)")]
     table_samples = _table_in_K_check(res, poly)
-    checks.append(OracleCheck("routh-table", f"first-column sign changes = numeric RHP roots at K = "
+    checks.append(OracleCheck("routh-table", "first-column sign changes = numeric RHP roots at K = "
                               + ", ".join(fmt(x) for x in table_samples)))
     Kstar = omega = None
     aux = None
