@@ -31,6 +31,7 @@ Conventions and policies (the answer key relies on them):
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any, Iterable
@@ -40,6 +41,7 @@ from sympy import Poly, Symbol, oo
 from sympy.core.exprtools import _keep_coeff
 
 from exgen.errors import UserError
+from exgen.memo import Memo
 
 __all__ = [
     "S",
@@ -326,9 +328,8 @@ def _tf(x: Any, name: str, **kw) -> TF:
 
 
 # Memo of pure functions of exact inputs (Polys / TFs keyed on their generators, domain and
-# exact coefficients; never floats). Bounded: emptied when full. The values are immutable.
-_MEMO: dict = {}
-_MEMO_SIZE = 1024
+# exact coefficients; never floats). The values are immutable.
+_MEMO = Memo(1024)
 
 
 def _pkey(p: Poly) -> tuple:
@@ -339,26 +340,10 @@ def _tfkey(t: "TF | None"):
     return None if t is None else (_pkey(t.num), _pkey(t.den))
 
 
-def _memo_get(key):
-    return _MEMO.get(key)
-
-
-def _memo_put(key, value):
-    if len(_MEMO) >= _MEMO_SIZE:
-        _MEMO.clear()
-    _MEMO[key] = value
-    return value
-
-
-_ONES: dict = {}
-
-
+@functools.lru_cache(maxsize=None)
 def _one(s: Symbol) -> TF:
     """TF.const(1, s), built once per variable (a TF is immutable)."""
-    one = _ONES.get(s)
-    if one is None:
-        one = _ONES[s] = TF.const(1, s)
-    return one
+    return TF.const(1, s)
 
 
 # --------------------------------------------------------------------------------------------
@@ -438,16 +423,15 @@ def closed_loop(G: Any, H: Any = None, F: Any = None) -> Loop:
 def _loop_core(g: TF, h: TF) -> tuple:
     """(Delta, H G, E/R, Y/R, Z/R) of the loop (g, h): memoized on the exact blocks (the same
     loop recurs with another prefilter or input within a build)."""
-    key = ("loop", _tfkey(g), _tfkey(h))
-    hit = _memo_get(key)
-    if hit is not None:
-        return hit
-    delta = characteristic_polynomial(g, h)
-    L = h * g
-    E_R = TF.reduce(L.den, L.den + L.num)
-    Y_R = g * E_R
-    Z_R = L * E_R
-    return _memo_put(key, (delta, L, E_R, Y_R, Z_R))
+    def compute():
+        delta = characteristic_polynomial(g, h)
+        L = h * g
+        E_R = TF.reduce(L.den, L.den + L.num)
+        Y_R = g * E_R
+        Z_R = L * E_R
+        return delta, L, E_R, Y_R, Z_R
+
+    return _MEMO.get(("loop", _tfkey(g), _tfkey(h)), compute)
 
 
 def system_type(L: Any) -> int:
@@ -547,11 +531,7 @@ class Stability:
 def stability(delta: Poly) -> Stability:
     """Exact stability of the closed loop whose characteristic polynomial is `delta` (memoized
     on its exact coefficients; see `_stability`)."""
-    key = ("stability", _pkey(delta))
-    hit = _memo_get(key)
-    if hit is not None:
-        return hit
-    return _memo_put(key, _stability(delta))
+    return _MEMO.get(("stability", _pkey(delta)), lambda: _stability(delta))
 
 
 def _stability(delta: Poly) -> Stability:
@@ -715,11 +695,7 @@ def _input_tf(kind: str, s: Symbol) -> TF:
         k = INPUTS[kind]
     except KeyError:
         raise UserError(f"unknown input {kind!r}; use step, ramp or parabola") from None
-    key = ("input", s, k)
-    hit = _memo_get(key)
-    if hit is None:
-        hit = _memo_put(key, TF(Poly(1, s), Poly(s**k, s)))
-    return hit
+    return _MEMO.get(("input", s, k), lambda: TF(Poly(1, s), Poly(s**k, s)))
 
 
 @dataclass(frozen=True)
@@ -878,11 +854,7 @@ def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
     g = _tf(G, "G")
     h = None if H is None else _tf(H, "H")
     f = None if F is None else _tf(F, "F")
-    key = ("ess", _tfkey(g), _tfkey(h), _tfkey(f), input)
-    hit = _memo_get(key)
-    if hit is None:
-        hit = _memo_put(key, _ess(g, h, f, input))
-    return hit
+    return _MEMO.get(("ess", _tfkey(g), _tfkey(h), _tfkey(f), input), lambda: _ess(g, h, f, input))
 
 
 def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:

@@ -881,7 +881,7 @@ def oracle_ess(G, H=None, F=None, input: str = "step", outputs: bool = True) -> 
     return out
 
 
-_lp_LOOPS: dict = {}
+_lp_LOOPS: dict = {}  # its own table: the oracles share no code with the exact path
 
 
 def _oracle_ess_loop(g, h, input):

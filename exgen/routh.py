@@ -39,6 +39,7 @@ import sympy
 from sympy import QQ, Poly, Symbol
 
 from exgen.errors import UserError
+from exgen.memo import Memo
 
 __all__ = [
     "RootCounts",
@@ -336,21 +337,14 @@ def _count_real_roots(f: Poly, inf=None, sup=None) -> int:
     return int(f.count_roots(inf, sup))
 
 
-_COUNTS: dict = {}
+_COUNTS = Memo(4096)
 
 
 def _structural_counts(p: Poly) -> RootCounts:
     """Exact counts without the Routh table (see the module docstring); memoized on the exact
     coefficients (the stability verdict and the table's cross-check count the same polynomial)."""
     p = p.set_domain(QQ)
-    key = (p.gens, tuple(p.rep.to_list()))
-    hit = _COUNTS.get(key)
-    if hit is None:
-        hit = _structural_counts_uncached(p)
-        if len(_COUNTS) >= 4096:
-            _COUNTS.clear()
-        _COUNTS[key] = hit
-    return hit
+    return _COUNTS.get((p.gens, tuple(p.rep.to_list())), lambda: _structural_counts_uncached(p))
 
 
 def _structural_counts_uncached(p: Poly) -> RootCounts:

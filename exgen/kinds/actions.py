@@ -43,12 +43,14 @@ from exgen.kinds.pd import (
     cnum,
     distinct_mistakes,
     ffloat,
+    float_coeffs,
     fmt,
     gain_aliases,
     make_question,
     memoized,
     match_roots,
     mistakes_spec,
+    nice_horizon,
     pz_figure,
     rational,
     same_expr,
@@ -660,8 +662,6 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
             import numpy as np
 
             num, den = T.num, T.den
-            from exgen.kinds.pd import float_coeffs, nice_horizon
-
             d = float_coeffs(den)
             slow = min((-r.real for r in np.roots(d) if r.real < 0), default=1.0)
             t_set = 5.0 / slow
@@ -685,8 +685,6 @@ def _steps(ctx, kit, kind, b, a1, a0, kp, ki, kd, K, P, G, T, delta, order, typ,
         steps.append(Step(title=t("Erro estacionário à rampa", "Steady-state error to a ramp"), body=body, figure=fig))
     if not symbolic:
         import numpy as np
-
-        from exgen.kinds.pd import float_coeffs
 
         poles = np.roots(float_coeffs(T.den))
         zs = np.roots(float_coeffs(T.num)) if T.num.degree() > 0 else []

@@ -54,6 +54,7 @@ from exgen.kinds.pd import (
     make_question,
     memoized,
     mistakes_spec,
+    nice_horizon,
     same_expr,
     same_number,
     same_plain,
@@ -608,8 +609,6 @@ def _figure(kit, res, amps, plant, K):
         for root in np.roots(d) if len(d) > 1 else []:
             if root.real < -1e-9:
                 slow = -root.real if slow is None else min(slow, -root.real)
-    from exgen.kinds.pd import nice_horizon
-
     seg = nice_horizon(min(max(5.0 / slow if slow else 5.0, 0.5), 50.0))  # each input's window
     starts = {"r": 0.0, "du": seg, "dy": 2 * seg, "dn": 3 * seg}
     points = 321

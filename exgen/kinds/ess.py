@@ -27,6 +27,7 @@ from sympy import Poly, Symbol, oo
 from exgen import lti
 from exgen.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
+from exgen.kinds.pd import nice_horizon
 from exgen.kinds.routh import (
     cached_build,
     finalize_mistakes,
@@ -41,6 +42,7 @@ from exgen.kinds.routh import (
     tf_display,
     text,
 )
+from exgen.memo import Memo
 from exgen.routh import routh_table
 from exgen.variant import Figure, OracleCheck, Question, Step, Variant
 
@@ -165,19 +167,13 @@ def _val_tex(x) -> str:
     return latex(x)
 
 
-_TF_TEX: dict = {}
+_TF_TEX = Memo(20000)
 
 
 def _tf_tex(tf: lti.TF) -> str:
     """LaTeX of a transfer function, factored (memoized: the same few recur in a build)."""
-    key = (tf.num, tf.den)  # Polys hash cheaply; srepr of both expressions was a large part of a build
-    hit = _TF_TEX.get(key)
-    if hit is None:
-        hit = latex(tf_display(tf))
-        if len(_TF_TEX) > 20000:
-            _TF_TEX.clear()
-        _TF_TEX[key] = hit
-    return hit
+    # Polys hash cheaply; srepr of both expressions was a large part of a build
+    return _TF_TEX.get((tf.num, tf.den), lambda: latex(tf_display(tf)))
 
 
 def _blocks(tf: lti.TF | None):
@@ -722,8 +718,6 @@ def _response_figure(ctx, name, T: lti.TF, kind, err, sensor, which):
     poles = np.roots(den) if len(den) > 1 else np.array([])
     slow = [abs(p.real) for p in poles if abs(p) > 1e-9]
     sigma = min(slow) if slow else 1.0
-    from exgen.kinds.pd import nice_horizon
-
     t_end = nice_horizon(min(max(6.0 / sigma, 2.0), 200.0))
     t = np.linspace(0.0, t_end, 301)
     k = lti.INPUTS[kind]
