@@ -74,7 +74,7 @@ def trivial_notebook(nb):
 KERNEL_PROBE = r"""
 import io, contextlib, json, sys, time
 t0 = time.perf_counter()
-from exgen.nbruntime import start, show, check, grade, solution
+from exgen.nbgrader.runtime import start, show, check, grade, solution
 t1 = time.perf_counter()
 hw = start("probe-student", show=False)
 t2 = time.perf_counter()
@@ -158,7 +158,7 @@ def main() -> int:
                                env=env, capture_output=True, text=True, check=True)
         k = json.loads(probe.stdout.strip().splitlines()[-1])
         imp_none = _import_time("pass", env)
-        imp_rt = _import_time("import exgen.nbruntime", env)
+        imp_rt = _import_time("import exgen.nbgrader.runtime", env)
         imp_sympy = _import_time("import sympy", env)
         imp_control = _import_time("import control", env)
     finally:
@@ -182,12 +182,12 @@ def main() -> int:
         f"{ours - base:+.2f} s per submission",
         "",
         "in the kernel (fresh interpreter, seconds):",
-        f"  import exgen.nbruntime {k['import']:.3f}; start (SymPy, the set and its banks) {k['start']:.3f}; "
+        f"  import exgen.nbgrader.runtime {k['import']:.3f}; start (SymPy, the set and its banks) {k['start']:.3f}; "
         f"drawing the 6 variants {k['draw']:.3f}; showing them {k['show']:.3f}",
         f"  first check (forks the grading worker) {k['first_grade']:.3f}; each later check or grade "
         f"{1000 * k['rest']:.1f} ms; modules never imported: control, matplotlib, scipy "
         f"({'true' if not k['modules'] else 'FALSE: ' + ', '.join(k['modules'])})",
-        f"interpreter start + import, best of 3: nothing {imp_none:.3f} s; exgen.nbruntime {imp_rt:.3f} s; "
+        f"interpreter start + import, best of 3: nothing {imp_none:.3f} s; exgen.nbgrader.runtime {imp_rt:.3f} s; "
         f"sympy {imp_sympy:.3f} s; control {imp_control:.3f} s (for comparison: never imported while grading)",
     ]
     text = "\n".join(lines)

@@ -40,7 +40,7 @@ BASELINES = {
 
 def _child(args) -> None:
     """One measured run (in its own process)."""
-    from exgen.generate import generate
+    from exgen.commands.generate import generate
 
     t0 = time.perf_counter()
     summary = generate(

@@ -3,7 +3,7 @@ approach, on the same fixed, seeded one-parameter polynomials of degree 3..8.
 
     python bench/solve.py [--per-degree 20] [--timeout 10] [--write]
 
-* ours: `exgen.stability.stability_range(p, s, K)` (critical gains from a0, an and the Hurwitz
+* ours: `exgen.engine.stability.stability_range(p, s, K)` (critical gains from a0, an and the Hurwitz
   determinant, one exact Routh test per interval, crossing frequencies, and the Routh table in K
   for display), timed in this process;
 * naive: the Routh first column in K with `sympy.cancel` on every entry, then
@@ -128,7 +128,7 @@ def run_naive(p, timeout):
 
 
 def ours(p):
-    from exgen.stability import stability_range
+    from exgen.engine.stability import stability_range
 
     t0, c0 = time.perf_counter(), time.process_time()
     r = stability_range(p, s, K)
@@ -176,7 +176,7 @@ def main(argv=None):
     ap.add_argument("--write", action="store_true", help="write the table into bench/README.md")
     args = ap.parse_args(argv)
 
-    from exgen.stability import stability_range
+    from exgen.engine.stability import stability_range
 
     stability_range(s ** 3 + 5 * s ** 2 + (K - 6) * s + K, s, K)  # warm caches/imports
     sets = polynomials(args.per_degree)
@@ -242,7 +242,7 @@ def write_readme(lines, disagreements, failures, args):
     body = [
         "## solve",
         "",
-        "`python bench/solve.py --write` times `exgen.stability.stability_range` (exact critical gains",
+        "`python bench/solve.py --write` times `exgen.engine.stability.stability_range` (exact critical gains",
         "from a0, an and the Hurwitz determinant, one exact Routh test per interval, crossing",
         "frequencies, and the Routh table in K for display) against the straightforward SymPy approach",
         "(Routh first column in K with `cancel`, then `reduce_inequalities` over `column > 0`) on the",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -93,23 +93,23 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _run(args: argparse.Namespace) -> int:
     if args.command == "solve":
-        from exgen import solve
+        from exgen.commands import solve
 
         return solve.solve_command(args)
     if args.command == "generate":
-        from exgen.generate import generate_command
+        from exgen.commands.generate import generate_command
 
         return generate_command(args)
     if args.command == "validate":
-        from exgen.validate import validate_command
+        from exgen.commands.validate import validate_command
 
         return validate_command(args)
     if args.command == "nbgrader":
-        from exgen.assignment import nbgrader_command
+        from exgen.nbgrader.command import nbgrader_command
 
         return nbgrader_command(args)
     if args.command == "list":
-        from exgen.generate import list_command
+        from exgen.commands.generate import list_command
 
         return list_command(args)
     raise UserError(f"unknown command {args.command!r}")

@@ -13,17 +13,15 @@ import os
 from pathlib import Path
 
 import pytest
+from repo_paths import BANKS
 
-BANKS = Path(__file__).resolve().parents[1] / "banks"
-SHIPPED = ("routh", "ess", "pd", "actions", "disturbance")
-VALIDATE_SAMPLES = 500
-KEPT = 200  # Variants per exercise handed to the kinds' tests
+from shipped import KEPT, SHIPPED, VALIDATE_SAMPLES
 
 
 @pytest.fixture(scope="session")
 def validated():
     """bank name -> the part of one validation of every shipped bank that is about that bank."""
-    from exgen.validate import Report, validate
+    from exgen.commands.validate import Report, validate
 
     runs = {}
 
@@ -39,7 +37,3 @@ def validated():
 
     return run
 
-
-def kept_variants(report) -> dict:
-    """exercise id -> the Variants of the first KEPT samples, in sample order."""
-    return {e.exercise: list(e.variants) for e in report.exercises}

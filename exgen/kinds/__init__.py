@@ -39,7 +39,7 @@ from typing import Any
 
 import sympy
 
-from exgen.variant import Text
+from exgen.model.variant import Text
 
 KIND_MODULES = {
     "routh": "exgen.kinds.routh",
@@ -104,7 +104,7 @@ class BuildContext:
     params: dict[str, sympy.Expr]
     languages: tuple[str, ...]
     helpers: Any = None  # exgen.sampling.ContextHelpers
-    # False in a notebook kernel (exgen.nbruntime): the python-control oracles are skipped
+    # False in a notebook kernel (exgen.nbgrader.runtime): the python-control oracles are skipped
     # there, so grading never imports control. They only ever raise OracleDisagreement (never
     # Reject), so skipping them cannot change which draw is accepted: the variant is the one
     # the generator verifies. The numeric Routh oracles (numpy, mpmath) always run.

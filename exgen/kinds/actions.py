@@ -27,8 +27,10 @@ from __future__ import annotations
 import sympy
 from sympy import Rational, Symbol
 
-from exgen import design, lti
-from exgen.errors import UserError
+from exgen.engine import design
+
+from exgen.engine import lti
+from exgen.model.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
     display,
@@ -63,7 +65,7 @@ from exgen.kinds.pd import (
     tf_tex,
     tf_value,
 )
-from exgen.variant import OracleCheck, Step, Variant
+from exgen.model.variant import OracleCheck, Step, Variant
 
 NAME = "actions"
 DESCRIPTION = {

@@ -34,9 +34,9 @@ from __future__ import annotations
 import sympy
 from sympy import Rational, Symbol, oo
 
-from exgen import disturbance as D
-from exgen import lti
-from exgen.errors import UserError
+from exgen.engine import disturbance as D
+from exgen.engine import lti
+from exgen.model.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import (
     display,
@@ -63,7 +63,7 @@ from exgen.kinds.pd import (
     tex,
     tf_tex,
 )
-from exgen.variant import Figure, OracleCheck, Step, Variant
+from exgen.model.variant import Figure, OracleCheck, Step, Variant
 
 NAME = "disturbance"
 DESCRIPTION = {

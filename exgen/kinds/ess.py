@@ -9,7 +9,7 @@ three unit inputs), whether the loop is stable and whether e(t) settles, the tra
 E/R and Y/R, and with a sensor: y_ss and ê_ss = lim (r̂ − y) with F = 1 (or the setup's F) and
 with F = H, and the prefilter F = H that makes y follow r̂ as z follows r.
 
-Exact values come from `exgen.lti`; every variant is checked against `exgen.oracle.oracle_ess`
+Exact values come from `exgen.engine.lti`; every variant is checked against `exgen.oracle.oracle_ess`
 (python-control: feedback, dcgain, poles) for every prefilter and input it uses. Known wrong
 answers: 1/Kv where 1/(1+Kp) applies and vice versa, 1/Kp, the error of z instead of y, the
 type or constant of G instead of H·G, the sensor ignored, a steady state claimed for an
@@ -24,8 +24,8 @@ import math
 import sympy
 from sympy import Poly, Symbol, oo
 
-from exgen import lti
-from exgen.errors import UserError
+from exgen.engine import lti
+from exgen.model.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
 from exgen.kinds.pd import nice_horizon
 from exgen.kinds.routh import (
@@ -42,9 +42,9 @@ from exgen.kinds.routh import (
     tf_display,
     text,
 )
-from exgen.memo import Memo
-from exgen.routh import routh_table
-from exgen.variant import Figure, OracleCheck, Question, Step, Variant
+from exgen.model.memo import Memo
+from exgen.engine.routh import routh_table
+from exgen.model.variant import Figure, OracleCheck, Question, Step, Variant
 
 NAME = "ess"
 

@@ -40,10 +40,10 @@ from typing import TYPE_CHECKING, Any, Callable
 import sympy
 from sympy import I, Rational, Symbol, exp, log, oo, pi, sqrt
 
-from exgen import design
-from exgen.errors import UserError
+from exgen.engine import design
+from exgen.model.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
-from exgen.variant import Figure, OracleCheck, Question, Step, Variant
+from exgen.model.variant import Figure, OracleCheck, Question, Step, Variant
 
 if TYPE_CHECKING:
     from collections import OrderedDict
@@ -425,15 +425,15 @@ def _expm(M):
 
 
 def rational(num, den, var=S):
-    """num/den (polynomials in `var`) in lowest terms, as an exgen.lti.TF (cheaper than cancel)."""
-    from exgen.lti import TF
+    """num/den (polynomials in `var`) in lowest terms, as an exgen.engine.lti.TF (cheaper than cancel)."""
+    from exgen.engine.lti import TF
 
     return TF.reduce(sympy.Poly(num, var), sympy.Poly(den, var))
 
 
 def tf_pair(expr, var=S):
-    """(num, den) Polys of a rational function in lowest terms (exgen.lti.TF), cheaply."""
-    from exgen.lti import TF, as_tf
+    """(num, den) Polys of a rational function in lowest terms (exgen.engine.lti.TF), cheaply."""
+    from exgen.engine.lti import TF, as_tf
 
     tf = expr if isinstance(expr, TF) else as_tf(expr, "T", proper=False)
     return tf.num, tf.den
@@ -562,7 +562,7 @@ def exact_filter_value(raw) -> sympy.Expr:
     if isinstance(raw, bool):
         raise TypeError("boolean")
     if isinstance(raw, (int, float)):
-        from exgen.bank import exact_number
+        from exgen.model.exact import exact_number
 
         return exact_number(raw)
     from grader import parse

@@ -10,7 +10,7 @@ Two setups:
   imaginary axis, in the left half plane; stable / marginally stable / unstable; which special
   case occurs (none, I: a zero first element, II: a row of zeros); the Routh table (with epsilon).
 
-Exact values come from `exgen.stability` / `exgen.routh`; every variant is checked by the numeric
+Exact values come from `exgen.engine.stability` / `exgen.engine.routh`; every variant is checked by the numeric
 oracles of `exgen.oracle` (root counts, the stability set over sampled gains, the roots at the
 critical gain, the table in K against numeric root counts at sample gains). Known wrong answers
 (only-positive-coefficients, an isolated excluded point ignored, the condition of one row only,
@@ -27,12 +27,12 @@ from fractions import Fraction
 import sympy
 from sympy import I, Poly, Symbol, oo
 
-from exgen import lti
-from exgen.errors import UserError
+from exgen.engine import lti
+from exgen.model.errors import UserError
 from exgen.kinds import OracleDisagreement, Reject
-from exgen.routh import EPSILON, CaseI, CaseII, routh_table
-from exgen.stability import set_from_condition, stability_range, to_realset
-from exgen.variant import Figure, OracleCheck, Question, Step, Table, TableRow, Variant
+from exgen.engine.routh import EPSILON, CaseI, CaseII, routh_table
+from exgen.engine.stability import set_from_condition, stability_range, to_realset
+from exgen.model.variant import Figure, OracleCheck, Question, Step, Table, TableRow, Variant
 
 NAME = "routh"
 
@@ -325,7 +325,7 @@ def _entry(e):
 
 
 def table_view(ctx, tab, caption: dict | None = None) -> Table:
-    """The Routh table of `exgen.routh.routh_table` as a variant Table, with a note on every row
+    """The Routh table of `exgen.engine.routh.routh_table` as a variant Table, with a note on every row
     that is not computed the regular way (epsilon, derivative of the auxiliary polynomial)."""
     aux_by_power = {apow - 1: (aux, der) for apow, aux, der in tab.auxiliaries}
     rows = []

@@ -1,6 +1,6 @@
 """Small helpers shared by the renderers: atomic writes, file names, labels, lookups.
 
-Nothing here knows a kind or a format; everything reads `exgen.variant` data only.
+Nothing here knows a kind or a format; everything reads `exgen.model.variant` data only.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import re
 import tempfile
 from pathlib import Path
 
-from exgen.variant import Figure, ProblemSet, Student, Text, Variant
+from exgen.model.variant import Figure, ProblemSet, Student, Text, Variant
 
 # Words the renderers put around the data, per language ("en" is the fallback).
 LABELS: dict[str, dict[str, str]] = {

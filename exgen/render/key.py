@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from exgen.render.common import atomic_write_text, json_number, languages, pick, question_id
-from exgen.variant import ProblemSet
+from exgen.model.variant import ProblemSet
 
 FORMAT = "exgen-key"
 VERSION = 1

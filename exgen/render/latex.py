@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 from exgen.render import plots
 from exgen.render.common import (
     atomic_write_text,
@@ -31,7 +31,7 @@ from exgen.render.common import (
     student_title,
 )
 from exgen.render.richtext import escape_latex, inline_latex, latex_math, to_latex
-from exgen.variant import Figure, ProblemSet, StudentSheet, Table, Variant
+from exgen.model.variant import Figure, ProblemSet, StudentSheet, Table, Variant
 
 FIGURE_WIDTH = r"0.6\linewidth"
 NOTE_WIDTH = "5.2cm"

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 from exgen.render import plots
 from exgen.render.common import (
     atomic_write_text,
@@ -27,7 +27,7 @@ from exgen.render.common import (
     student_title,
 )
 from exgen.render.richtext import inline_markdown, markdown_cell, to_markdown
-from exgen.variant import Figure, ProblemSet, StudentSheet, Table, Variant
+from exgen.model.variant import Figure, ProblemSet, StudentSheet, Table, Variant
 
 _MD_SPECIALS = re.compile(r"([\\`*_\[\]<>#|$])")
 

@@ -33,7 +33,7 @@ import sympy
 from exgen.render import plots
 from exgen.render.common import atomic_write_text, label, languages, pick
 from exgen.render.richtext import Node, parse_blocks, parse_inline
-from exgen.variant import ProblemSet, StudentSheet, Table, Variant
+from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
 
 # Characters with a meaning inside a Cloze field: escaped with a backslash in answers/feedback.
 _CLOZE_SPECIAL = re.compile(r"([}#~/\"\\=])")

@@ -15,7 +15,7 @@ import re
 import shlex
 from pathlib import Path
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 from exgen.render import plots
 from exgen.render.common import (
     atomic_write_text,
@@ -30,7 +30,7 @@ from exgen.render.common import (
 )
 from exgen.render.markdown import _header, statement_blocks
 from exgen.render.richtext import inline_markdown, to_markdown
-from exgen.variant import ProblemSet, StudentSheet
+from exgen.model.variant import ProblemSet, StudentSheet
 
 NBFORMAT_MINOR = 5
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}

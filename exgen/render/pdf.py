@@ -23,9 +23,9 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 from exgen.render import latex
-from exgen.variant import ProblemSet
+from exgen.model.variant import ProblemSet
 
 ENGINE = "pdflatex"
 APT_PACKAGES = "texlive-latex-base lmodern"

@@ -4,7 +4,7 @@ Files: `DIR/figures/<student>/<exercise>-<name>.png`. A figure whose labels diff
 the set's languages is drawn once per language, as `<exercise>-<name>.<lang>.png`; labels that
 are the same in every language (usually math such as `$y(t)$`) give one file for all.
 
-Kinds of figure (see `exgen.variant.Figure`):
+Kinds of figure (see `exgen.model.variant.Figure`):
 - "response": `data["t"]`, `data["series"]` = [{"label": Text, "y": [...], "style"?: "dashed"}],
   optional `data["mark"]` = {"t", "y0", "y1", "label": Text} drawn as a vertical segment with
   arrows (the steady-state error), optional `data["xlabel"]`/`data["ylabel"]` (Text);
@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any, Iterable, NamedTuple
 
 from exgen.render.common import atomic_write_bytes, pick, safe_stem
-from exgen.variant import Figure, ProblemSet, Student, Variant
+from exgen.model.variant import Figure, ProblemSet, Student, Variant
 
 WIDTH_IN, HEIGHT_IN, DPI = 5.0, 3.2, 100
 FINGERPRINT_KEY = "exgen-figure"

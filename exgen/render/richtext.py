@@ -1,4 +1,4 @@
-"""The rich-text mini format of `exgen.variant`, converted to Markdown and to LaTeX.
+"""The rich-text mini format of `exgen.model.variant`, converted to Markdown and to LaTeX.
 
 The format: paragraphs separated by blank lines; lines starting with `- ` are bullets (an
 indented line after a bullet continues it); inline math between `$...$`, display math between
@@ -17,7 +17,7 @@ import functools
 import re
 from dataclasses import dataclass
 
-from exgen.errors import UserError
+from exgen.model.errors import UserError
 
 # ---------------------------------------------------------------------------- parsing
 

@@ -1,0 +1,1 @@
+"""What the commands do: generate, validate, solve (exgen.cli parses their arguments)."""

@@ -1,0 +1,1 @@
+"""Plain data shared by every layer: the Variant and friends, user errors, memo tables."""

@@ -1,0 +1,285 @@
+"""Exact loop algebra and steady-state errors: the notes' examples and exact unit cases."""
+
+from __future__ import annotations
+
+import pytest
+import sympy as sp
+
+from exgen.model.errors import UserError
+from exgen.engine.lti import (
+    S as s,
+    as_tf,
+    characteristic_polynomial,
+    closed_loop,
+    error_constants,
+    ess,
+    system_type,
+)
+
+oo = sp.oo
+
+
+def same(a, b) -> bool:
+    return sp.cancel(sp.together(a - b)) == 0
+
+
+# --------------------------------------------------------------------------------------------
+# the notes' sensor example: G = 5/(s+1), H = (s+1)/(s(s+50))
+# --------------------------------------------------------------------------------------------
+
+G_N = 5 / (s + 1)
+H_N = (s + 1) / (s * (s + 50))
+
+
+def test_notes_sensor_example_ramp():
+    r = ess(G_N, H_N, input="ramp")
+    assert r.type == 1
+    assert r.Kp == oo and r.Kv == sp.Rational(1, 10) and r.Ka == 0
+    assert r.e_ss == 10                 # z(t) follows a ramp with error 1/Kv
+    assert r.y_ss == 50                 # y(t) -> 50 for a ramp r(t)
+    assert r.e_y_ss == oo               # so r - y grows without bound (F = 1)
+    assert r.stable is True
+    assert r.reasons["e_ss"].code == "final-value"
+    assert r.reasons["e_y_ss"].code == "unbounded"
+
+
+def test_notes_sensor_example_prefilter_F_equals_H():
+    r = ess(G_N, H_N, F=H_N, input="ramp")
+    assert r.e_y_ss == 10               # e^_ss = 10 with F = H
+    assert r.e_ss == 10
+    assert same(r.Y_Rhat, r.Z_R)        # Y/R^ = Z/R = HG/(1 + HG)
+    assert same(r.Ehat_Rhat, r.E_R)     # E^/R^ = E/R
+
+
+def test_notes_sensor_example_transfer_functions_are_exact():
+    r = ess(G_N, H_N, input="ramp")
+    # exact: s^2 + 50 s + 5 (the notes write the approximation (s + 50)(s + 1/10))
+    assert same(r.Y_R, 5 * s * (s + 50) / ((s + 1) * (s**2 + 50 * s + 5)))
+    assert same(r.Z_R, 5 / (s**2 + 50 * s + 5))
+    assert same(r.E_R, s * (s + 50) / (s**2 + 50 * s + 5))
+    assert not same(r.Z_R, 5 / ((s + 50) * (s + sp.Rational(1, 10))))
+    # the characteristic polynomial keeps the (s + 1) cancelled between H and G
+    assert sp.expand(r.characteristic - (s + 1) * (s**2 + 50 * s + 5)) == 0
+    assert same(r.HG, 5 / (s * (s + 50)))
+
+
+def test_notes_sensor_example_step():
+    r = ess(G_N, H_N, input="step")
+    assert r.e_ss == 0      # z follows a step without error
+    assert r.y_ss == 0      # but y goes to 0: H has a pole at the origin
+    assert r.e_y_ss == 1
+
+
+# --------------------------------------------------------------------------------------------
+# the notes' PI / PD / PID examples (symbolic)
+# --------------------------------------------------------------------------------------------
+
+KP, KI, KD, zeta, wn = sp.symbols("K_P K_I K_D zeta omega_n")
+P2 = 1 / (s**2 + 2 * zeta * wn * s + wn**2)
+
+
+def test_notes_PI_on_second_order_plant():
+    G = (KP * s + KI) / s * P2
+    r = ess(G, input="ramp")
+    assert r.type == 1
+    assert r.e_ss == wn**2 / KI
+    assert r.stable is None and r.reasons["stable"].code == "conditional"
+    assert "assuming" in r.reasons["e_ss"].en and "supondo" in r.reasons["e_ss"].pt
+    assert same(r.Y_R, (KP * s + KI) / (s * (s**2 + 2 * zeta * wn * s + wn**2) + KI + KP * s))
+    assert same(r.E_R, s * (s**2 + 2 * zeta * wn * s + wn**2)
+                / (s**3 + 2 * zeta * wn * s**2 + (KP + wn**2) * s + KI))
+    # Routh conditions of s^3 + 2 zeta wn s^2 + (K_P + wn^2) s + K_I
+    at = {zeta: sp.Rational(1, 2), wn: 2, KP: 1}
+    cond = r.condition.subs(at)
+    assert bool(cond.subs(KI, 9)) is True and bool(cond.subs(KI, 11)) is False
+    assert bool(cond.subs(KI, -1)) is False
+
+
+def test_notes_PID_on_second_order_plant():
+    G = (KD * s**2 + KP * s + KI) / s * P2
+    r = ess(G, input="ramp")
+    assert r.e_ss == wn**2 / KI
+    assert same(r.Y_R, (KD * s**2 + KP * s + KI)
+                / (s**3 + (KD + 2 * zeta * wn) * s**2 + (KP + wn**2) * s + KI))
+    assert ess(G, input="step").e_ss == 0
+    assert ess(G, input="parabola").e_ss == oo
+
+
+def test_notes_PD_on_type_1_plant():
+    G = (KP + KD * s) / (s**2 + s)
+    r = ess(G, input="ramp")
+    assert r.type == 1 and r.Kv == KP and r.e_ss == 1 / KP
+    assert same(r.Y_R, (KP + KD * s) / (s**2 + (KD + 1) * s + KP))
+    assert set(r.conditions) == {KD + 1 > 0, KP > 0}
+
+
+def test_notes_routh_example_conditions():
+    K = sp.Symbol("K")
+    r = ess(K * (s + 1) / (s * (s - 1) * (s + 6)), input="step")
+    assert sp.expand(r.characteristic - (s**3 + 5 * s**2 + (K - 6) * s + K)) == 0
+    for k, ok in ((8, True), (sp.Rational(15, 2), False), (7, False), (-1, False), (100, True)):
+        assert bool(r.condition.subs(K, k)) is ok
+
+
+def test_mirror_branch_of_the_routh_conditions():
+    """A symbolic leading coefficient: stable when every first-column entry is negative too."""
+    K = sp.Symbol("K")
+    r = ess(K * s / (s - 2), input="step")  # Delta = (1 + K) s - 2: only the negative branch
+    assert r.conditions == (-K - 1 > 0,) and r.stability.mirror is None
+    for k, ok in ((-2, True), (-5, True), (0, False), (5, False), (-1, False)):
+        assert bool(r.condition.subs(K, k)) is ok
+    M = sp.Symbol("M")
+    r = ess(M / (K * s), input="step")  # Delta = K s + M: both branches
+    assert r.stability.mirror is not None
+    for k, m, ok in ((1, 2, True), (-1, -2, True), (1, -2, False), (-1, 2, False)):
+        assert bool(r.condition.subs({K: k, M: m})) is ok
+
+
+# --------------------------------------------------------------------------------------------
+# types, constants and the final value policy
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "L, typ, Kp, Kv, Ka",
+    [
+        (2 / (s + 1), 0, 2, 0, 0),
+        (2 / (s * (s + 4)), 1, oo, sp.Rational(1, 2), 0),
+        (6 * (s + 1) / (s**2 * (s + 3)), 2, oo, oo, 2),
+        ((s + 1) / s**3, 3, oo, oo, oo),
+        (s / (s + 1) ** 2, 0, 0, 0, 0),  # zero at the origin: "negative type" -> type 0, Kp = 0
+    ],
+)
+def test_type_and_error_constants(L, typ, Kp, Kv, Ka):
+    assert error_constants(L) == (typ, Kp, Kv, Ka)
+    assert system_type(L) == typ
+
+
+@pytest.mark.parametrize(
+    "G, inp, e",
+    [
+        (2 / (s + 1), "step", sp.Rational(1, 3)),
+        (2 / (s + 1), "ramp", oo),
+        (4 / (s * (s + 2)), "step", 0),
+        (4 / (s * (s + 2)), "ramp", sp.Rational(1, 2)),
+        (4 / (s * (s + 2)), "parabola", oo),
+        (2 * (s + 1) / (s**2 * (s + 4)), "parabola", 2),
+        (s / ((s + 1) * (s + 2)), "step", 1),
+    ],
+)
+def test_unit_input_errors(G, inp, e):
+    assert ess(G, input=inp).e_ss == e
+
+
+def test_open_loop_unstable_but_closed_loop_stable_gives_signed_values():
+    r = ess(3 / (s - 1), input="step")        # Delta = s + 2, Kp = -3
+    assert r.stable and r.Kp == -3
+    assert r.e_ss == sp.Rational(-1, 2)        # 1/(1 + Kp)
+    assert ess(3 / (s - 1), input="ramp").e_ss == -oo
+
+
+def test_unstable_loop_has_no_final_value():
+    r = ess(1 / (s - 2), input="step")
+    assert r.stable is False
+    assert r.e_ss is None and r.e_y_ss is None and r.y_ss is None
+    assert r.reasons["e_ss"].code == "unstable"
+    assert "unstable" in r.reasons["e_ss"].en and "instável" in r.reasons["e_ss"].pt
+    assert r.stability.rhp == 1
+
+
+def test_marginal_loop_is_undefined():
+    r = ess(1 / s**2, input="step")           # Delta = s^2 + 1
+    assert r.stability.verdict == "marginal" and r.e_ss is None
+    assert r.reasons["e_ss"].code == "marginal"
+
+
+def test_hidden_unstable_cancellation_is_not_stable():
+    """(s - 1) cancels between G and H, so HG looks stable; the loop is not."""
+    G = (s - 1) / ((s + 2) * (s + 3))
+    H = 1 / (s - 1)
+    assert same(closed_loop(G, H).L.expr, 1 / ((s + 2) * (s + 3)))
+    r = ess(G, H, input="step")
+    assert r.stable is False and r.e_ss is None
+    delta = characteristic_polynomial(G, H)
+    assert sp.expand(delta.as_expr() - (s - 1) * (s**2 + 5 * s + 7)) == 0
+
+
+def test_cancellation_at_the_origin_between_blocks_is_marginal():
+    r = ess(1 / s, s / (s + 1), input="step")  # Delta = s (s + 2)
+    assert r.stability.verdict == "marginal" and r.e_ss is None
+
+
+def test_unstable_prefilter():
+    r = ess(2 / (s + 1), F=1 / (s - 1), input="step")
+    assert r.e_ss == sp.Rational(1, 3)
+    assert r.e_y_ss is None and r.y_ss is None
+    assert r.reasons["y_ss"].code == "prefilter"
+
+
+def test_prefilter_with_integrator_is_allowed():
+    r = ess(2 / (s + 1), F=1 / s, input="step")  # r = F r^ is a ramp
+    assert r.y_ss == oo and r.e_y_ss == -oo   # y ~ 2t/3 grows, r^ - y -> -oo
+
+
+def test_parabola_is_t_squared_over_two():
+    # type 2, Ka = 2: e_ss = 1/Ka for r = t^2/2
+    assert ess(2 / s**2 * (s + 1) / (s + 4) * 4, input="parabola").e_ss == sp.Rational(1, 2)
+
+
+def test_deterministic_output():
+    a = ess(G_N, H_N, F=H_N, input="ramp")
+    b = ess(G_N, H_N, F=H_N, input="ramp")
+    assert repr(a) == repr(b) and str(a.Y_Rhat) == str(b.Y_Rhat)
+
+
+def test_symbol_named_s_with_assumptions_is_s():
+    s_real = sp.Symbol("s", real=True)
+    assert ess(2 / (s_real + 1), input="step").e_ss == sp.Rational(1, 3)
+
+
+def test_rational_coefficients():
+    r = ess(sp.Rational(1, 3) / (s + sp.Rational(1, 10)), input="step")
+    assert r.e_ss == sp.Rational(3, 13)
+
+
+# --------------------------------------------------------------------------------------------
+# validation: one clear line
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        ({"G": s**2 / (s + 1)}, "improper"),
+        ({"G": sp.exp(s) / (s + 1)}, "not a rational function"),
+        ({"G": sp.sqrt(s) / (s + 1)}, "not a rational function"),
+        ({"G": sp.Float(0.5) / (s + 1)}, "floating-point"),
+        ({"G": sp.Integer(0)}, "is zero"),
+        ({"G": sp.zoo}, "zero denominator"),
+        ({"G": 1 / (s + 1), "H": s**3 / (s + 1)}, "H(s) is improper"),
+        ({"G": sp.Integer(-1)}, "ill-posed"),
+        ({"G": -s / (s + 1)}, "ill-posed"),
+        ({"G": 1 / (s + 1), "input": "impulse"}, "unknown input"),
+        ({"G": "not math"}, "expression"),
+    ],
+)
+def test_user_errors(kwargs, words):
+    with pytest.raises(UserError) as exc:
+        ess(**kwargs)
+    msg = str(exc.value)
+    assert words in msg and "\n" not in msg
+
+
+def test_numeric_required():
+    K = sp.Symbol("K")
+    with pytest.raises(UserError, match="parameter K where a number is needed"):
+        as_tf(K / (s + 1), numeric=True)
+    with pytest.raises(UserError, match="zero denominator"):
+        as_tf(sp.Integer(1) / sp.Integer(0))
+    with pytest.raises(UserError, match="unknown symbol M"):
+        as_tf(sp.Symbol("M") / (s + K), params=[K])
+
+
+def test_zero_denominator_expression():
+    with pytest.raises(UserError, match="zero denominator"):
+        as_tf(sp.Mul(1, sp.Pow(s - s, -1, evaluate=False), evaluate=False))

@@ -1,0 +1,273 @@
+"""The exact stability range in one parameter: the notes' example, constructed cases (isolated
+excluded point, union of intervals, radical and CRootOf endpoints, degree drop, denominators),
+bad input, and the property tests against the numeric oracles."""
+
+from __future__ import annotations
+
+import collections
+import random
+import time
+
+import pytest
+import sympy
+from sympy import CRootOf, Rational, Symbol, expand, oo, sqrt
+
+from exgen.model.errors import UserError
+from exgen.oracle import check_crossings, check_stability_set
+from exgen.engine.stability import Span, format_set, stability_range
+
+from gen_stability import random_family
+
+s = Symbol("s")
+K = Symbol("K")
+
+
+def spans(*pairs):
+    return tuple(Span(lo, hi) for lo, hi in pairs)
+
+
+def crit_map(res):
+    return {c.K: (c.omegas, c.kinds, c.boundary) for c in res.critical}
+
+
+# ---- the notes' example ----------------------------------------------------------------------
+
+
+def test_notes_example_K_greater_than_15_over_2():
+    # 1 + K (s+1) / (s (s-1) (s+6)) = 0  ->  s^3 + 5 s^2 + (K - 6) s + K = 0
+    loop = 1 + K * (s + 1) / (s * (s - 1) * (s + 6))
+    char = sympy.fraction(sympy.together(loop))[0]
+    assert expand(char) == expand(s ** 3 + 5 * s ** 2 + (K - 6) * s + K)
+    r = stability_range(char, s, K)
+    assert r.set == spans((Rational(15, 2), oo))
+    assert r.set_text == "(15/2, oo)"
+    cm = crit_map(r)
+    assert cm[Rational(15, 2)] == ((sqrt(6) / 2,), ("axis-pair",), True)
+    assert cm[0] == ((0,), ("origin",), False)
+    assert len(cm) == 2
+    col = r.first_column
+    assert col[0] == 1 and col[1] == 5 and sympy.simplify(col[2] - (4 * K - 30) / 5) == 0 and col[3] == K
+    assert [list(row.entries) for row in r.table.rows][:2] == [[1, K - 6], [5, K]]
+    # the typical wrong answers the key lists
+    assert r.positive_coefficients() == spans((6, oo))
+    assert r.first_column_positive() == spans((Rational(15, 2), oo))
+    assert r.ignoring_isolated() == r.set
+    assert r.hurwitz_det == 4 * K - 30
+
+
+# ---- constructed cases -----------------------------------------------------------------------
+
+
+def test_isolated_excluded_point():
+    # (s^2 + (K-1)^2 s + 1)(s + K): at K = 1 an axis pair +-j touches the axis and goes back
+    p = expand((s ** 2 + (K - 1) ** 2 * s + 1) * (s + K))
+    r = stability_range(p, s, K)
+    assert r.set == spans((0, 1), (1, oo))
+    assert r.set_text == "(0, 1) U (1, oo)"
+    cm = crit_map(r)
+    assert cm[1] == ((1,), ("axis-pair",), True)
+    assert cm[0][1] == ("origin",)
+    assert r.ignoring_isolated() == spans((0, oo))
+    assert check_stability_set(p, s, K, r.set).ok
+    assert not check_stability_set(p, s, K, r.ignoring_isolated()).ok
+
+
+def test_union_of_two_separated_intervals():
+    p = expand((s + K ** 2 - 1) * (s + 4 - K) * (s ** 2 + s + 3))
+    r = stability_range(p, s, K)
+    assert r.set == spans((-oo, -1), (1, 4))
+    assert r.set_text == "(-oo, -1) U (1, 4)"
+    assert all(c.kinds == ("origin",) and c.omegas == (0,) for c in r.critical)
+
+
+def test_radical_endpoints_from_quadratic_coefficient():
+    r = stability_range(s ** 3 + s ** 2 + (K ** 2 - 2) * s + 3, s, K)
+    assert r.set == spans((-oo, -sqrt(5)), (sqrt(5), oo))
+    cm = crit_map(r)
+    assert cm[sqrt(5)] == ((sqrt(3),), ("axis-pair",), True)
+    assert cm[-sqrt(5)] == ((sqrt(3),), ("axis-pair",), True)
+
+
+def test_radical_endpoints_from_a_quadratic_factor_of_delta():
+    # a1 a2 - a3 = 2 (K + 1) - K^2 = 0  ->  K = 1 +- sqrt(3); a3 = K^2 touches 0 at K = 0
+    r = stability_range(s ** 3 + 2 * s ** 2 + (K + 1) * s + K ** 2, s, K)
+    assert r.set == spans((1 - sqrt(3), 0), (0, 1 + sqrt(3)))
+    assert r.set_text == "(1 - sqrt(3), 0) U (0, 1 + sqrt(3))"
+    w = dict((c.K, c.omegas) for c in r.critical)[1 + sqrt(3)]
+    assert len(w) == 1 and sympy.simplify(w[0] ** 2 - (2 + sqrt(3))) == 0
+    assert check_crossings(s ** 3 + 2 * s ** 2 + (K + 1) * s + K ** 2, s, K, r.critical) == []
+
+
+def test_crootof_endpoint_and_frequency():
+    p = s ** 3 + 3 * s ** 2 + (K ** 3 - 2) * s + 1
+    r = stability_range(p, s, K)
+    (sp,) = r.set
+    assert isinstance(sp.lo, CRootOf) and sp.hi == oo
+    assert sympy.simplify(sp.lo - (Rational(7, 3)) ** Rational(1, 3)) == 0
+    (c,) = r.critical
+    assert c.kinds == ("axis-pair",) and c.omegas == (sqrt(3) / 3,)
+    assert check_crossings(p, s, K, r.critical) == []
+
+
+def test_algebraic_critical_gain_of_degree_three():
+    # Delta_2 = 2 K (K^2 + 1) - 1 has one real root: a cubic CRootOf; w^2 = (K^2 + 1) there
+    p = s ** 3 + 2 * K * s ** 2 + (K ** 2 + 1) * s + 1
+    r = stability_range(p, s, K)
+    assert check_stability_set(p, s, K, r.set).ok
+    assert check_crossings(p, s, K, r.critical) == []
+    ax = [c for c in r.critical if "axis-pair" in c.kinds]
+    assert ax and all(c.exact for c in ax) and isinstance(ax[0].K, CRootOf)
+
+
+def test_degree_drop_is_excluded():
+    r = stability_range((K - 1) ** 2 * s ** 2 + s + 1, s, K)
+    assert r.set == spans((-oo, 1), (1, oo))
+    assert dict((c.K, c.kinds) for c in r.critical)[1] == ("degree-drop",)
+    r = stability_range((K - 1) * s ** 2 + s + 1, s, K)
+    assert r.set == spans((1, oo))
+
+
+def test_denominators_in_K_are_excluded():
+    # s^3 + s^2/K + K s + 1: needs 1/K > 0, K > 0 and (1/K) K > 1: never
+    assert stability_range(s ** 3 + s ** 2 / K + K * s + 1, s, K).set == ()
+    # s^2 + s/(K - 2) + 1: stable for K > 2; K = 2 is undefined
+    r = stability_range(s ** 2 + s / (K - 2) + 1, s, K)
+    assert r.set == spans((2, oo))
+    assert dict((c.K, c.kinds) for c in r.critical)[2] == ("undefined",)
+    # a removable-looking factor still excludes its zero: (K^2 - 1)/(K - 1) is undefined at 1
+    r = stability_range(s ** 2 + (K ** 2 - 1) / (K - 1) * s + 1, s, K)
+    assert r.set == spans((-1, 1), (1, oo))
+
+
+def test_common_factor_in_K_vanishes():
+    # every coefficient has the factor (K - 3): the polynomial is zero at K = 3
+    r = stability_range(expand((K - 3) * (s ** 2 + 2 * s + K)), s, K)
+    assert r.set == spans((0, 3), (3, oo))
+    assert dict((c.K, c.kinds) for c in r.critical)[3] == ("vanishes",)
+
+
+def test_empty_when_delta_or_constant_vanish_identically():
+    assert stability_range(s ** 4 + 2 * s ** 2 + K, s, K).set == ()  # Delta_3 = 0 for every K
+    assert stability_range(s ** 3 + s ** 2 + K * s, s, K).set == ()  # a root at 0 for every K
+    r = stability_range(s ** 3 + K * s ** 2 + s + K, s, K)  # (s^2 + 1)(s + K)
+    assert r.set == ()
+
+
+def test_whole_line_and_format():
+    r = stability_range(s ** 2 + 2 * s + K ** 2 + 1, s, K)
+    assert r.set == spans((-oo, oo)) and r.critical == ()
+    assert format_set(()) == "EmptySet"
+
+
+def test_first_order():
+    r = stability_range(s + K - 2, s, K)
+    assert r.set == spans((2, oo))
+    r = stability_range(K * s + 1, s, K)
+    assert r.set == spans((0, oo))
+
+
+def test_other_symbol_names():
+    x, a = Symbol("x"), Symbol("a")
+    r = stability_range(x ** 3 + 5 * x ** 2 + (a - 6) * x + a, x, a)
+    assert r.set == spans((Rational(15, 2), oo))
+
+
+@pytest.mark.parametrize("bad", [
+    s ** 2 + K * s + Symbol("T"),  # two parameters
+    1 / s + K,  # not a polynomial in s
+    sympy.Integer(0),
+    K + 1,  # constant in s
+    s ** 2 + 0.5 * K * s + 1,  # float
+    (s + K) / (s + 1),
+])
+def test_bad_input_one_line(bad):
+    with pytest.raises(UserError) as ei:
+        stability_range(bad, s, K)
+    assert "\n" not in str(ei.value)
+
+
+def test_deterministic():
+    p = s ** 4 + 2 * s ** 3 + 3 * s ** 2 + K * s + K ** 2
+    a, b = stability_range(p, s, K), stability_range(p, s, K)
+    assert a.set_text == b.set_text and repr(a.critical) == repr(b.critical)
+    assert a.set_text == "(0, 6/5)"
+
+
+# ---- property tests against the oracles -------------------------------------------------------
+
+
+def _property_sets(n: int, seed: int):
+    rng = random.Random(seed)
+    bad, labels, shapes = [], collections.Counter(), collections.Counter()
+    for _ in range(n):
+        p, label = random_family(rng)
+        labels[label] += 1
+        r = stability_range(p, s, K, table=False)
+        shapes["empty" if not r.set else f"{len(r.set)} span(s)"] += 1
+        shapes["isolated point"] += r.ignoring_isolated() != r.set
+        chk = check_stability_set(p, s, K, r.set)
+        if not chk.ok or chk.inconclusive:
+            bad.append((p, r.set_text, chk.problems[:3], chk.inconclusive[:3]))
+    return bad, labels, shapes
+
+
+def _property_crossings(n: int, seed: int):
+    rng = random.Random(seed)
+    bad, kinds = [], collections.Counter()
+    for _ in range(n):
+        p, _label = random_family(rng)
+        r = stability_range(p, s, K, table=False)
+        for c in r.critical:
+            for k in c.kinds:
+                kinds[k] += 1
+            kinds["inexact"] += not c.exact
+        probs = check_crossings(p, s, K, r.critical)
+        if probs:
+            bad.append((p, probs[:3]))
+    return bad, kinds
+
+
+def test_stability_range_vs_oracle_2000():
+    t0 = time.perf_counter()
+    bad, labels, shapes = _property_sets(2000, seed=4242)
+    print(f"\nstability sets vs oracle: 2000 cases in {time.perf_counter() - t0:.1f}s; {dict(labels)}; {dict(shapes)}")
+    assert not bad, bad[:5]
+
+
+def test_critical_frequencies_vs_oracle_2000():
+    t0 = time.perf_counter()
+    bad, kinds = _property_crossings(2000, seed=99)
+    print(f"\ncrossing frequencies vs oracle: 2000 cases in {time.perf_counter() - t0:.1f}s; {dict(kinds)}")
+    assert not bad, bad[:5]
+
+
+def test_table_in_K_first_column_matches_stability_at_samples():
+    # the table in K is display material; check it at rational points against the exact range
+    rng = random.Random(5)
+    from exgen.engine.routh import is_hurwitz
+
+    for _ in range(150):
+        p, _label = random_family(rng)
+        r = stability_range(p, s, K)
+        if r.table.special_cases:  # epsilon, zero rows or s^k removed: not a plain first column
+            continue
+        for x in (Rational(-7, 2), Rational(-1, 3), Rational(1, 2), 2, Rational(13, 3), 9):
+            col = [sympy.sympify(e).subs(K, x) for e in r.first_column]
+            if any(not v.is_finite for v in col) or any(v == 0 for v in col):
+                continue
+            first_col_ok = all(v > 0 for v in col) or all(v < 0 for v in col)
+            assert first_col_ok == is_hurwitz(sympy.expand(r.poly.subs(K, x)), s), (p, x)
+
+
+@pytest.mark.slow
+def test_stability_range_vs_oracle_20000():
+    bad, labels, shapes = _property_sets(20000, seed=2024)
+    print(f"\nstability sets vs oracle: 20000 cases; {dict(labels)}; {dict(shapes)}")
+    assert not bad, bad[:5]
+
+
+@pytest.mark.slow
+def test_critical_frequencies_vs_oracle_20000():
+    bad, kinds = _property_crossings(20000, seed=2025)
+    print(f"\ncrossing frequencies vs oracle: 20000 cases; {dict(kinds)}")
+    assert not bad, bad[:5]

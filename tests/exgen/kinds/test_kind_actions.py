@@ -1,0 +1,192 @@
+"""Kind `actions`: the effect of P/PI/PD/PID on a second-order plant — the shipped bank over many
+seeds, and the course notes' results as fixed cases (PI and PID on 1/(s^2 + 2 zeta wn s + wn^2):
+type and order up, e_ss = wn^2/K_I; PD on 1/(s^2 + s): type and order unchanged, e_ss = 1/K_P)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import grader
+from shipped import KEPT, kept_variants
+from kindcheck import by_id, check_grading, check_texts, one_variant, render_all
+from exgen import bank
+from exgen.model.errors import UserError
+from repo_paths import ROOT
+
+BANK = ROOT / "banks" / "actions.yaml"
+SEEDS = KEPT
+
+
+# ---------------------------------------------------------------------------- the shipped bank
+
+
+@pytest.fixture(scope="module")
+def drawn(validated):
+    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
+    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
+    return kept_variants(validated("actions"))
+
+
+def test_bank_covers_every_controller(drawn):
+    b = bank.load_bank(BANK)
+    controllers = {ex.spec.setup["controller"] for ex in b.exercises}
+    assert controllers == {"P", "PI", "PD", "PID"}
+    symbolic = [ex.id for ex in b.exercises if "KP" not in ex.spec.setup]
+    assert symbolic, "a symbolic variant (as in the notes)"
+    assert set(drawn) == {ex.id for ex in b.exercises}
+
+
+@pytest.mark.parametrize("exercise", ["pi-numeric", "pid-numeric", "pd-numeric", "p-numeric", "pi-symbolic",
+                                      "pid-symbolic", "pd-symbolic"])
+def test_exercise_over_many_seeds(drawn, exercise):
+    variants = drawn[exercise]
+    assert len(variants) == SEEDS
+    check_texts(variants)
+    n_expected, n_mistakes = check_grading(variants)
+    assert n_expected > 0 and n_mistakes > 0
+    assert all(any(c.name == "closed-loop" and "python-control" in c.detail for c in v.checks) for v in variants)
+    render_all(variants[:5])
+
+
+def test_numeric_variants_have_ramp_and_pole_zero_figures(drawn):
+    for exercise in ("pi-numeric", "pid-numeric", "pd-numeric"):
+        for v in drawn[exercise][:20]:
+            kinds = {f.name: f for f in v.figures}
+            assert "pz" in kinds and "ramp" in kinds
+            ramp = kinds["ramp"]
+            assert ramp.data["mark"]["y1"] > ramp.data["mark"]["y0"]  # y lags the ramp by e_ss > 0
+            assert all(isinstance(x, float) for x in ramp.data["series"][0]["y"])
+
+
+def test_numeric_loops_are_stable_and_types_are_right(drawn):
+    want_type = {"pi-numeric": 1, "pid-numeric": 1, "pd-numeric": 1, "pi-symbolic": 1, "pid-symbolic": 1,
+                 "pd-symbolic": 1}
+    want_order = {"pi-numeric": 3, "pid-numeric": 3, "pd-numeric": 2, "p-numeric": 2, "pi-symbolic": 3,
+                  "pid-symbolic": 3, "pd-symbolic": 2}
+    for exercise, variants in drawn.items():
+        for v in variants:
+            a = by_id(v)
+            if exercise in want_type:
+                assert a["type"]["expected"] == str(want_type[exercise])
+            assert a["order"]["expected"] == str(want_order[exercise])
+
+
+# ---------------------------------------------------------------------------- the notes, as fixed cases
+
+
+def _symbolic(tmp_path, controller, plant, questions):
+    return one_variant(tmp_path, f"""
+    - id: notes
+      kind: actions
+      title: {{pt: Notas, en: Notes}}
+      setup: {{controller: {controller}, plant: "{plant}"}}
+      questions: {questions}
+      statement: {{pt: "$P = {{{{ plant }}}}$, ${{{{ controller }}}}$", en: "$P = {{{{ plant }}}}$"}}
+    """)
+
+
+NOTES_PLANT = "1/(s^2 + 2 zeta omega_n s + omega_n^2)"
+
+
+def test_notes_pi(tmp_path):
+    v = _symbolic(tmp_path, "PI", NOTES_PLANT,
+                  "{forward: 1, closed_loop: 1, order: 1, type: 1, zeros: 1, zero_count: 1, ess_ramp: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["forward"], "(K_P s + K_I)/(s (s^2 + 2 zeta omega_n s + omega_n^2))").correct
+    assert grader.evaluate(a["closed_loop"],
+                           "(K_P s + K_I)/(s (s^2 + 2 zeta omega_n s + omega_n^2) + K_I + K_P s)").correct
+    assert a["order"]["expected"] == "3" and a["type"]["expected"] == "1"
+    assert grader.evaluate(a["zeros"], "-K_I/K_P").correct
+    assert a["zero_count"]["expected"] == "1"
+    assert grader.evaluate(a["ess_ramp"], "omega_n^2/K_I").correct
+    assert grader.evaluate(a["ess_ramp"], "ωn²/Ki").correct
+    # the known wrong answers
+    assert grader.evaluate(a["ess_ramp"], "1/K_I").note == "mistake:without-wn2"
+    assert grader.evaluate(a["type"], "0").note == "mistake:type-unchanged"
+    assert grader.evaluate(a["order"], "2").note == "mistake:order-unchanged"
+    assert grader.evaluate(a["zeros"], "-K_P/K_I").note == "mistake:zero-inverted"
+    assert grader.evaluate(a["closed_loop"], "(K_P s + K_I)/(s (s^2 + 2 zeta omega_n s + omega_n^2))").note \
+        == "mistake:open-loop"
+
+
+def test_notes_pid(tmp_path):
+    v = _symbolic(tmp_path, "PID", NOTES_PLANT,
+                  "{closed_loop: 1, characteristic: 1, order: 1, type: 1, zero_count: 1, ess_ramp: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["closed_loop"], "(K_D s^2 + K_P s + K_I)/(s^3 + (K_D + 2 zeta omega_n) s^2 "
+                                             "+ (K_P + omega_n^2) s + K_I)").correct
+    assert grader.evaluate(a["characteristic"],
+                           "s^3 + (K_D + 2 zeta omega_n) s^2 + (K_P + omega_n^2) s + K_I").correct
+    assert a["order"]["expected"] == "3" and a["type"]["expected"] == "1" and a["zero_count"]["expected"] == "2"
+    assert grader.evaluate(a["ess_ramp"], "omega_n^2/K_I").correct
+    assert grader.evaluate(a["order"], "2").note == "mistake:order-unchanged"
+    assert grader.evaluate(a["zero_count"], "1").note == "mistake:pid-one-zero"
+    with pytest.raises(UserError, match="cannot be asked"):
+        _symbolic(tmp_path, "PID", NOTES_PLANT, "{zeros: 1}")
+
+
+def test_notes_pd(tmp_path):
+    v = _symbolic(tmp_path, "PD", "1/(s^2 + s)",
+                  "{forward: 1, closed_loop: 1, order: 1, type: 1, zeros: 1, ess_ramp: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["forward"], "(K_P + K_D s)/(s^2 + s)").correct
+    assert grader.evaluate(a["closed_loop"], "(K_P + K_D s)/(s^2 + (K_D + 1) s + K_P)").correct
+    assert a["order"]["expected"] == "2" and a["type"]["expected"] == "1"  # neither changes
+    assert grader.evaluate(a["ess_ramp"], "1/K_P").correct                   # 1/Kv, Kv = K_P
+    assert grader.evaluate(a["ess_ramp"], "1/K_D").note == "mistake:ramp-kd"
+    assert grader.evaluate(a["order"], "3").note == "mistake:pd-order-plus-one"
+    assert grader.evaluate(a["type"], "2").note == "mistake:type-plus-one"
+    assert grader.evaluate(a["zeros"], "-K_P/K_D").correct
+
+
+def test_numeric_pi_zero_and_error(tmp_path):
+    v = one_variant(tmp_path, """
+    - id: pi
+      kind: actions
+      title: {pt: PI, en: PI}
+      setup: {controller: PI, plant: "1/(s^2 + 2 s + 4)", KP: 6, KI: 3}
+      filters: {stable_nominal: true}
+      questions: {zeros: 1, ess_ramp: 1, ess_step: 1, type: 1}
+      statement: {pt: "$P = {{ plant }}$ com ${{ gains }}$", en: "$P = {{ plant }}$ with ${{ gains }}$"}
+    """)
+    a = by_id(v)
+    assert a["zeros"]["expected"] == "-1/2"
+    assert a["ess_ramp"]["expected"] == "4/3"                # wn^2/K_I
+    assert grader.evaluate(a["ess_ramp"], "1,333", lang="pt").correct
+    assert grader.evaluate(a["ess_ramp"], "1/3").note == "mistake:without-wn2"
+    assert a["ess_step"]["expected"] == "0"
+    assert "K_P = 6" in v.statement["en"] and "K_I = 3" in v.statement["en"]
+
+
+def test_unstable_numeric_loop_is_rejected(tmp_path):
+    from exgen.sampling import Unsatisfiable
+
+    with pytest.raises(Unsatisfiable, match="stable_nominal"):
+        one_variant(tmp_path, """
+        - id: pid
+          kind: actions
+          title: {pt: X, en: X}
+          setup: {controller: PI, plant: "1/(s^2 + s + 1)", KP: 1, KI: 10}
+          filters: {stable_nominal: true}
+          questions: {order: 1}
+          statement: {pt: "x", en: "x"}
+        """)
+
+
+def test_p_on_a_type0_plant_cannot_follow_a_ramp(tmp_path):
+    v = one_variant(tmp_path, """
+    - id: p
+      kind: actions
+      title: {pt: P, en: P}
+      setup: {controller: P, plant: "2/(s^2 + 3 s + 2)", KP: 4}
+      questions: {ess_ramp: 1, ess_step: 1}
+      statement: {pt: "x", en: "x"}
+    """)
+    a = by_id(v)
+    assert a["ess_ramp"]["expected"] == "oo"
+    assert grader.evaluate(a["ess_ramp"], "infinito", lang="pt").correct
+    assert grader.evaluate(a["ess_ramp"], "1/5").note == "mistake:ramp-finite-type0"
+    assert a["ess_step"]["expected"] == "1/5"                 # 1/(1 + Kp), Kp = 4
+    assert grader.evaluate(a["ess_step"], "1/4").note == "mistake:step-1-over-kp"

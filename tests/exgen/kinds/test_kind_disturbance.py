@@ -1,0 +1,183 @@
+"""Kind `disturbance`: y_ss under P/PI/PD/PID on K0/(Ts + 1) with step r, d_u, d_y, d_n — the shipped
+bank over many seeds, and the course notes' four examples as fixed cases."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import grader
+from shipped import KEPT, kept_variants
+from kindcheck import by_id, check_grading, check_texts, one_variant, render_all
+from exgen import bank
+from repo_paths import ROOT
+
+BANK = ROOT / "banks" / "disturbance.yaml"
+SEEDS = KEPT
+
+
+# ---------------------------------------------------------------------------- the shipped bank
+
+
+@pytest.fixture(scope="module")
+def drawn(validated):
+    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
+    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
+    return kept_variants(validated("disturbance"))
+
+
+def test_bank_has_the_four_notes_examples(drawn):
+    b = bank.load_bank(BANK)
+    examples = {ex.spec.setup["controller"] for ex in b.exercises if ex.id.startswith("example-")}
+    assert examples == {"P", "PI", "PD", "PID"}
+    for ex in b.exercises:
+        if ex.id.startswith("example-"):
+            assert ex.spec.filters.get("stable_nominal") is True
+            assert len(drawn[ex.id]) == SEEDS and len({v.key for v in drawn[ex.id]}) > 100
+
+
+@pytest.mark.parametrize("exercise", ["example-1-p", "example-2-pi", "example-3-pd", "example-4-pid",
+                                      "p-symbolic-large-gain", "pd-large-gain", "pi-symbolic-gains"])
+def test_exercise_over_many_seeds(drawn, exercise):
+    variants = drawn[exercise]
+    check_texts(variants)
+    n_expected, n_mistakes = check_grading(variants)
+    assert n_expected > 0 and n_mistakes > 0
+    assert all(any(c.name == "dcgain" for c in v.checks) for v in variants)
+    render_all(variants[:5])
+
+
+def test_integral_action_rejects_load_and_output_steps(drawn):
+    for exercise, rejected in (("example-1-p", "none"), ("example-2-pi", "du_dy"), ("example-3-pd", "none"),
+                               ("example-4-pid", "du_dy"), ("pi-symbolic-gains", "du_dy")):
+        for v in drawn[exercise]:
+            a = by_id(v)
+            if "rejected" in a:
+                assert a["rejected"]["expected"] == rejected
+            for d in ("du", "dy", "dn"):
+                if f"rejects_{d}" in a:
+                    want = "yes" if (rejected == "du_dy" and d != "dn") else "no"
+                    assert a[f"rejects_{d}"]["expected"] == want
+
+
+def test_pd_said_to_reject_the_load_step_is_a_known_mistake(drawn):
+    for v in drawn["example-3-pd"][:50]:
+        a = by_id(v)
+        verdict = grader.evaluate(a["rejects_du"], "sim", lang="pt")
+        assert verdict.note == "mistake:pd-rejects-du" and verdict.score == 0
+        assert "integrador" in verdict.feedback
+        assert grader.evaluate(a["rejected"], "du_dy").note == "mistake:pd-rejects-du"
+        assert grader.evaluate(a["rejected"], "nenhum", lang="pt").correct
+
+
+def test_figures_show_the_disturbances_one_after_the_other(drawn):
+    v = drawn["example-2-pi"][0]
+    fig = next(f for f in v.figures if f.name == "disturbances")
+    y = fig.data["series"][0]["y"]
+    r = fig.data["series"][1]["y"][0]
+    from fractions import Fraction
+
+    dn = float(Fraction(v.params["n0"]))
+    assert abs(y[-1] - (r - dn)) < 1e-2 * max(1.0, abs(r))  # PI: y -> r - d_n
+
+
+# ---------------------------------------------------------------------------- the notes, as fixed cases
+
+
+def _notes(tmp_path, controller, questions, extra=""):
+    return one_variant(tmp_path, f"""
+    - id: ex
+      kind: disturbance
+      title: {{pt: Exemplo, en: Example}}
+      setup: {{controller: {controller}, plant: "K_0/(T s + 1)"{extra}}}
+      questions: {questions}
+      statement: {{pt: "$P(s) = {{{{ plant }}}}$, ${{{{ controller }}}}$", en: "$P(s) = {{{{ plant }}}}$"}}
+    """)
+
+
+# juxtaposition binds tighter than "/" in the grader's syntax: a/(b) c is a/(b c), so write the "*"
+P_YSS = "K_0/(1 + K_0 K_P)*d_u + K_0 K_P/(1 + K_0 K_P)*(r - d_n) + 1/(1 + K_0 K_P)*d_y"
+
+
+def test_notes_example_1_p(tmp_path):
+    v = _notes(tmp_path, "P", "{y_ss: 1, tf_du: 1, tf_r: 1, tf_dy: 1, tf_dn: 1, rejects_du: 1, rejects_dn: 1, "
+                              "large_gain: 1, large_gain_approx: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], P_YSS).correct
+    assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_r"], "K_0 K_P/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_dy"], "(T s + 1)/(T s + 1 + K_0 K_P)").correct
+    assert grader.evaluate(a["tf_dn"], "-K_0 K_P/(T s + 1 + K_0 K_P)").correct
+    assert a["rejects_du"]["expected"] == "no" and a["rejects_dn"]["expected"] == "no"
+    assert grader.evaluate(a["large_gain"], "r - d_n").correct
+    assert grader.evaluate(a["large_gain_approx"], "d_u/K_P + (r - d_n) + d_y/(K_0 K_P)").correct
+    # known wrong answers
+    assert grader.evaluate(a["y_ss"], "r").note == "mistake:y-equals-r"
+    assert grader.evaluate(a["y_ss"], "r - d_n").note == "mistake:large-gain-limit"
+    assert grader.evaluate(a["large_gain"], "r").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["rejects_dn"], "yes").note == "mistake:dn-rejected"
+
+
+def test_notes_example_2_pi(tmp_path):
+    v = _notes(tmp_path, "PI", "{y_ss: 1, tf_du: 1, tf_dy: 1, rejected: 1, rejects_dn: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], "r - d_n").correct
+    assert grader.evaluate(a["tf_du"], "K_0 s/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["tf_dy"], "s (T s + 1)/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["rejected"], "d_u and d_y").correct
+    assert grader.evaluate(a["rejected"], "all").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["rejects_dn"], "sim", lang="pt").note == "mistake:dn-rejected"
+    assert grader.evaluate(a["y_ss"], "r").note == "mistake:y-equals-r"
+
+
+def test_notes_example_3_pd(tmp_path):
+    v = _notes(tmp_path, "PD", "{y_ss: 1, tf_du: 1, rejects_du: 1, rejected: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], P_YSS).correct  # the same as with P
+    assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 (K_P + K_D s))").correct
+    assert a["rejects_du"]["expected"] == "no"
+    assert grader.evaluate(a["rejects_du"], "yes").note == "mistake:pd-rejects-du"
+    assert grader.evaluate(a["y_ss"], "K_0 K_P/(1 + K_0 K_P)*(r - d_n) + d_y/(1 + K_0 K_P)").note \
+        == "mistake:pd-rejects-du"
+
+
+def test_notes_example_4_pid(tmp_path):
+    v = _notes(tmp_path, "PID", "{y_ss: 1, tf_du: 1, characteristic: 1, rejected: 1}")
+    a = by_id(v)
+    assert grader.evaluate(a["y_ss"], "r - d_n").correct
+    assert grader.evaluate(a["tf_du"], "K_0 s/((K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
+    assert grader.evaluate(a["characteristic"], "(K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I").correct
+    assert a["rejected"]["expected"] == "du_dy"
+
+
+def test_numeric_p_example(tmp_path):
+    v = one_variant(tmp_path, """
+    - id: p
+      kind: disturbance
+      title: {pt: P, en: P}
+      setup: {controller: P, plant: "2/(s + 1)", KP: 4, r: 1, du: 1, dy: 1, dn: 0}
+      filters: {stable_nominal: true}
+      questions: {y_ss: 1, rejected: 1}
+      statement: {pt: "${{ amplitudes }}$", en: "${{ amplitudes }}$"}
+    """)
+    a = by_id(v)
+    assert a["y_ss"]["expected"] == "11/9"  # 2/9 + 8/9 + 1/9
+    assert grader.evaluate(a["y_ss"], "1,2222", lang="pt").correct
+    assert grader.evaluate(a["y_ss"], "1").note == "mistake:y-equals-r"
+    assert a["rejected"]["expected"] == "none"
+
+
+def test_unstable_numeric_loop_is_rejected(tmp_path):
+    from exgen.sampling import Unsatisfiable
+
+    with pytest.raises(Unsatisfiable, match="stable_nominal"):
+        one_variant(tmp_path, """
+        - id: u
+          kind: disturbance
+          title: {pt: U, en: U}
+          setup: {controller: P, plant: "2/(s + 1)", KP: -1}
+          filters: {stable_nominal: true}
+          questions: {y_ss: 1}
+          statement: {pt: "x", en: "x"}
+        """)

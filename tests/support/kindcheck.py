@@ -1,0 +1,110 @@
+"""Helpers the kinds' tests share: grading every expected value and known mistake of a
+variant, checking its texts in both languages, rendering it, drawing one variant of a bank
+written inline, and picking the distinct variants of a validation run per exercise."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import grader
+from grader.answers import classify
+from shipped import kept_variants
+from exgen import bank
+from exgen.render import markdown
+from exgen.sampling import draw_variant
+from exgen.model.variant import ProblemSet, Student, StudentSheet
+
+
+def answer_text(spec: dict, value) -> str:
+    """What a student would type for a value of the key (assignments as `K_P = 9, K_D = 2`)."""
+    if isinstance(value, dict):
+        return ", ".join(f"{k} = {v}" for k, v in value.items())
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    return str(value)
+
+
+def check_grading(variants) -> tuple[int, int]:
+    """Every expected value is graded correct; every listed mistake is graded as that mistake.
+    Identical specs (same draw) are graded once."""
+    seen = set()
+    n_expected = n_mistakes = 0
+    for v in variants:
+        for q in v.questions:
+            spec = q.answer
+            key = repr(sorted(spec.items(), key=lambda kv: kv[0]))
+            if key in seen:
+                continue
+            seen.add(key)
+            verdict = grader.evaluate(spec, answer_text(spec, spec["expected"]))
+            assert verdict.correct and verdict.score == 1, (v.exercise, v.params, q.id, spec["expected"], verdict)
+            # the kinds sort their mistakes with classify: it must decide as grading does
+            assert classify(spec, answer_text(spec, spec["expected"])) == (True, verdict.note)
+            n_expected += 1
+            for m in spec.get("mistakes", []):
+                verdict = grader.evaluate(spec, answer_text(spec, m["expected"]))
+                assert verdict.note == m["note"] and not verdict.correct, (v.exercise, v.params, q.id, m, verdict)
+                assert verdict.score == m["score"]
+                assert classify(spec, answer_text(spec, m["expected"])) == (False, m["note"])
+                n_mistakes += 1
+            for wrong in ("0", "-1", "s", "K"):
+                verdict = grader.evaluate(spec, wrong)
+                if verdict.note != "timeout":
+                    assert classify(spec, wrong) == (verdict.correct, verdict.note), (q.id, wrong, verdict)
+    return n_expected, n_mistakes
+
+
+def check_texts(variants, languages=("pt", "en")) -> None:
+    for v in variants:
+        texts = [v.statement, v.title] + [q.prompt for q in v.questions] + [q.solution for q in v.questions]
+        texts += [s.title for s in v.steps] + [s.body for s in v.steps] + [f.caption for f in v.figures]
+        for m in (m for q in v.questions for m in q.answer.get("mistakes", [])):
+            texts.append(m["feedback"])
+        for text in texts:
+            assert set(text) == set(languages), text
+            for lang in languages:
+                assert text[lang].strip() and "{{" not in text[lang] and "{%" not in text[lang], text
+        assert v.checks, f"{v.exercise}: no oracle check recorded"
+        names = {f.name for f in v.figures}
+        assert all(s.figure is None or s.figure in names for s in v.steps)
+
+
+def render_all(variants) -> None:
+    sheet = StudentSheet(Student("s001"), tuple(variants))
+    pset = ProblemSet(id="t", title={"pt": "t", "en": "t"}, languages=("pt", "en"), sheets=(sheet,))
+    for lang in ("pt", "en"):
+        assert markdown.render_problems(pset, sheet, lang)
+        assert markdown.render_solutions(pset, sheet, lang)
+
+
+def one_variant(tmp_path: Path, exercise_yaml: str):
+    text = "bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(exercise_yaml).strip("\n"), "  ") + "\n"
+    path = tmp_path / "t.yaml"
+    path.write_text(text, encoding="utf-8")
+    b = bank.load_bank(path)
+    return draw_variant(b.exercises[0], course_seed="t", set_id="t", student_id="s").variant
+
+
+def by_id(variant):
+    return {q.id: q.answer for q in variant.questions}
+
+
+def answer(variant, qid):
+    return next(q.answer for q in variant.questions if q.id == qid)
+
+
+def grade(variant, qid, text, lang="en"):
+    return grader.evaluate(answer(variant, qid), text, lang)
+
+
+def distinct_by_exercise(the_bank, report) -> dict:
+    """exercise id -> (exercise, the distinct variants among the kept samples of `report`)."""
+    kept = kept_variants(report)
+    out = {}
+    for ex in the_bank.exercises:
+        variants = {}
+        for v in kept[ex.id]:
+            variants.setdefault(v.key, v)
+        out[ex.id] = (ex, list(variants.values()))
+    return out
