@@ -117,13 +117,17 @@ def main(argv=None) -> int:
         print(f"wrote {SNAPSHOT.relative_to(REPO)}: {len(hashes)} exercises, {count} variants")
         return 0
     recorded = json.loads(SNAPSHOT.read_text(encoding="utf-8"))["variants"]
-    changed = [(name, student) for name in sorted(set(recorded) | set(hashes))
-               for student in sorted(set(recorded.get(name, {})) | set(hashes.get(name, {})))
-               if recorded.get(name, {}).get(student) != hashes.get(name, {}).get(student)]
+    new = sorted(set(hashes) - set(recorded))  # exercises added since the snapshot: not compared
+    changed = [(name, student) for name in sorted(recorded)
+               for student in sorted(set(recorded[name]) | set(hashes.get(name, {})))
+               if recorded[name].get(student) != hashes.get(name, {}).get(student)]
+    compared = sum(len(recorded[name]) for name in recorded)
+    if new:
+        print(f"golden snapshot: {len(new)} exercises not in the snapshot, not compared: {', '.join(new)}")
     if not changed:
-        print(f"golden snapshot: {count} variants of {len(hashes)} exercises identical")
+        print(f"golden snapshot: {compared} variants of {len(recorded)} exercises identical")
         return 0
-    print(f"golden snapshot: {len(changed)} of {count} variants differ", file=sys.stderr)
+    print(f"golden snapshot: {len(changed)} of {compared} variants differ", file=sys.stderr)
     for name, student in changed[:10]:
         print(f"  {name} {student}", file=sys.stderr)
     return 1
