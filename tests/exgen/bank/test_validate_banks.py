@@ -1,26 +1,36 @@
-"""Every shipped bank passes `exgen validate --samples 500` (issue 3's acceptance): every
-exercise accepts all 500 samples, with 0 oracle disagreements and 0 errors in its kind."""
+"""Every shipped bank passes `exgen validate`: every exercise accepts every sample, with 0 oracle
+disagreements and 0 errors in its kind; 120 samples in the default run, 500 (issue 3's
+acceptance, `exgen validate --samples 500`) in the slow one."""
 
 from __future__ import annotations
 
+import os
+
 import pytest
 
-from shipped import SHIPPED, VALIDATE_SAMPLES
+from shipped import FULL_VALIDATE_SAMPLES, SHIPPED, VALIDATE_SAMPLES
 
 
-@pytest.mark.parametrize("bank", SHIPPED)
-def test_shipped_bank_passes_validate_with_500_samples(validated, bank):
-    report = validated(bank)
-    assert report.samples == VALIDATE_SAMPLES and report.exercises
+def _assert_passes(report, samples):
+    assert report.samples == samples and report.exercises
     for e in report.exercises:
         detail = f"{e.bank}/{e.exercise}: {e.problems} {e.errors} {e.oracle_examples} {e.unsatisfied}"
         assert e.oracle_failures == 0, detail
         assert not e.errors, detail
-        assert not e.unsatisfied and e.accepted == VALIDATE_SAMPLES, detail
+        assert not e.unsatisfied and e.accepted == samples, detail
     assert report.ok, report.text()
 
 
-def test_the_shipped_banks_are_the_ones_validated():
-    from exgen.bank import shipped_banks
+@pytest.mark.parametrize("bank", SHIPPED)
+def test_shipped_bank_passes_validate(validated, bank):
+    _assert_passes(validated(bank), VALIDATE_SAMPLES)
 
-    assert sorted(p.stem for p in shipped_banks()) == sorted(SHIPPED)
+
+@pytest.mark.slow
+def test_shipped_banks_pass_validate_with_500_samples():
+    from exgen.bank import shipped_banks
+    from exgen.commands.validate import validate
+
+    report = validate(shipped_banks(), samples=FULL_VALIDATE_SAMPLES, jobs=min(2, os.cpu_count() or 1),
+                      progress=False)
+    _assert_passes(report, FULL_VALIDATE_SAMPLES)

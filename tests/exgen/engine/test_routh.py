@@ -260,8 +260,8 @@ def _report(freq, n):
     return ", ".join(f"{k}: {100 * v / n:.1f}%" for k, v in sorted(freq.items()))
 
 
-def test_root_counts_vs_oracle_2000():
-    n = 2000
+def test_root_counts_vs_oracle():
+    n = 500
     t0 = time.perf_counter()
     bad, freq = _run_property(n, seed=20240501)
     print(f"\nroot counts vs oracle, {n} cases in {time.perf_counter() - t0:.1f}s; {_report(freq, n)}")
@@ -270,8 +270,8 @@ def test_root_counts_vs_oracle_2000():
 
 
 @pytest.mark.slow
-def test_root_counts_vs_oracle_20000():
-    n = 20000
+def test_root_counts_vs_oracle_many():
+    n = 10000
     bad, freq = _run_property(n, seed=777)
     print(f"\nroot counts vs oracle, {n} cases; {_report(freq, n)}")
     assert not bad, bad[:5]

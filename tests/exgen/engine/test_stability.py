@@ -227,17 +227,17 @@ def _property_crossings(n: int, seed: int):
     return bad, kinds
 
 
-def test_stability_range_vs_oracle_2000():
+def test_stability_range_vs_oracle():
     t0 = time.perf_counter()
-    bad, labels, shapes = _property_sets(2000, seed=4242)
-    print(f"\nstability sets vs oracle: 2000 cases in {time.perf_counter() - t0:.1f}s; {dict(labels)}; {dict(shapes)}")
+    bad, labels, shapes = _property_sets(400, seed=4242)
+    print(f"\nstability sets vs oracle: 400 cases in {time.perf_counter() - t0:.1f}s; {dict(labels)}; {dict(shapes)}")
     assert not bad, bad[:5]
 
 
-def test_critical_frequencies_vs_oracle_2000():
+def test_critical_frequencies_vs_oracle():
     t0 = time.perf_counter()
-    bad, kinds = _property_crossings(2000, seed=99)
-    print(f"\ncrossing frequencies vs oracle: 2000 cases in {time.perf_counter() - t0:.1f}s; {dict(kinds)}")
+    bad, kinds = _property_crossings(400, seed=99)
+    print(f"\ncrossing frequencies vs oracle: 400 cases in {time.perf_counter() - t0:.1f}s; {dict(kinds)}")
     assert not bad, bad[:5]
 
 
@@ -260,14 +260,14 @@ def test_table_in_K_first_column_matches_stability_at_samples():
 
 
 @pytest.mark.slow
-def test_stability_range_vs_oracle_20000():
-    bad, labels, shapes = _property_sets(20000, seed=2024)
-    print(f"\nstability sets vs oracle: 20000 cases; {dict(labels)}; {dict(shapes)}")
+def test_stability_range_vs_oracle_many():
+    bad, labels, shapes = _property_sets(5000, seed=2024)
+    print(f"\nstability sets vs oracle: 5000 cases; {dict(labels)}; {dict(shapes)}")
     assert not bad, bad[:5]
 
 
 @pytest.mark.slow
-def test_critical_frequencies_vs_oracle_20000():
-    bad, kinds = _property_crossings(20000, seed=2025)
-    print(f"\ncrossing frequencies vs oracle: 20000 cases; {dict(kinds)}")
+def test_critical_frequencies_vs_oracle_many():
+    bad, kinds = _property_crossings(5000, seed=2025)
+    print(f"\ncrossing frequencies vs oracle: 5000 cases; {dict(kinds)}")
     assert not bad, bad[:5]

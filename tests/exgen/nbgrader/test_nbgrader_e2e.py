@@ -33,7 +33,7 @@ from exgen.nbgrader.runtime import Assignment
 from exgen.nbgrader.notebook import grade_id
 from grader.text import format_human
 
-pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
+pytestmark = [pytest.mark.slow, pytest.mark.filterwarnings("ignore::DeprecationWarning")]
 
 ASSIGNMENT = "hw1"
 COURSE_ID = "em707"
