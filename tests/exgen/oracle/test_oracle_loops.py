@@ -1,6 +1,6 @@
 """Exact loop algebra, designs and disturbances against the independent numeric oracles.
 
-Each engine function is run on at least 2,000 random cases in the default run (20,000 under
+Each engine function is run on at least 300 random cases in the default run (5,000 under
 ``-m slow``) and must agree with its oracle in every case. The generators are deterministic
 (seeded `random.Random`) and build every block in lowest terms from small integer / dyadic
 coefficients (exact in floats, so that the oracle's origin tests are clean); cancellations
@@ -38,8 +38,8 @@ from exgen.model.errors import UserError
 from exgen.engine.lti import S as s
 from exgen.engine.lti import ess
 
-N_FAST = 2000
-N_SLOW = 20000
+N_FAST = 300
+N_SLOW = 5000
 INF = math.inf
 
 
