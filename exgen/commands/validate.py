@@ -22,7 +22,8 @@ from typing import Any, Sequence
 
 from exgen.bank import Bank, Exercise, SetRecipe, load_any, shipped_banks
 from exgen.model.errors import UserError
-from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_variant, value_text
+from exgen.sampling import DrawStats, Unsatisfiable, canonical, draw_variant, value_text
+from exgen.sampling.filters import _numbers
 
 VALIDATION_SEED = "validate"
 DEFAULT_SAMPLES = 200
