@@ -245,7 +245,7 @@ def test_ess_dcgain_confirmed_by_simulation():
     """The oracle's limits (dcgain approach) agree with long simulations on a few loops."""
     rng = random.Random(11)
     done = 0
-    ctl = oracle._lp_ctl()
+    ctl = oracle.python_control()
     while done < 12:
         g, h, f, inp = rand_loop(rng)
         o = oracle.oracle_ess(g, h, None, inp)
@@ -687,10 +687,14 @@ def test_large_gain_vs_oracle_slow():
 def test_oracle_shares_no_code_with_the_exact_path():
     import ast
     import inspect
+    from pathlib import Path
 
-    tree = ast.parse(inspect.getsource(oracle))
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom):
-            assert not (node.module or "").startswith("exgen"), node.module
-        elif isinstance(node, ast.Import):
-            assert not any(a.name.startswith("exgen") for a in node.names)
+    package = Path(inspect.getfile(oracle)).parent
+    for path in sorted(package.glob("*.py")):  # every module of the package
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                assert node.level <= 1, (path.name, node.module)  # relative: only its own package
+                assert not (node.module or "").startswith("exgen"), node.module
+            elif isinstance(node, ast.Import):
+                assert not any(a.name.startswith("exgen") for a in node.names)
