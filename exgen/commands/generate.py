@@ -512,8 +512,10 @@ def generate(
     fmts = tuple(_split_list(formats)) or DEFAULT_FORMATS
     renderers = _renderers(fmts)
     langs = tuple(_split_list(languages)) or recipe.languages
-    if "pdf" in fmts and hasattr(renderers["pdf"], "find_engine"):
-        renderers["pdf"].find_engine()  # before anything is drawn or written
+    needs = {fmt: renderers[fmt].NEEDS for fmt in fmts}
+    for fmt in fmts:
+        if needs[fmt].preflight is not None:
+            needs[fmt].preflight()  # before anything is drawn or written
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise UserError(f"--out: {display_path(out)} is a file, expected a folder")
@@ -539,15 +541,15 @@ def generate(
     started = time.perf_counter()
     pset, reports = build_problem_set(recipe, roster, course_seed, languages=langs, jobs=jobs, progress=progress)
     timings = {"draw": time.perf_counter() - started}
-    moodle_pset = None
-    if "moodle" in fmts:
-        # Moodle gets N pre-generated variants per exercise (pseudo-students v001..), as R/exams
-        # does; students then draw one at random inside Moodle.
+    variants_pset = None
+    if any(n.variants for n in needs.values()):
+        # N pre-generated variants per exercise (pseudo-students v001..), as R/exams does for
+        # Moodle; students then draw one at random inside it.
         if not isinstance(variants, int) or variants < 1:
             raise UserError(f"--variants: expected a positive number, got {variants}")
         width = max(3, len(str(variants)))
         pool_ids = [Student(id=f"v{i:0{width}d}") for i in range(1, variants + 1)]
-        moodle_pset, _ = build_problem_set(recipe, pool_ids, course_seed, languages=langs, jobs=jobs,
+        variants_pset, _ = build_problem_set(recipe, pool_ids, course_seed, languages=langs, jobs=jobs,
                                            progress=progress)
 
     summary = Summary(
@@ -573,11 +575,11 @@ def generate(
         nonlocal pool
         module = renderers[fmt]
         started = time.perf_counter()
-        if fmt == "moodle":
-            written = module.write(moodle_pset, out)
-        elif fmt == "pdf" and jobs > 1:
+        if needs[fmt].variants:
+            written = module.write(variants_pset, out)
+        elif needs[fmt].jobs and jobs > 1:
             written = module.write(pset, out, jobs=jobs)
-        elif jobs > 1 and fmt not in WHOLE_SET_FORMATS and len(pset.sheets) > 1:
+        elif jobs > 1 and not needs[fmt].whole_set and len(pset.sheets) > 1:
             if pool is None:
                 pool = _render_pool(pset, [], jobs)
             written = _render_in_chunks(pool, fmt, module, pset, out, jobs)
@@ -588,7 +590,7 @@ def generate(
 
     try:
         done: set[str] = set()
-        if jobs > 1 and FIGURE_FORMATS.intersection(fmts) and len(pset.sheets) > 1:
+        if jobs > 1 and any(n.figures for n in needs.values()) and len(pset.sheets) > 1:
             # the figures of md, tex and pdf first, each distinct picture once, split across
             # the workers; the renderers then find them on disk (fingerprints match)
             from exgen.render import plots
@@ -599,7 +601,7 @@ def generate(
             futures = [pool.submit(_draw_figures, k, jobs) for k in range(jobs)]
             # meanwhile, here: the formats written whole that show no figure (the key)
             for fmt in fmts:
-                if fmt in WHOLE_SET_FORMATS and fmt not in FIGURE_FORMATS and fmt != "moodle":
+                if needs[fmt].whole_set and not needs[fmt].figures and not needs[fmt].variants:
                     write_format(fmt)
                     done.add(fmt)
             for fut in futures:
@@ -615,15 +617,9 @@ def generate(
     return summary
 
 
-# Formats written as one file for the whole set (never split across workers); pdf has its own
-# `jobs`. The others write one file per student (and per student's figure), so they render
-# in parallel on chunks of students, byte for byte as one call would.
-WHOLE_SET_FORMATS = frozenset({"json", "pdf", "moodle"})
-
-
-# Formats that show figures (drawn by exgen.render.plots before they are rendered, with --jobs).
-FIGURE_FORMATS = frozenset({"md", "tex", "pdf"})
-
+# A format not written for the whole set (its NEEDS) writes one file per student (and per
+# student's figure), so it renders in parallel on chunks of students, byte for byte as one
+# call would.
 _RENDER: dict[str, Any] = {}
 
 

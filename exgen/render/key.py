@@ -14,10 +14,12 @@ from pathlib import Path
 from typing import Any
 
 from exgen.render.common import atomic_write_text, json_number, languages, pick, question_id
+from exgen.render.needs import Needs
 from exgen.model.variant import ProblemSet
 
 FORMAT = "exgen-key"
 VERSION = 1
+NEEDS = Needs(whole_set=True)
 
 
 def build(pset: ProblemSet) -> dict[str, Any]:

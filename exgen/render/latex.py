@@ -15,23 +15,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from exgen.model.errors import UserError
 from exgen.render import plots
-from exgen.render.common import (
-    atomic_write_text,
-    figure_by_name,
-    format_points,
-    label,
-    languages,
-    pick,
-    question_id,
-    question_letter,
-    safe_stem,
-    statement_figures,
-    student_title,
-)
+from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
+                                 question_id, question_letter, safe_stem, statement_figures,
+                                 student_title)
+from exgen.render.needs import Needs
+from exgen.render.sheets import SHEETS, sheet_lines
 from exgen.render.richtext import escape_latex, inline_latex, latex_math, to_latex
 from exgen.model.variant import Figure, ProblemSet, StudentSheet, Table, Variant
+
+NEEDS = Needs(figures=True)
 
 FIGURE_WIDTH = r"0.6\linewidth"
 NOTE_WIDTH = "5.2cm"
@@ -150,51 +143,39 @@ def _question(variant: Variant, q, index: int, lang: str) -> str:
     return r"\textbf{(" + question_letter(index) + ")} " + prompt + " " + tail
 
 
+class _Latex:
+    """The pieces of a sheet in LaTeX (see exgen.render.sheets)."""
+
+    header = staticmethod(_header)
+    statement = staticmethod(_statement)
+    question = staticmethod(_question)
+    escape = staticmethod(escape_latex)
+    inline = staticmethod(inline_latex)
+    block = staticmethod(to_latex)
+    table = staticmethod(table_latex)
+    figure = staticmethod(_figure_latex)
+
+    @staticmethod
+    def heading(text: str, level: int) -> str:
+        return "\\" + "sub" * level + "section*{" + text + "}"
+
+    @staticmethod
+    def answer(solution: str, lang: str) -> str:
+        return r"\textit{" + escape_latex(label(lang, "answer")) + ":} " + solution
+
+    @staticmethod
+    def verified(checks: str, lang: str) -> str:
+        return r"{\small\textit{" + escape_latex(label(lang, "verified")) + ":} " + checks + "}"
+
+
 def _document(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> str:
-    langs = languages(pset)
     out = [
         f"% exgen: set {pset.id}, student {sheet.student.id}, {which}, {lang}".replace("\n", " "),
         preamble(lang),
         r"\begin{document}",
         "",
     ]
-    out += _header(pset, sheet, lang, which) + [""]
-    for number, variant in enumerate(sheet.variants, 1):
-        try:
-            out += _statement(sheet, variant, number, lang, langs)
-            if which == "problems":
-                for index, q in enumerate(variant.questions):
-                    out += [_question(variant, q, index, lang), ""]
-                continue
-            out += [r"\subsection*{" + escape_latex(label(lang, "answers")) + "}", ""]
-            for index, q in enumerate(variant.questions):
-                out += [_question(variant, q, index, lang), ""]
-                solution = to_latex(pick(q.solution, lang))
-                if solution:
-                    out += [r"\textit{" + escape_latex(label(lang, "answer")) + ":} " + solution, ""]
-            if variant.steps:
-                out += [r"\subsection*{" + escape_latex(label(lang, "steps")) + "}", ""]
-            for step in variant.steps:
-                title = inline_latex(pick(step.title, lang))
-                if title:
-                    out += [r"\subsubsection*{" + title + "}", ""]
-                body = to_latex(pick(step.body, lang))
-                if body:
-                    out += [body, ""]
-                if step.table is not None:
-                    out += [table_latex(step.table, lang), ""]
-                figure = figure_by_name(variant, step.figure) if step.figure else None
-                if figure is not None:
-                    out += [_figure_latex(sheet, variant, figure, lang, langs), ""]
-            if variant.checks:
-                checks = "; ".join(
-                    escape_latex(c.name) + (f" ({escape_latex(c.detail)})" if c.detail else "")
-                    for c in variant.checks
-                )
-                out += [r"{\small\textit{" + escape_latex(label(lang, "verified")) + ":} "
-                        + checks + "}", ""]
-        except UserError as err:
-            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
+    out += sheet_lines(_Latex, pset, sheet, lang, which)
     out += [r"\end{document}"]
     return "\n".join(out) + "\n"
 
@@ -211,7 +192,7 @@ def tex_paths(pset: ProblemSet, out_dir: Path) -> list[Path]:
         out_dir / lang / "tex" / f"{safe_stem(sheet.student.id)}-{which}.tex"
         for lang in languages(pset)
         for sheet in pset.sheets
-        for which in ("problems", "solutions")
+        for which in SHEETS
     ]
 
 
@@ -221,7 +202,7 @@ def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
     for lang in languages(pset):
         for sheet in pset.sheets:
             stem = safe_stem(sheet.student.id)
-            for which in ("problems", "solutions"):
+            for which in SHEETS:
                 path = out_dir / lang / "tex" / f"{stem}-{which}.tex"
                 written.append(atomic_write_text(path, _document(pset, sheet, lang, which)))
     return written

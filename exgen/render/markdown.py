@@ -11,23 +11,16 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from exgen.model.errors import UserError
 from exgen.render import plots
-from exgen.render.common import (
-    atomic_write_text,
-    figure_by_name,
-    format_points,
-    label,
-    languages,
-    pick,
-    question_id,
-    question_letter,
-    safe_stem,
-    statement_figures,
-    student_title,
-)
+from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
+                                 question_id, question_letter, safe_stem, statement_figures,
+                                 student_title)
+from exgen.render.needs import Needs
+from exgen.render.sheets import SHEETS, sheet_lines
 from exgen.render.richtext import inline_markdown, markdown_cell, to_markdown
 from exgen.model.variant import Figure, ProblemSet, StudentSheet, Table, Variant
+
+NEEDS = Needs(figures=True)
 
 _MD_SPECIALS = re.compile(r"([\\`*_\[\]<>#|$])")
 
@@ -121,70 +114,51 @@ def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[s
     return out
 
 
-def _question_tag(variant: Variant, q, index: int) -> str:
-    return f"**({question_letter(index)})**"
+def question_markdown(question, index: int, lang: str) -> str:
+    """`**(a)** prompt`: a question's letter and prompt (a prompt that opens with a list or
+    display math goes on the lines below); each sheet adds its own tail."""
+    return _prefixed(f"**({question_letter(index)})**", to_markdown(pick(question.prompt, lang)))
 
 
-def _problems(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
-    langs = languages(pset)
-    out = _header(pset, sheet, lang, "problems") + [""]
-    for number, variant in enumerate(sheet.variants, 1):
-        try:
-            out += _statement(sheet, variant, number, lang, langs)
-            for index, q in enumerate(variant.questions):
-                prompt = to_markdown(pick(q.prompt, lang))
-                tail = f"*({format_points(q.points, lang)} · `{question_id(variant, q)}`)*"
-                out += [_prefixed(_question_tag(variant, q, index), prompt) + " " + tail, ""]
-        except UserError as err:
-            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
-    return "\n".join(out).rstrip("\n") + "\n"
+class _Markdown:
+    """The pieces of a sheet in Markdown (see exgen.render.sheets)."""
+
+    header = staticmethod(_header)
+    statement = staticmethod(_statement)
+    escape = staticmethod(md_escape)
+    inline = staticmethod(inline_markdown)
+    block = staticmethod(to_markdown)
+    table = staticmethod(table_markdown)
+    figure = staticmethod(_figure_markdown)
+
+    @staticmethod
+    def question(variant: Variant, q, index: int, lang: str) -> str:
+        tail = f"*({format_points(q.points, lang)} · `{question_id(variant, q)}`)*"
+        return question_markdown(q, index, lang) + " " + tail
+
+    @staticmethod
+    def heading(text: str, level: int) -> str:
+        return f"{'#' * (level + 2)} {text}"
+
+    @staticmethod
+    def answer(solution: str, lang: str) -> str:
+        return _prefixed(f"*{label(lang, 'answer')}:*", solution)
+
+    @staticmethod
+    def verified(checks: str, lang: str) -> str:
+        return f"*{label(lang, 'verified')}:* {checks}"
 
 
-def _solutions(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
-    langs = languages(pset)
-    out = _header(pset, sheet, lang, "solutions") + [""]
-    for number, variant in enumerate(sheet.variants, 1):
-        try:
-            out += _statement(sheet, variant, number, lang, langs)
-            out += [f"### {label(lang, 'answers')}", ""]
-            for index, q in enumerate(variant.questions):
-                prompt = to_markdown(pick(q.prompt, lang))
-                tail = f"*({format_points(q.points, lang)} · `{question_id(variant, q)}`)*"
-                out += [_prefixed(_question_tag(variant, q, index), prompt) + " " + tail, ""]
-                solution = to_markdown(pick(q.solution, lang))
-                if solution:
-                    out += [_prefixed(f"*{label(lang, 'answer')}:*", solution), ""]
-            if variant.steps:
-                out += [f"### {label(lang, 'steps')}", ""]
-            for step in variant.steps:
-                title = inline_markdown(pick(step.title, lang))
-                if title:
-                    out += [f"#### {title}", ""]
-                body = to_markdown(pick(step.body, lang))
-                if body:
-                    out += [body, ""]
-                if step.table is not None:
-                    out += [table_markdown(step.table, lang), ""]
-                figure = figure_by_name(variant, step.figure) if step.figure else None
-                if figure is not None:
-                    out += [_figure_markdown(sheet, variant, figure, lang, langs), ""]
-            if variant.checks:
-                checks = "; ".join(
-                    f"{md_escape(c.name)} ({md_escape(c.detail)})" if c.detail else md_escape(c.name)
-                    for c in variant.checks
-                )
-                out += [f"*{label(lang, 'verified')}:* {checks}", ""]
-        except UserError as err:
-            raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
-    return "\n".join(out).rstrip("\n") + "\n"
+def _sheet(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> str:
+    return "\n".join(sheet_lines(_Markdown, pset, sheet, lang, which)).rstrip("\n") + "\n"
 
 
 def render_problems(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
-    return _problems(pset, sheet, lang)
+    return _sheet(pset, sheet, lang, "problems")
 
 
 def render_solutions(pset: ProblemSet, sheet: StudentSheet, lang: str) -> str:
-    return _solutions(pset, sheet, lang)
+    return _sheet(pset, sheet, lang, "solutions")
 
 
 def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
@@ -193,8 +167,7 @@ def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
     for lang in languages(pset):
         for sheet in pset.sheets:
             stem = safe_stem(sheet.student.id)
-            written.append(atomic_write_text(out_dir / lang / "problems" / f"{stem}.md",
-                                             _problems(pset, sheet, lang)))
-            written.append(atomic_write_text(out_dir / lang / "solutions" / f"{stem}.md",
-                                             _solutions(pset, sheet, lang)))
+            for which in SHEETS:
+                written.append(atomic_write_text(out_dir / lang / which / f"{stem}.md",
+                                                 _sheet(pset, sheet, lang, which)))
     return written

@@ -32,10 +32,13 @@ import sympy
 
 from exgen.render import plots
 from exgen.render.common import atomic_write_text, label, languages, pick
+from exgen.render.needs import Needs
 from exgen.render.richtext import Node, parse_blocks, parse_inline
 from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
 
 # Characters with a meaning inside a Cloze field: escaped with a backslash in answers/feedback.
+NEEDS = Needs(whole_set=True, variants=True)
+
 _CLOZE_SPECIAL = re.compile(r"([}#~/\"\\=])")
 _INFINITY_WORDS = ("oo", "inf", "∞", "infinity", "infinito")
 

@@ -29,8 +29,11 @@ from exgen.render.common import (
     statement_figures,
 )
 from exgen.render.markdown import _header, statement_blocks
+from exgen.render.needs import Needs
 from exgen.render.richtext import inline_markdown, to_markdown
 from exgen.model.variant import ProblemSet, StudentSheet
+
+NEEDS = Needs()
 
 NBFORMAT_MINOR = 5
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}

@@ -25,6 +25,7 @@ from pathlib import Path
 
 from exgen.model.errors import UserError
 from exgen.render import latex
+from exgen.render.needs import Needs
 from exgen.model.variant import ProblemSet
 
 ENGINE = "pdflatex"
@@ -46,6 +47,9 @@ def find_engine() -> str:
             "or use --format tex and compile the .tex files yourself"
         )
     return exe
+
+
+NEEDS = Needs(whole_set=True, figures=True, jobs=True, preflight=find_engine)
 
 
 def _tex_error(log: str, output: str) -> str:

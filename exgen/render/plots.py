@@ -19,7 +19,7 @@ so `--format md,tex,ipynb` draws each figure once, and students whose figures ar
 
 Speed: a picture is a background (axes, grid, ticks and their labels, axis labels) that depends
 only on its `layout` — round limits, so that a class's pictures share a few hundred — drawn once
-per canvas and restored, with the data drawn on top (`_Canvas`). `split` shares the pictures
+per canvas and restored, with the data drawn on top (`Canvas`). `split` shares the pictures
 among parallel `draw`s keeping each background in one of them.
 """
 
@@ -254,7 +254,7 @@ def _pole_zero_layout(data: dict, lang: str, safe: bool) -> Layout:
 
 def layout(figure: Figure, lang: str, safe: bool = False) -> Layout:
     """The background of the picture of `figure` in `lang`: a pure function of the figure's
-    data and language. `safe`: labels drawn as plain text (see `_Canvas.png`)."""
+    data and language. `safe`: labels drawn as plain text (see `Canvas.png`)."""
     if figure.kind == "response":
         return _response_layout(figure.data or {}, lang, safe)
     if figure.kind == "pole-zero":
@@ -295,7 +295,7 @@ def split(groups, parts: int) -> list[list]:
 # ---------------------------------------------------------------------------- drawing
 
 
-class _Canvas:
+class Canvas:
     """One matplotlib Figure and Axes per kind of picture, reused for every picture of a run,
     and the backgrounds drawn so far (the last few, by layout).
 
@@ -620,7 +620,7 @@ def plan(pset: ProblemSet, out_dir: Path, figures=None) -> list[tuple[str, Figur
     return list(groups.values())
 
 
-def draw(groups, canvas: _Canvas | None = None) -> None:
+def draw(groups, canvas: Canvas | None = None) -> None:
     """Write each group's PNG to its paths, drawing it only when some path lacks it (a PNG
     whose fingerprint matches is kept as it is)."""
     own = canvas is None
@@ -631,7 +631,7 @@ def draw(groups, canvas: _Canvas | None = None) -> None:
             if not stale:
                 continue
             if canvas is None:
-                canvas = _Canvas()
+                canvas = Canvas()
             png = canvas.png(figure, lang, fingerprint)
             for path in stale:
                 atomic_write_bytes(path, png)

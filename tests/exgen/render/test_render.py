@@ -361,7 +361,7 @@ def test_a_picture_does_not_depend_on_the_pictures_drawn_before_it_in_the_same_c
     # the canvas reuses one Axes per kind of figure: limits, aspect, colours and labels of
     # one picture must not leak into the next
     figures = [_ess(3).figures[0], _pd(1).figures[0], _ess(7).figures[0], _pd(4).figures[0]]
-    canvas = plots._Canvas()
+    canvas = plots.Canvas()
     try:
         in_a_row = [canvas.png(f, "en", "fp") for f in figures]
         backwards = [canvas.png(f, "en", "fp") for f in reversed(figures)][::-1]
@@ -369,7 +369,7 @@ def test_a_picture_does_not_depend_on_the_pictures_drawn_before_it_in_the_same_c
         canvas.close()
     alone = []
     for f in figures:
-        fresh = plots._Canvas()
+        fresh = plots.Canvas()
         try:
             alone.append(fresh.png(f, "en", "fp"))
         finally:
@@ -470,7 +470,7 @@ def test_png_is_an_rgb_png_with_its_fingerprint_and_density():
 
     from PIL import Image
 
-    canvas = plots._Canvas()
+    canvas = plots.Canvas()
     try:
         data = canvas.png(_ess(3).figures[0], "en", "f" * 64)
     finally:
@@ -489,13 +489,13 @@ def test_a_label_mathtext_cannot_read_is_drawn_as_plain_text_and_leaks_into_noth
     data["series"] = [dict(data["series"][1], label="$\\frac{a$")]
     bad = Figure(good.name, good.kind, data, good.caption)
     assert plots.layout(bad, "en", safe=True).xlabel == "t (s)"  # every label, plain
-    canvas = plots._Canvas()
+    canvas = plots.Canvas()
     try:
         in_a_row = [canvas.png(f, "en", "fp") for f in (good, bad, good, bad)]
     finally:
         canvas.close()
     assert in_a_row[0] == in_a_row[2] != in_a_row[1] == in_a_row[3]
-    fresh = plots._Canvas()
+    fresh = plots.Canvas()
     try:
         assert fresh.png(bad, "en", "fp") == in_a_row[1]
     finally:
@@ -504,7 +504,7 @@ def test_a_label_mathtext_cannot_read_is_drawn_as_plain_text_and_leaks_into_noth
 
 def test_a_background_drawn_again_is_the_same_pixels():
     figures = [_ess(3).figures[0], _pd(1).figures[0], _ess(9).figures[0], _pd(2).figures[0]]
-    many, one = plots._Canvas(), plots._Canvas()
+    many, one = plots.Canvas(), plots.Canvas()
     one.KEEP = 1  # every background is drawn again when it comes back
     try:
         kept = [many.png(f, "en", "fp") for f in figures + figures]
