@@ -45,7 +45,8 @@ def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
     from grader.compare import evaluate
 
     from exgen.bank import load_set
-    from exgen.nbgrader.runtime import DATA_FILE, Assignment
+    from exgen.nbgrader.interface import DATA_FILE
+    from exgen.nbgrader.runtime import Assignment
 
     # the kernel loads these files without the schema checks: check them here, once
     load_set(folder / json.loads((folder / DATA_FILE).read_text(encoding="utf-8"))["set_file"])

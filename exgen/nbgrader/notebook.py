@@ -11,7 +11,7 @@ Writes, in the course folder ``DIR``:
   nbgrader copies them into every release and every autograded folder, overwriting a
   student's copy.
 
-The notebook (see exgen.nbgrader.runtime for what its cells call):
+The notebook (see exgen.nbgrader.interface for what its cells call):
 
 1. a read-only introduction; an editable cell ``STUDENT_ID = ""``;
 2. a locked setup cell that resolves the student and shows who is graded;
@@ -28,7 +28,6 @@ Same set, seed and language give the same bytes (cell ids are derived from quest
 from __future__ import annotations
 
 import hashlib
-import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,11 +36,11 @@ import yaml
 
 from exgen.bank import SetRecipe
 from exgen.model.errors import UserError
-from exgen.nbgrader.runtime import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, variable_name
+from exgen.nbgrader.interface import (DATA_FILE, ID_VARIABLE, SET_FILE, assignment_data, data_text, setup_source,
+                                      show_source, solution_source, test_source, variable_name)
 from exgen.render.common import (atomic_write_bytes, atomic_write_text, json_number, pick, question_id,
                                  question_letter)
 
-SET_FILE = "exgen_set.yaml"
 CELL_TIMEOUT = 120  # s per cell: drawing a variant and a cold SymPy cache on a loaded machine
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
 _GRADE_ID = re.compile(r"[^A-Za-z0-9_-]+")
@@ -174,22 +173,17 @@ def build_notebook(recipe: SetRecipe, questions: list[QuestionCell], lang: str, 
 
     md(f"# {pick(recipe.title, lang)}\n\n{t['intro']}", "intro")
     code(t["id_cell"].format(var=ID_VARIABLE), "student-id")  # editable, no nbgrader metadata
-    code("from exgen.nbgrader.runtime import start, show, check\n\n"
-         f"hw = start(globals().get(\"{ID_VARIABLE}\", \"\"))", "setup", locked=True)
+    code(setup_source(), "setup", locked=True)
     by_exercise: dict[str, list[QuestionCell]] = {}
     for q in questions:
         by_exercise.setdefault(q.exercise, []).append(q)
     for entry in recipe.entries:
         eid = entry.exercise.spec.id
-        code(f"from exgen.nbgrader.runtime import show\n\nshow({json.dumps(eid)})", grade_id("show", eid), locked=True)
+        code(show_source(eid), grade_id("show", eid), locked=True)
         for index, q in enumerate(by_exercise.get(eid, ())):
             head = f"# ({question_letter(index)}) " + t["answer"].format(var=q.variable, example=_example(q, lang))
-            answer = (f"{head}\n### BEGIN SOLUTION\nfrom exgen.nbgrader.runtime import solution\n\n"
-                      f"{q.variable} = solution({json.dumps(q.qid)})\n### END SOLUTION\n\n"
-                      f"check({json.dumps(q.qid)})")
-            code(answer, grade_id("answer", q.qid), solution=True)
-            test = f"from exgen.nbgrader.runtime import grade\n\ngrade({json.dumps(q.qid)})"
-            code(test, grade_id("test", q.qid), grade=True, locked=True, points=q.points)
+            code(f"{head}\n{solution_source(q.variable, q.qid)}", grade_id("answer", q.qid), solution=True)
+            code(test_source(q.qid), grade_id("test", q.qid), grade=True, locked=True, points=q.points)
     md(t["end"], "end")
     nb = v4.new_notebook(cells=cells)
     nb.nbformat_minor = 5
@@ -293,19 +287,17 @@ def write_files(folder: Path, name: str, recipe: SetRecipe, *, seed: str, lang: 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     set_text, banks = set_files(recipe)
-    data = {
-        "format": FORMAT, "version": VERSION, "assignment": name, "set": recipe.id,
-        "set_file": SET_FILE, "seed": seed, "lang": lang,
-        "questions": {q.qid: {"exercise": q.exercise, "variable": q.variable, "points": json_number(q.points)}
-                      for q in questions},
-    }
+    data = assignment_data(
+        assignment=name, set_id=recipe.id, seed=seed, lang=lang,
+        questions={q.qid: {"exercise": q.exercise, "variable": q.variable, "points": json_number(q.points)}
+                   for q in questions},
+    )
     nb = build_notebook(recipe, questions, lang, {})
     nbformat.validate(nb)
     _validate_nbgrader(nb)
     written = [atomic_write_text(folder / fname, text) for fname, text in sorted(banks.items())]
     written.append(atomic_write_text(folder / SET_FILE, set_text))
-    written.append(atomic_write_text(folder / DATA_FILE,
-                                     json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n"))
+    written.append(atomic_write_text(folder / DATA_FILE, data_text(data)))
     written.append(atomic_write_text(folder / f"{name}.ipynb", nbformat.writes(nb, version=4)))
     return written
 

@@ -35,11 +35,9 @@ from typing import Any
 
 from grader import notebook as gnb
 
-DATA_FILE = "exgen_assignment.json"
-FORMAT = "exgen-nbgrader"
-VERSION = 1
+from exgen.nbgrader.interface import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, is_assignment_data, variable_name
+
 ID_ENV_VARS = ("EXGEN_STUDENT_ID", "JUPYTERHUB_USER")
-ID_VARIABLE = "STUDENT_ID"  # the editable id cell's variable
 
 _LABELS = {
     "pt": {"student": "Aluno", "from": {"autograde": "pasta do nbgrader", "typed": "digitada",
@@ -59,13 +57,6 @@ _LABELS = {
 
 class AssignmentError(RuntimeError):
     """The assignment's data cannot be read (a missing or damaged data file)."""
-
-
-def variable_name(qid: str) -> str:
-    """The Python variable a question's answer goes in: ``notes-plant.gains`` ->
-    ``notes_plant_gains``."""
-    name = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in qid)
-    return name if name[:1].isalpha() else f"q_{name}"
 
 
 def _find_folder(folder: str | os.PathLike | None) -> Path:
@@ -109,7 +100,7 @@ class Assignment:
             raise AssignmentError(_LABELS["en"]["no_data"].format(name=DATA_FILE, folder=folder)) from None
         except (OSError, ValueError) as exc:
             raise AssignmentError(f"{path}: cannot be read ({exc})") from None
-        if not isinstance(data, dict) or data.get("format") != FORMAT or data.get("version") != VERSION:
+        if not is_assignment_data(data):
             raise AssignmentError(f"{path}: not an exgen assignment file (format {FORMAT} v{VERSION})")
         identity = gnb.resolve_student(student_id, assignment=data.get("assignment"), env_vars=ID_ENV_VARS,
                                        environ=environ, lang=data.get("lang", "en"))
@@ -167,9 +158,8 @@ class Assignment:
         return "\n".join(lines)
 
     def exercise_markdown(self, exercise: str) -> str:
-        from exgen.render.common import format_points, pick, question_id, question_letter
-        from exgen.render.markdown import _prefixed, statement_blocks
-        from exgen.render.richtext import to_markdown
+        from exgen.render.common import format_points, question_id
+        from exgen.render.markdown import question_markdown, statement_blocks
 
         variant = self.variant(exercise)
         lang = self.lang
@@ -181,7 +171,7 @@ class Assignment:
                 continue
             tail = (f" *({format_points(self.questions[qid]['points'], lang)}; "
                     f"{_LABELS[lang]['answer_in']} `{self.questions[qid]['variable']}`)*")
-            parts.append(_prefixed(f"**({question_letter(index)})**", to_markdown(pick(q.prompt, lang))) + tail)
+            parts.append(question_markdown(q, index, lang) + tail)
         return "\n\n".join(parts)
 
     def statement_figures_png(self, exercise: str) -> list[bytes]:
@@ -192,7 +182,7 @@ class Assignment:
             return []
         from exgen.render import plots
 
-        canvas = plots._Canvas()
+        canvas = plots.Canvas()
         try:
             return [canvas.png(f, self.lang, "") for f in figures]
         finally:

@@ -71,7 +71,7 @@ def test_notebook_cells_follow_the_nbgrader_schema(course):
     graded = []
     for cell, m in tests:
         # a test cell names its question and nothing else: no value, no notebook variable
-        found = re.fullmatch(r'from exgen\.nbruntime import grade\n\ngrade\("([A-Za-z0-9_.-]+)"\)', cell.source)
+        found = re.fullmatch(r'from exgen\.nbgrader\.runtime import grade\n\ngrade\("([A-Za-z0-9_.-]+)"\)', cell.source)
         assert found, cell.source
         qid = found.group(1)
         graded.append(qid)

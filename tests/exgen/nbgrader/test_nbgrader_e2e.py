@@ -126,9 +126,10 @@ def course(tmp_path_factory):
     _submit(course, "carol", release)
     # carol also hands in a grading library of her own, to be imported instead of ours
     fake = course / "submitted" / "carol" / ASSIGNMENT / "exgen"
-    fake.mkdir()
+    (fake / "nbgrader").mkdir(parents=True)
     (fake / "__init__.py").write_text("")
-    (fake / "nbruntime.py").write_text(
+    (fake / "nbgrader" / "__init__.py").write_text("")
+    (fake / "nbgrader" / "runtime.py").write_text(
         "def start(*a, **k): pass\ndef show(*a, **k): pass\ndef check(*a, **k): pass\n"
         "def grade(qid): return 1.0\n")
 
