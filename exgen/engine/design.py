@@ -302,21 +302,29 @@ def percent_overshoot(zeta: Any) -> sympy.Expr:
     return 100 * overshoot(zeta)
 
 
+def _zeta_and(zeta: Any, value: Any, name: str, *, value_first: bool = False) -> tuple[sympy.Expr, sympy.Expr]:
+    """(zeta, value), exact, with 0 < zeta < 1 and value > 0; ``value_first``: the value is
+    read and checked before zeta (the order in which the errors are reported)."""
+    args = [(zeta, "zeta", _check_open_unit), (value, name, _check_positive)]
+    if value_first:
+        args.reverse()
+    exact = [_exact(x, label) for x, label, _ in args]
+    for e, (_, label, check) in zip(exact, args):
+        check(e, label)
+    if value_first:
+        exact.reverse()
+    return exact[0], exact[1]
+
+
 def peak_time(zeta: Any, wn: Any) -> sympy.Expr:
     """tp = pi / (wn sqrt(1 - zeta^2)) (0 < zeta < 1, wn > 0)."""
-    zeta = _exact(zeta, "zeta")
-    wn = _exact(wn, "wn")
-    _check_open_unit(zeta, "zeta")
-    _check_positive(wn, "wn")
+    zeta, wn = _zeta_and(zeta, wn, "wn")
     return pi / (wn * sqrt(1 - zeta**2))
 
 
 def settling_time(zeta: Any, wn: Any) -> sympy.Expr:
     """2 % settling time by the course's approximation ts = 4 / (zeta wn) (0 < zeta < 1)."""
-    zeta = _exact(zeta, "zeta")
-    wn = _exact(wn, "wn")
-    _check_open_unit(zeta, "zeta")
-    _check_positive(wn, "wn")
+    zeta, wn = _zeta_and(zeta, wn, "wn")
     return 4 / (zeta * wn)
 
 
@@ -351,19 +359,13 @@ def zeta_from_overshoot(mp: Any, *, percent: bool = False) -> sympy.Expr:
 
 def wn_from_peak_time(tp: Any, zeta: Any) -> sympy.Expr:
     """wn = pi / (tp sqrt(1 - zeta^2))."""
-    tp = _exact(tp, "tp")
-    zeta = _exact(zeta, "zeta")
-    _check_positive(tp, "tp")
-    _check_open_unit(zeta, "zeta")
+    zeta, tp = _zeta_and(zeta, tp, "tp", value_first=True)
     return pi / (tp * sqrt(1 - zeta**2))
 
 
 def wn_from_settling_time(ts: Any, zeta: Any) -> sympy.Expr:
     """wn = 4 / (zeta ts) (the course's 2 % approximation)."""
-    ts = _exact(ts, "ts")
-    zeta = _exact(zeta, "zeta")
-    _check_positive(ts, "ts")
-    _check_open_unit(zeta, "zeta")
+    zeta, ts = _zeta_and(zeta, ts, "ts", value_first=True)
     return 4 / (zeta * ts)
 
 

@@ -27,7 +27,7 @@ import sympy
 from sympy import Symbol, oo
 
 from exgen.model.errors import UserError
-from exgen.engine.lti import TF, Reason, Stability, as_tf, display_poly, stability
+from exgen.engine.lti import TF, Reason, Stability, as_tf, display_poly, displayed, stability
 
 __all__ = [
     "INPUTS",
@@ -81,21 +81,11 @@ class DisturbanceResult:
         """The exact stability condition on the parameters (SymPy Boolean)."""
         return self.stability.condition
 
-    @cached_property
-    def Y_R(self) -> sympy.Expr:
-        return self.tf["r"].display()
-
-    @cached_property
-    def Y_Du(self) -> sympy.Expr:
-        return self.tf["du"].display()
-
-    @cached_property
-    def Y_Dy(self) -> sympy.Expr:
-        return self.tf["dy"].display()
-
-    @cached_property
-    def Y_Dn(self) -> sympy.Expr:
-        return self.tf["dn"].display()
+    # the transfer functions to Y, factored for display
+    Y_R = displayed(lambda d: d.tf["r"])
+    Y_Du = displayed(lambda d: d.tf["du"])
+    Y_Dy = displayed(lambda d: d.tf["dy"])
+    Y_Dn = displayed(lambda d: d.tf["dn"])
 
     @cached_property
     def characteristic_display(self) -> sympy.Expr:

@@ -34,9 +34,11 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Iterable
+from pathlib import Path
+from typing import Any, Callable, Iterable
 
 import sympy
+import yaml
 from sympy import Poly, Symbol, oo
 from sympy.core.exprtools import _keep_coeff
 
@@ -68,12 +70,6 @@ S = Symbol("s")
 
 #: unit inputs: name -> power k of R(s) = 1/s^k
 INPUTS = {"step": 1, "ramp": 2, "parabola": 3}
-
-_INPUT_NAMES = {
-    "step": ("degrau unitário", "unit step"),
-    "ramp": ("rampa unitária", "unit ramp"),
-    "parabola": ("parábola unitária (t²/2)", "unit parabola (t²/2)"),
-}
 
 
 # --------------------------------------------------------------------------------------------
@@ -698,6 +694,11 @@ def _input_tf(kind: str, s: Symbol) -> TF:
     return _MEMO.get(("input", s, k), lambda: TF(Poly(1, s), Poly(s**k, s)))
 
 
+def displayed(tf_of: Callable[[Any], TF]) -> cached_property:
+    """A cached property of a result: the transfer function ``tf_of(result)``, factored for display."""
+    return cached_property(lambda result: tf_of(result).display())
+
+
 @dataclass(frozen=True)
 class EssResult:
     """Steady-state analysis of the loop for one unit input.
@@ -734,29 +735,12 @@ class EssResult:
         return self.stability.condition
 
     # transfer functions, factored for display
-    @cached_property
-    def HG(self) -> sympy.Expr:
-        return self.loop.L.display()
-
-    @cached_property
-    def Y_R(self) -> sympy.Expr:
-        return self.loop.Y_R.display()
-
-    @cached_property
-    def Z_R(self) -> sympy.Expr:
-        return self.loop.Z_R.display()
-
-    @cached_property
-    def E_R(self) -> sympy.Expr:
-        return self.loop.E_R.display()
-
-    @cached_property
-    def Y_Rhat(self) -> sympy.Expr:
-        return self.loop.Y_Rhat.display()
-
-    @cached_property
-    def Ehat_Rhat(self) -> sympy.Expr:
-        return self.loop.Ehat_Rhat.display()
+    HG = displayed(lambda r: r.loop.L)
+    Y_R = displayed(lambda r: r.loop.Y_R)
+    Z_R = displayed(lambda r: r.loop.Z_R)
+    E_R = displayed(lambda r: r.loop.E_R)
+    Y_Rhat = displayed(lambda r: r.loop.Y_Rhat)
+    Ehat_Rhat = displayed(lambda r: r.loop.Ehat_Rhat)
 
     @cached_property
     def characteristic(self) -> sympy.Expr:
@@ -764,67 +748,33 @@ class EssResult:
         return display_poly(self.loop.delta)
 
 
-_SIGNAL = {
-    "e_ss": ("e(t) = r(t) − z(t)", "e(t) = r(t) − z(t)", "E(s)"),
-    "e_y_ss": ("ê(t) = r̂(t) − y(t)", "ê(t) = r̂(t) − y(t)", "Ê(s)"),
-    "y_ss": ("y(t)", "y(t)", "Y(s)"),
-}
+@functools.cache
+def _texts() -> dict:
+    with open(Path(__file__).with_suffix(".yaml"), encoding="utf-8") as f:
+        return yaml.safe_load(f)
+
+
+def _reason(section: str, key: str, code: str, **values) -> Reason:
+    """The Reason ``code`` with the texts at ``section.key``; a value given as {pt, en} is
+    picked per language."""
+    texts = _texts()[section][key]
+    return Reason(code, *(texts[lang].format(**{k: v[lang] if isinstance(v, dict) else v for k, v in values.items()})
+                          for lang in ("pt", "en")))
 
 
 def _stability_reason(st: Stability) -> Reason:
-    if st.verdict == "stable":
-        return Reason("stable", "malha fechada estável: todos os polos no semiplano esquerdo aberto",
-                      "closed loop stable: every pole in the open left half plane")
-    if st.verdict == "marginal":
-        return Reason("marginal",
-                      f"malha fechada marginalmente estável ({st.jw} polo(s) simples no eixo imaginário)",
-                      f"closed loop marginally stable ({st.jw} simple pole(s) on the imaginary axis)")
-    if st.verdict == "unstable":
-        if st.rhp is None:
-            return Reason("unstable", "malha fechada instável (primeira coluna de Routh com troca de sinal)",
-                          "closed loop unstable (sign change in the Routh first column)")
-        return Reason("unstable",
-                      f"malha fechada instável ({st.rhp} polo(s) no semiplano direito, {st.jw} no eixo imaginário)",
-                      f"closed loop unstable ({st.rhp} pole(s) in the right half plane, {st.jw} on the imaginary axis)")
-    if st.verdict == "not-stable":
-        return Reason("not-stable",
-                      "malha fechada nunca estável (para todo valor dos parâmetros há polo em s = 0 ou raízes simétricas / no eixo)",
-                      "closed loop never stable (for every parameter value there is a pole at s = 0 or a root pair symmetric about the origin / on the axis)")
-    return Reason("conditional",
-                  "parâmetros simbólicos: estabilidade depende das condições de Routh; valores supõem malha estável",
-                  "symbolic parameters: stability depends on the Routh conditions; values assume a stable loop")
+    if st.verdict == "unstable" and st.rhp is None:
+        return _reason("stability", "unstable-sign", "unstable")
+    if st.verdict in ("stable", "marginal", "unstable", "not-stable"):
+        return _reason("stability", st.verdict, st.verdict, jw=st.jw, rhp=st.rhp)
+    return _reason("stability", "conditional", "conditional")
 
 
 def _value_reason(name: str, code: str, value, kind: str, st: Stability) -> Reason:
-    sig_pt, sig_en, X = _SIGNAL[name]
-    inp_pt, inp_en = _INPUT_NAMES[kind]
-    assume_pt = " (supondo a malha estável)" if st.stable is None else ""
-    assume_en = " (assuming the loop is stable)" if st.stable is None else ""
-    if code == "final-value":
-        return Reason(code,
-                      f"teorema do valor final: lim s→0 s·{X} = {value}{assume_pt}",
-                      f"final value theorem: lim s→0 s·{X} = {value}{assume_en}")
-    if code == "unbounded":
-        return Reason(code,
-                      f"{sig_pt} cresce sem limite para {inp_pt}: s·{X} tem polo em s = 0{assume_pt}",
-                      f"{sig_en} grows without bound for a {inp_en}: s·{X} has a pole at s = 0{assume_en}")
-    if code == "unstable":
-        return Reason(code,
-                      f"malha fechada instável: {sig_pt} não converge (ilimitado); o teorema do valor final não se aplica",
-                      f"closed loop unstable: {sig_en} is unbounded; the final value theorem does not apply")
-    if code == "not-stable":
-        return Reason(code,
-                      f"malha fechada nunca estável: {sig_pt} não converge; o teorema do valor final não se aplica",
-                      f"closed loop never stable: {sig_en} does not settle; the final value theorem does not apply")
-    if code == "marginal":
-        return Reason(code,
-                      f"malha fechada marginalmente estável: {sig_pt} não converge (oscila); valor final indefinido",
-                      f"closed loop marginally stable: {sig_en} does not settle; the final value is undefined")
-    if code == "prefilter":
-        return Reason(code,
-                      f"F(s) tem polos fora do semiplano esquerdo (exceto s = 0): {sig_pt} não converge",
-                      f"F(s) has poles outside the left half plane (other than s = 0): {sig_en} does not settle")
-    raise AssertionError(code)  # pragma: no cover
+    signal = _texts()["signals"][name]
+    assume = _texts()["assume"] if st.stable is None else ""
+    return _reason("values", code, code, sig=signal, X=signal["X"], value=value, inp=_texts()["inputs"][kind],
+                   assume=assume)
 
 
 def _prefilter_ok(F: TF) -> bool | None:

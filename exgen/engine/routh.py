@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, ClassVar
 
 import sympy
 from sympy import QQ, Poly, Symbol
@@ -431,31 +431,36 @@ class RouthRow:
         return self.entries[0]
 
 
+class _Shown:
+    """A special case as plain data (`exgen solve --json`): its kind, then the fields SHOWN."""
+
+    SHOWN: ClassVar[tuple[str, ...]] = ()
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, **{name: getattr(self, name) for name in self.SHOWN}}
+
+
 @dataclass(frozen=True)
-class OriginRoots:
+class OriginRoots(_Shown):
     """s^k factored out of the polynomial before building the table (k roots at s = 0)."""
 
     multiplicity: int
     kind: str = "origin"
-
-    def to_dict(self) -> dict:
-        return {"kind": self.kind, "multiplicity": self.multiplicity}
+    SHOWN: ClassVar[tuple[str, ...]] = ("multiplicity",)
 
 
 @dataclass(frozen=True)
-class CaseI:
+class CaseI(_Shown):
     """Special case I: the first element of the row of s^power was zero (the rest was not); it
     was replaced by epsilon and the signs are limits epsilon -> 0+."""
 
     power: int
     kind: str = "I"
-
-    def to_dict(self) -> dict:
-        return {"kind": self.kind, "power": self.power}
+    SHOWN: ClassVar[tuple[str, ...]] = ("power",)
 
 
 @dataclass(frozen=True)
-class CaseII:
+class CaseII(_Shown):
     """Special case II: the row of s^power was entirely zero. `aux` is the auxiliary polynomial
     of the row above (s^(power+1)), `derivative` its derivative (which replaced the zero row),
     `roots` the roots of `aux` with multiplicity (exact; None when the coefficients depend on a
@@ -472,10 +477,10 @@ class CaseII:
     roots: tuple | None
     in_limit: bool = False
     kind: str = "II"
+    SHOWN: ClassVar[tuple[str, ...]] = ("power", "aux", "derivative", "in_limit")
 
     def to_dict(self) -> dict:
-        d = {"kind": self.kind, "power": self.power, "aux": self.aux, "derivative": self.derivative,
-             "in_limit": self.in_limit}
+        d = super().to_dict()
         if self.roots is not None:
             d["roots"] = [{"root": r, "multiplicity": m} for r, m in self.roots]
         return d
