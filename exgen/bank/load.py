@@ -20,12 +20,18 @@ def _languages(doc: Doc, data: dict) -> tuple[str, ...]:
         return tuple(dict.fromkeys(langs))
     return DEFAULT_LANGUAGES
 
-def _bank_from_doc(doc: Doc, file: Path) -> Bank:
+
+def _checked(doc: Doc, schema_of, expected: str) -> tuple[dict, tuple[str, ...]]:
+    """The document's top-level mapping and its languages, once its schema holds."""
     data = doc.data
     if not isinstance(data, dict):
-        raise doc.error((), f"expected a bank (a mapping with keys bank, exercises), got {describe_value(data)}")
+        raise doc.error((), f"expected {expected}, got {describe_value(data)}")
     langs = _languages(doc, data)
-    check_schema(doc, data, bank_schema(langs))
+    check_schema(doc, data, schema_of(langs))
+    return data, langs
+
+def _bank_from_doc(doc: Doc, file: Path) -> Bank:
+    data, langs = _checked(doc, bank_schema, "a bank (a mapping with keys bank, exercises)")
     bank_id = data["bank"]
     seen: dict[str, int] = {}
     exercises = []
@@ -83,11 +89,7 @@ def _resolve_bank_file(base_dir: Path, name: str) -> Path | None:
 
 
 def _set_from_doc(doc: Doc, file: Path) -> SetRecipe:
-    data = doc.data
-    if not isinstance(data, dict):
-        raise doc.error((), f"expected a set recipe (a mapping with keys set, title, exercises), got {describe_value(data)}")
-    langs = _languages(doc, data)
-    check_schema(doc, data, set_schema(langs))
+    data, langs = _checked(doc, set_schema, "a set recipe (a mapping with keys set, title, exercises)")
     entries = []
     ids: dict[str, int] = {}
     for i, raw in enumerate(data["exercises"]):

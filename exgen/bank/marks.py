@@ -141,17 +141,17 @@ def _offset_position(node: yaml.Node, offset: int) -> tuple[int, int] | None:
     return line + 1, col + 1
 
 
+_READ_PROBLEMS = {FileNotFoundError: "no such file", IsADirectoryError: "is a folder, expected a YAML file"}
+
+
 def load_yaml(path: str | os.PathLike, shown: str | None = None) -> Doc:
     """Read a YAML file into a Doc; every YAML problem is a one-line BankError."""
     shown = shown or display_path(path)
     try:
         raw = Path(path).read_bytes()
-    except FileNotFoundError:
-        raise UserError(f"{shown}: no such file") from None
-    except IsADirectoryError:
-        raise UserError(f"{shown}: is a folder, expected a YAML file") from None
     except OSError as exc:
-        raise UserError(f"{shown}: cannot read ({exc.strerror})") from None
+        problem = _READ_PROBLEMS.get(type(exc)) or f"cannot read ({exc.strerror})"
+        raise UserError(f"{shown}: {problem}") from None
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

@@ -181,15 +181,22 @@ _TYPE_WORDS = {
 }
 
 
+# the bounds of jsonschema's numeric and count keywords, as a message says them
+_BOUND_WORDS = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
+_COUNT_WORDS = {  # (bound, (plural, singular))
+    "minItems": ("at least", ("item(s)", "item(s)")),
+    "maxItems": ("at most", ("item(s)", "item(s)")),
+    "minProperties": ("at least", ("entries", "entry")),
+}
+_CONTAINER_WORDS = {type(None): "nothing (an empty value)", dict: "a mapping", list: "a list"}
+
+
 def describe_value(value) -> str:
+    """A YAML value as a message names it: true, 'text', a mapping, 3/2..."""
     if isinstance(value, bool):
         return "true" if value else "false"
-    if value is None:
-        return "nothing (an empty value)"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
+    if type(value) in _CONTAINER_WORDS:
+        return _CONTAINER_WORDS[type(value)]
     if isinstance(value, str):
         return f"'{value}'" if len(value) <= 40 else "text"
     return str(value)
@@ -239,20 +246,11 @@ def _schema_error(doc: Doc, error, base: tuple = ()) -> tuple[tuple, BankError]:
         what = f"expected one of: {options}; got {describe_value(inst)}{did_you_mean(inst, error.validator_value)}"
     elif v in ("minItems", "maxItems", "pattern", "oneOf", "anyOf", "format") and schema.get("x-expected"):
         what = f"expected {schema['x-expected']}, got {describe_value(inst)}"
-    elif v == "minItems":
-        what = f"expected at least {error.validator_value} item(s)"
-    elif v == "maxItems":
-        what = f"expected at most {error.validator_value} item(s)"
-    elif v == "minProperties":
-        what = f"expected at least {error.validator_value} entr{'y' if error.validator_value == 1 else 'ies'}"
-    elif v == "minimum":
-        what = f"expected a number >= {error.validator_value}, got {describe_value(inst)}"
-    elif v == "exclusiveMinimum":
-        what = f"expected a number > {error.validator_value}, got {describe_value(inst)}"
-    elif v == "maximum":
-        what = f"expected a number <= {error.validator_value}, got {describe_value(inst)}"
-    elif v == "exclusiveMaximum":
-        what = f"expected a number < {error.validator_value}, got {describe_value(inst)}"
+    elif v in _COUNT_WORDS:
+        bound, noun = _COUNT_WORDS[v]
+        what = f"expected {bound} {error.validator_value} {noun[error.validator_value == 1]}"
+    elif v in _BOUND_WORDS:
+        what = f"expected a number {_BOUND_WORDS[v]} {error.validator_value}, got {describe_value(inst)}"
     elif v == "uniqueItems" and isinstance(inst, list):
         seen = []
         for i, item in enumerate(inst):

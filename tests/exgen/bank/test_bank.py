@@ -11,6 +11,7 @@ import pickle
 import subprocess
 import sys
 import textwrap
+import types
 from pathlib import Path
 
 import pytest
@@ -32,6 +33,22 @@ def toy(monkeypatch):
     """Only the test kind is registered: messages listing kinds stay stable."""
     monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind"})
     return kinds.KIND_MODULES
+
+
+@pytest.fixture
+def fake_kind(monkeypatch):
+    """``fake_kind(name, **attributes)``: the only kind registered is a module holding just
+    these attributes (SETUP_SCHEMA, QUESTIONS, CONTEXT...)."""
+
+    def register(name: str, **attributes) -> types.ModuleType:
+        module = types.ModuleType(f"fake_kind_{name}")
+        for key, value in attributes.items():
+            setattr(module, key, value)
+        monkeypatch.setitem(sys.modules, module.__name__, module)
+        monkeypatch.setattr(kinds, "KIND_MODULES", {name: module.__name__})
+        return module
+
+    return register
 
 
 def expected_message(path: Path) -> str:
@@ -232,26 +249,18 @@ def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
     )
 
 
-def test_kind_without_context_gets_only_a_syntax_check(monkeypatch, tmp_path):
-    import types
-
-    mod = types.ModuleType("ctxless")
-    mod.SETUP_SCHEMA = {"type": "object"}
-    sys.modules["ctxless"] = mod
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"ctxless": "ctxless"})
-    try:
-        p = write_bank(tmp_path, """\
-            bank: k
-            exercises:
-              - id: e
-                kind: ctxless
-                title: {pt: T, en: T}
-                questions: {anything: 1}
-                statement: {pt: "{{ whatever }}", en: "{{ whatever }}"}
-            """)
-        assert bank.load_bank(p).exercises[0].spec.questions == {"anything": {"points": 1.0}}
-    finally:
-        del sys.modules["ctxless"]
+def test_kind_without_context_gets_only_a_syntax_check(fake_kind, tmp_path):
+    fake_kind("ctxless", SETUP_SCHEMA={"type": "object"})
+    p = write_bank(tmp_path, """\
+        bank: k
+        exercises:
+          - id: e
+            kind: ctxless
+            title: {pt: T, en: T}
+            questions: {anything: 1}
+            statement: {pt: "{{ whatever }}", en: "{{ whatever }}"}
+        """)
+    assert bank.load_bank(p).exercises[0].spec.questions == {"anything": {"points": 1.0}}
 
 
 def test_template_loops_and_sandbox(toy, tmp_path, monkeypatch):
@@ -304,41 +313,36 @@ def test_column_inside_single_quoted_and_block_strings(toy, tmp_path, monkeypatc
         assert str(info.value).startswith(where + " exercises[0].setup.p: unknown name 'q'"), (value, str(info.value))
 
 
-def test_kind_setup_variables_and_expression_opt_out(monkeypatch, tmp_path):
-    import types
-
-    mod = types.ModuleType("varkind")
-    mod.SETUP_SCHEMA = {
-        "type": "object",
-        "properties": {
-            "poly": {"type": "string", "x-variables": ["s", "K"]},
-            "label": {"type": "string", "x-expr": False},
-            "input": {"enum": ["step", "ramp"]},
+def test_kind_setup_variables_and_expression_opt_out(fake_kind, tmp_path):
+    fake_kind(
+        "var",
+        SETUP_SCHEMA={
+            "type": "object",
+            "properties": {
+                "poly": {"type": "string", "x-variables": ["s", "K"]},
+                "label": {"type": "string", "x-expr": False},
+                "input": {"enum": ["step", "ramp"]},
+            },
         },
-    }
-    mod.QUESTIONS = {"range": {}}
-    mod.CONTEXT = {}
-    sys.modules["varkind"] = mod
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"var": "varkind"})
-    try:
-        p = write_bank(tmp_path, """\
-            bank: v
-            exercises:
-              - id: e
-                kind: var
-                title: {pt: T, en: T}
-                params: {a: {int: [1, 3]}}
-                setup: {poly: "s^3 + a s^2 + K", label: "not an expression (!)", input: ramp}
-                questions: {range: 1}
-                statement: {pt: x, en: x}
-            """)
+        QUESTIONS={"range": {}},
+        CONTEXT={},
+    )
+    p = write_bank(tmp_path, """\
+        bank: v
+        exercises:
+          - id: e
+            kind: var
+            title: {pt: T, en: T}
+            params: {a: {int: [1, 3]}}
+            setup: {poly: "s^3 + a s^2 + K", label: "not an expression (!)", input: ramp}
+            questions: {range: 1}
+            statement: {pt: x, en: x}
+        """)
+    bank.load_bank(p)
+    p.write_text(p.read_text().replace("params: {a: {int: [1, 3]}}", "params: {K: {int: [1, 3]}}")
+                 .replace("a s^2", "2 s^2"))
+    with pytest.raises(UserError, match="'K' is a variable of kind var's setup"):
         bank.load_bank(p)
-        p.write_text(p.read_text().replace("params: {a: {int: [1, 3]}}", "params: {K: {int: [1, 3]}}")
-                     .replace("a s^2", "2 s^2"))
-        with pytest.raises(UserError, match="'K' is a variable of kind var's setup"):
-            bank.load_bank(p)
-    finally:
-        del sys.modules["varkind"]
 
 
 # ----------------------------------------------------------------------------- sets
