@@ -7,10 +7,13 @@ to `grader check --expected`.
 
 from __future__ import annotations
 
+import functools
 import json
+from pathlib import Path
 from typing import Any, Callable
 
 import sympy
+import yaml
 from sympy import Symbol
 
 from exgen.model.errors import UserError
@@ -43,33 +46,15 @@ def _value(x: Any) -> str | None:
 
 # ---- text helpers ------------------------------------------------------------------------------
 
-_WORDS = {
-    "table": {"en": "Routh table", "pt": "Tabela de Routh"},
-    "first": {"en": "First column", "pt": "Primeira coluna"},
-    "changes": {"en": "Sign changes in the first column", "pt": "Mudanças de sinal na primeira coluna"},
-    "rhp": {"en": "Roots in the right half plane", "pt": "Raízes no semiplano direito"},
-    "jw": {"en": "Roots on the imaginary axis", "pt": "Raízes no eixo imaginário"},
-    "lhp": {"en": "Roots in the left half plane", "pt": "Raízes no semiplano esquerdo"},
-    "stable": {"en": "stable", "pt": "estável"},
-    "marginal": {"en": "marginally stable", "pt": "marginalmente estável"},
-    "unstable": {"en": "unstable", "pt": "instável"},
-    "conclusion": {"en": "Conclusion: the system is", "pt": "Conclusão: o sistema é"},
-    "eps": {"en": "zero first element replaced by ε (signs as ε → 0⁺)",
-            "pt": "primeiro elemento nulo substituído por ε (sinais com ε → 0⁺)"},
-    "aux": {"en": "row of zeros: replaced by the derivative of the auxiliary polynomial",
-            "pt": "linha nula: substituída pela derivada do polinômio auxiliar"},
-    "auxpoly": {"en": "Auxiliary polynomial", "pt": "Polinômio auxiliar"},
-    "its_roots": {"en": "its roots (also roots of the polynomial)", "pt": "suas raízes (também raízes do polinômio)"},
-    "origin": {"en": "roots at s = 0 factored out first", "pt": "raízes em s = 0 eliminadas antes"},
-    "range": {"en": "Every root in the open left half plane for", "pt": "Todas as raízes no semiplano esquerdo aberto para"},
-    "critical": {"en": "Critical values (roots cross the imaginary axis)", "pt": "Valores críticos (raízes cruzam o eixo imaginário)"},
-    "regions": {"en": "Roots in the right half plane by interval", "pt": "Raízes no semiplano direito por intervalo"},
-    "empty": {"en": "no value", "pt": "nenhum valor"},
-}
+
+@functools.cache
+def _words() -> dict:
+    with open(Path(__file__).with_suffix(".yaml"), encoding="utf-8") as f:
+        return yaml.safe_load(f)
 
 
 def _w(key: str, lang: str) -> str:
-    return _WORDS[key][lang]
+    return _words()[key][lang]
 
 
 def _cell(x: Any) -> str:
@@ -272,21 +257,19 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
     }
     if r.conditions:
         result["conditions"] = [sympy.sstr(c) for c in r.conditions]
-    labels = {"en": ("input", "type of H·G", "limit taken", "stable closed loop"),
-              "pt": ("entrada", "tipo de H·G", "limite calculado", "malha fechada estável")}[lang]
     unit = {"step": "R = 1/s", "ramp": "R = 1/s^2", "parabola": "R = 1/s^3 (r = t^2/2)"}[input_kind]
     lines = [
         f"G(s) = {sympy.sstr(g)}" + (f",  H(s) = {sympy.sstr(h)}" if h is not None else "")
         + (f",  F(s) = {sympy.sstr(f)}" if f is not None else ""),
-        f"{labels[0]}: {input_kind} ({unit})",
+        f"{_w('input', lang)}: {input_kind} ({unit})",
         f"H·G = {result['HG']}",
         f"Y/R = {result['Y_R']}",
         f"Z/R = {result['Z_R']}",
         f"E/R = {result['E_R']}   (E = R - Z)",
         f"Ê/R̂ = {result['Ehat_Rhat']}   (Ê = R̂ - Y, R = F·R̂)",
-        f"{labels[3]}: {r.stable if r.stable is not None else '?'}  ({r.reasons['stable'].text(lang)})",
-        f"{labels[1]}: {r.type};  Kp = {result['Kp']},  Kv = {result['Kv']},  Ka = {result['Ka']}",
-        f"{labels[2]}: e_ss = lim s·E(s)·R(s) (s → 0) = {result['e_ss']}",
+        f"{_w('stable_loop', lang)}: {r.stable if r.stable is not None else '?'}  ({r.reasons['stable'].text(lang)})",
+        f"{_w('type_HG', lang)}: {r.type};  Kp = {result['Kp']},  Kv = {result['Kv']},  Ka = {result['Ka']}",
+        f"{_w('limit', lang)}: e_ss = lim s·E(s)·R(s) (s → 0) = {result['e_ss']}",
         f"ê_ss = {result['e_y_ss']},  y_ss = {result['y_ss']}",
     ]
     for key in ("e_ss", "e_y_ss", "y_ss"):
@@ -318,15 +301,13 @@ def solve_pd(plant: str, zeta: str | None, wn: str | None, KP: str | None, KD: s
         "T": format_value(d.T),
         "warnings": [w.text(lang) for w in d.warnings],
     }
-    words = {"en": ("closed-loop zero", "closed-loop poles", "characteristic polynomial"),
-             "pt": ("zero de malha fechada", "polos de malha fechada", "polinômio característico")}[lang]
     lines = [
         f"P(s) = {sympy.sstr(p)},  K(s) = K_P + K_D s",
-        f"{words[2]}: {result['characteristic']}  =  s^2 + 2ζωn s + ωn^2",
+        f"{_w('characteristic', lang)}: {result['characteristic']}  =  s^2 + 2ζωn s + ωn^2",
         f"ζ = {result['zeta']},  ωn = {result['wn']}",
         f"K_P = {result['KP']},  K_D = {result['KD']}",
-        f"{words[0]}: s = {result['zero']}",
-        f"{words[1]}: {', '.join(result['poles'])}",
+        f"{_w('zero', lang)}: s = {result['zero']}",
+        f"{_w('poles', lang)}: {', '.join(result['poles'])}",
         f"T(s) = {result['T']}  (α = {result['alpha']})",
         *result["warnings"],
     ]
@@ -356,8 +337,6 @@ def solve_disturbance(plant: str, controller: str, amplitudes: dict[str, str | N
     }
     if d.conditions:
         result["conditions"] = [sympy.sstr(c) for c in d.conditions]
-    words = {"en": ("rejected", "none", "stability conditions assumed"),
-             "pt": ("rejeitados", "nenhum", "condições de estabilidade supostas")}[lang]
     lines = [
         f"P(s) = {sympy.sstr(p)},  K(s) = {sympy.sstr(k)}",
         "Y = P/(1+PK)·Du + PK/(1+PK)·(R - Dn) + 1/(1+PK)·Dy",
@@ -367,10 +346,10 @@ def solve_disturbance(plant: str, controller: str, amplitudes: dict[str, str | N
         f"Y/Dn = {result['Y_Dn']}",
         f"y_ss = {result['y_ss']}",
         *([f"  ({d.reasons['y_ss'].text(lang)})"] if "y_ss" in d.reasons else []),
-        f"{words[0]}: {', '.join(d.rejected) if d.rejected else words[1]}",
+        f"{_w('rejected', lang)}: {', '.join(d.rejected) if d.rejected else _w('none', lang)}",
     ]
     if d.conditions:
-        lines.append(f"{words[2]}: " + ", ".join(result["conditions"]))
+        lines.append(f"{_w('assumed', lang)}: " + ", ".join(result["conditions"]))
     return result, "\n".join(lines)
 
 

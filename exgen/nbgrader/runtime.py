@@ -27,11 +27,14 @@ kernel.
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import os
 import sys
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from grader import notebook as gnb
 
@@ -39,20 +42,11 @@ from exgen.nbgrader.interface import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, is
 
 ID_ENV_VARS = ("EXGEN_STUDENT_ID", "JUPYTERHUB_USER")
 
-_LABELS = {
-    "pt": {"student": "Aluno", "from": {"autograde": "pasta do nbgrader", "typed": "digitada",
-                                        "EXGEN_STUDENT_ID": "EXGEN_STUDENT_ID",
-                                        "JUPYTERHUB_USER": "usuário do JupyterHub"},
-           "answer_in": "resposta em", "points": "pontos", "point": "ponto",
-           "unknown_question": "questão desconhecida: {qid} (questões: {known})",
-           "no_data": "arquivo {name} não encontrado em {folder}: abra o notebook na pasta da tarefa"},
-    "en": {"student": "Student", "from": {"autograde": "nbgrader folder", "typed": "typed",
-                                          "EXGEN_STUDENT_ID": "EXGEN_STUDENT_ID",
-                                          "JUPYTERHUB_USER": "JupyterHub user"},
-           "answer_in": "answer in", "points": "points", "point": "point",
-           "unknown_question": "unknown question: {qid} (questions: {known})",
-           "no_data": "{name} not found in {folder}: open the notebook in the assignment's folder"},
-}
+
+@functools.cache
+def _labels(lang: str) -> dict:
+    with open(Path(__file__).with_suffix(".yaml"), encoding="utf-8") as f:
+        return yaml.safe_load(f)[lang]
 
 
 class AssignmentError(RuntimeError):
@@ -97,7 +91,7 @@ class Assignment:
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
         except FileNotFoundError:
-            raise AssignmentError(_LABELS["en"]["no_data"].format(name=DATA_FILE, folder=folder)) from None
+            raise AssignmentError(_labels("en")["no_data"].format(name=DATA_FILE, folder=folder)) from None
         except (OSError, ValueError) as exc:
             raise AssignmentError(f"{path}: cannot be read ({exc})") from None
         if not is_assignment_data(data):
@@ -126,13 +120,13 @@ class Assignment:
     def _question(self, qid: str):
         info = self.questions.get(qid)
         if info is None:
-            raise KeyError(_LABELS[self.lang]["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
+            raise KeyError(_labels(self.lang)["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
         variant = self.variant(info["exercise"])
         qname = qid[len(info["exercise"]) + 1:]
         for q in variant.questions:
             if q.id == qname:
                 return info, variant, q
-        raise KeyError(_LABELS[self.lang]["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
+        raise KeyError(_labels(self.lang)["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
 
     def spec(self, qid: str) -> dict:
         """The answer spec of one question for this student (as in the answer key)."""
@@ -149,7 +143,7 @@ class Assignment:
     # -- showing
 
     def header_markdown(self) -> str:
-        labels = _LABELS[self.lang]
+        labels = _labels(self.lang)
         source = labels["from"].get(self.identity.source, self.identity.source)
         lines = [f"**{labels['student']}:** `{self.student_id}` ({source})"]
         notice = self.identity.notice(self.lang)
@@ -170,7 +164,7 @@ class Assignment:
             if qid not in self.questions:
                 continue
             tail = (f" *({format_points(self.questions[qid]['points'], lang)}; "
-                    f"{_LABELS[lang]['answer_in']} `{self.questions[qid]['variable']}`)*")
+                    f"{_labels(lang)['answer_in']} `{self.questions[qid]['variable']}`)*")
             parts.append(question_markdown(q, index, lang) + tail)
         return "\n\n".join(parts)
 
