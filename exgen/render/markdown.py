@@ -80,7 +80,8 @@ def _prefixed(prefix: str, body: str) -> str:
     return f"{prefix} {body}"
 
 
-def _header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> list[str]:
+def sheet_header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> list[str]:
+    """The lines atop a sheet: the set's title and the sheet's name, the student, the variants."""
     title = inline_markdown(pick(pset.title, lang)) or md_escape(pset.id)
     keys = ", ".join(f"{md_escape(v.exercise)} `{v.key}`" for v in sheet.variants if v.key)
     out = [
@@ -123,7 +124,7 @@ def question_markdown(question, index: int, lang: str) -> str:
 class _Markdown:
     """The pieces of a sheet in Markdown (see exgen.render.sheets)."""
 
-    header = staticmethod(_header)
+    header = staticmethod(sheet_header)
     statement = staticmethod(_statement)
     escape = staticmethod(md_escape)
     inline = staticmethod(inline_markdown)

@@ -28,7 +28,7 @@ from exgen.render.common import (
     safe_stem,
     statement_figures,
 )
-from exgen.render.markdown import _header, statement_blocks
+from exgen.render.markdown import sheet_header, statement_blocks
 from exgen.render.needs import Needs
 from exgen.render.richtext import inline_markdown, to_markdown
 from exgen.model.variant import ProblemSet, StudentSheet
@@ -68,7 +68,7 @@ def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None
     ids = _Ids()
     sid = sheet.student.id
     cells = [
-        v4.new_markdown_cell("\n".join(_header(pset, sheet, lang, "problems")), id=ids("header")),
+        v4.new_markdown_cell("\n".join(sheet_header(pset, sheet, lang, "problems")), id=ids("header")),
     ]
     first_qid = next(
         (question_id(v, q) for v in sheet.variants for q in v.questions), "ex1.q1"

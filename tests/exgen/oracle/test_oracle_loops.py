@@ -133,6 +133,13 @@ def expr_of(block):
 # --------------------------------------------------------------------------------------------
 
 
+def fast_and_slow(fast_seed: int, slow_seed: int):
+    """The (n, seed) of a property run: N_FAST cases by default, N_SLOW under the slow marker."""
+    return pytest.mark.parametrize(
+        "n, seed", [(N_FAST, fast_seed), pytest.param(N_SLOW, slow_seed, marks=pytest.mark.slow)],
+        ids=["fast", "slow"])
+
+
 def run_ess(n, seed):
     rng = random.Random(seed)
     stats = Counter()
@@ -181,13 +188,9 @@ def check_ess(n, seed):
     assert stats["e_y_ss:None"] > 0  # unstable prefilters
 
 
-def test_ess_vs_oracle():
-    check_ess(N_FAST, 1)
-
-
-@pytest.mark.slow
-def test_ess_vs_oracle_slow():
-    check_ess(N_SLOW, 1001)
+@fast_and_slow(1, 1001)
+def test_ess_vs_oracle(n, seed):
+    check_ess(n, seed)
 
 
 def test_ess_symbolic_gain_vs_oracle():
@@ -329,14 +332,9 @@ def run_pd(n, seed):
     return bad
 
 
-def test_pd_design_vs_oracle():
-    bad = run_pd(N_FAST, 2)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_pd_design_vs_oracle_slow():
-    bad = run_pd(N_SLOW, 1002)
+@fast_and_slow(2, 1002)
+def test_pd_design_vs_oracle(n, seed):
+    bad = run_pd(n, seed)
     assert not bad, bad[:3]
 
 
@@ -360,14 +358,9 @@ def run_pd_inverse(n, seed):
     return bad
 
 
-def test_pd_inverse_vs_oracle():
-    bad = run_pd_inverse(N_FAST, 3)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_pd_inverse_vs_oracle_slow():
-    bad = run_pd_inverse(N_SLOW, 1003)
+@fast_and_slow(3, 1003)
+def test_pd_inverse_vs_oracle(n, seed):
+    bad = run_pd_inverse(n, seed)
     assert not bad, bad[:3]
 
 
@@ -673,14 +666,9 @@ def run_large_gain(n, seed):
     return bad
 
 
-def test_large_gain_vs_oracle():
-    bad = run_large_gain(N_FAST, 10)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_large_gain_vs_oracle_slow():
-    bad = run_large_gain(N_SLOW, 1010)
+@fast_and_slow(10, 1010)
+def test_large_gain_vs_oracle(n, seed):
+    bad = run_large_gain(n, seed)
     assert not bad, bad[:3]
 
 
