@@ -301,7 +301,7 @@ class Canvas:
 
     Every picture is drawn the same way: its background (drawn now, or kept from an earlier
     picture with the same layout: the same pixels) restored, then its data artists drawn on
-    top, so the bytes never depend on the pictures drawn before (tests/test_render.py)."""
+    top, so the bytes never depend on the pictures drawn before (tests/exgen/render/test_render.py)."""
 
     KEEP = 16  # backgrounds kept (640 KB each); `draw` sorts its groups by background
 

@@ -234,14 +234,16 @@ def to_markdown(text: str) -> str:
 def inline_markdown(text: str) -> str:
     """Rich text on one line (titles, captions, table cells): no paragraphs, no bullets."""
     pieces = []
-    for kind, value in parse_blocks(text):
-        values = [value] if kind == "para" else list(value)
-        for v in values:
-            nodes = tuple(
-                Node("math", n.value) if n.kind == "display" else n for n in parse_inline(v)
-            )
-            pieces.append(_md_nodes(nodes).replace("\n", " "))
+    for line in _one_line_pieces(text):
+        nodes = tuple(Node("math", n.value) if n.kind == "display" else n for n in parse_inline(line))
+        pieces.append(_md_nodes(nodes).replace("\n", " "))
     return " ".join(p for p in pieces if p)
+
+
+def _one_line_pieces(text: str):
+    """Each paragraph and each list item of rich text, in order: what a one-line rendering joins."""
+    for kind, value in parse_blocks(text):
+        yield from ([value] if kind == "para" else value)
 
 
 def markdown_cell(text: str) -> str:
@@ -370,9 +372,6 @@ def to_latex(text: str) -> str:
 @functools.lru_cache(maxsize=8192)
 def inline_latex(text: str) -> str:
     """Rich text on one line (titles, captions, table cells): no paragraphs, no lists."""
-    pieces = []
-    for kind, value in parse_blocks(text):
-        values = [value] if kind == "para" else list(value)
-        for v in values:
-            pieces.append(_tex_nodes(parse_inline(v), display_inline=True).replace("\n", " "))
+    pieces = [_tex_nodes(parse_inline(line), display_inline=True).replace("\n", " ")
+              for line in _one_line_pieces(text)]
     return " ".join(p for p in pieces if p)

@@ -133,11 +133,12 @@ def expr_of(block):
 # --------------------------------------------------------------------------------------------
 
 
-def fast_and_slow(fast_seed: int, slow_seed: int):
-    """The (n, seed) of a property run: N_FAST cases by default, N_SLOW under the slow marker."""
+def fast_and_slow(fast_seed: int, slow_seed: int, parts: int = 1):
+    """The (n, seeds) of a property run: N_FAST cases by default; N_SLOW under the slow marker,
+    in `parts` runs of N_SLOW // parts cases (seeds slow_seed, slow_seed + 1, ...)."""
+    slow = (N_SLOW // parts, tuple(range(slow_seed, slow_seed + parts)))
     return pytest.mark.parametrize(
-        "n, seed", [(N_FAST, fast_seed), pytest.param(N_SLOW, slow_seed, marks=pytest.mark.slow)],
-        ids=["fast", "slow"])
+        "n, seeds", [(N_FAST, (fast_seed,)), pytest.param(*slow, marks=pytest.mark.slow)], ids=["fast", "slow"])
 
 
 def run_ess(n, seed):
@@ -189,8 +190,9 @@ def check_ess(n, seed):
 
 
 @fast_and_slow(1, 1001)
-def test_ess_vs_oracle(n, seed):
-    check_ess(n, seed)
+def test_ess_vs_oracle(n, seeds):
+    for seed in seeds:
+        check_ess(n, seed)
 
 
 def test_ess_symbolic_gain_vs_oracle():
@@ -333,8 +335,8 @@ def run_pd(n, seed):
 
 
 @fast_and_slow(2, 1002)
-def test_pd_design_vs_oracle(n, seed):
-    bad = run_pd(n, seed)
+def test_pd_design_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_pd(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -359,8 +361,8 @@ def run_pd_inverse(n, seed):
 
 
 @fast_and_slow(3, 1003)
-def test_pd_inverse_vs_oracle(n, seed):
-    bad = run_pd_inverse(n, seed)
+def test_pd_inverse_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_pd_inverse(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -397,16 +399,9 @@ def run_specs(n, seed):
     return bad
 
 
-def test_specs_vs_simulation():
-    bad = run_specs(N_FAST, 4)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_specs_vs_simulation_slow():
-    bad = []
-    for part in range(10):
-        bad += run_specs(N_SLOW // 10, 1004 + part)
+@fast_and_slow(4, 1004, parts=10)
+def test_specs_vs_simulation(n, seeds):
+    bad = [b for seed in seeds for b in run_specs(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -454,16 +449,9 @@ def run_spec_inverses(n, seed):
     return bad
 
 
-def test_spec_inverses_vs_simulation():
-    bad = run_spec_inverses(N_FAST, 6)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_spec_inverses_vs_simulation_slow():
-    bad = []
-    for part in range(10):
-        bad += run_spec_inverses(N_SLOW // 10, 1006 + part)
+@fast_and_slow(6, 1006, parts=10)
+def test_spec_inverses_vs_simulation(n, seeds):
+    bad = [b for seed in seeds for b in run_spec_inverses(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -667,8 +655,8 @@ def run_large_gain(n, seed):
 
 
 @fast_and_slow(10, 1010)
-def test_large_gain_vs_oracle(n, seed):
-    bad = run_large_gain(n, seed)
+def test_large_gain_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_large_gain(n, seed)]
     assert not bad, bad[:3]
 
 
