@@ -27,45 +27,30 @@ kernel.
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import os
 import sys
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from grader import notebook as gnb
 
-DATA_FILE = "exgen_assignment.json"
-FORMAT = "exgen-nbgrader"
-VERSION = 1
-ID_ENV_VARS = ("EXGEN_STUDENT_ID", "JUPYTERHUB_USER")
-ID_VARIABLE = "STUDENT_ID"  # the editable id cell's variable
+from exgen.nbgrader.interface import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, is_assignment_data, variable_name
 
-_LABELS = {
-    "pt": {"student": "Aluno", "from": {"autograde": "pasta do nbgrader", "typed": "digitada",
-                                        "EXGEN_STUDENT_ID": "EXGEN_STUDENT_ID",
-                                        "JUPYTERHUB_USER": "usuário do JupyterHub"},
-           "answer_in": "resposta em", "points": "pontos", "point": "ponto",
-           "unknown_question": "questão desconhecida: {qid} (questões: {known})",
-           "no_data": "arquivo {name} não encontrado em {folder}: abra o notebook na pasta da tarefa"},
-    "en": {"student": "Student", "from": {"autograde": "nbgrader folder", "typed": "typed",
-                                          "EXGEN_STUDENT_ID": "EXGEN_STUDENT_ID",
-                                          "JUPYTERHUB_USER": "JupyterHub user"},
-           "answer_in": "answer in", "points": "points", "point": "point",
-           "unknown_question": "unknown question: {qid} (questions: {known})",
-           "no_data": "{name} not found in {folder}: open the notebook in the assignment's folder"},
-}
+ID_ENV_VARS = ("EXGEN_STUDENT_ID", "JUPYTERHUB_USER")
+
+
+@functools.cache
+def _labels(lang: str) -> dict:
+    with open(Path(__file__).with_suffix(".yaml"), encoding="utf-8") as f:
+        return yaml.safe_load(f)[lang]
 
 
 class AssignmentError(RuntimeError):
     """The assignment's data cannot be read (a missing or damaged data file)."""
-
-
-def variable_name(qid: str) -> str:
-    """The Python variable a question's answer goes in: ``notes-plant.gains`` ->
-    ``notes_plant_gains``."""
-    name = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in qid)
-    return name if name[:1].isalpha() else f"q_{name}"
 
 
 def _find_folder(folder: str | os.PathLike | None) -> Path:
@@ -106,10 +91,10 @@ class Assignment:
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
         except FileNotFoundError:
-            raise AssignmentError(_LABELS["en"]["no_data"].format(name=DATA_FILE, folder=folder)) from None
+            raise AssignmentError(_labels("en")["no_data"].format(name=DATA_FILE, folder=folder)) from None
         except (OSError, ValueError) as exc:
             raise AssignmentError(f"{path}: cannot be read ({exc})") from None
-        if not isinstance(data, dict) or data.get("format") != FORMAT or data.get("version") != VERSION:
+        if not is_assignment_data(data):
             raise AssignmentError(f"{path}: not an exgen assignment file (format {FORMAT} v{VERSION})")
         identity = gnb.resolve_student(student_id, assignment=data.get("assignment"), env_vars=ID_ENV_VARS,
                                        environ=environ, lang=data.get("lang", "en"))
@@ -135,13 +120,13 @@ class Assignment:
     def _question(self, qid: str):
         info = self.questions.get(qid)
         if info is None:
-            raise KeyError(_LABELS[self.lang]["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
+            raise KeyError(_labels(self.lang)["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
         variant = self.variant(info["exercise"])
         qname = qid[len(info["exercise"]) + 1:]
         for q in variant.questions:
             if q.id == qname:
                 return info, variant, q
-        raise KeyError(_LABELS[self.lang]["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
+        raise KeyError(_labels(self.lang)["unknown_question"].format(qid=qid, known=", ".join(self.questions)))
 
     def spec(self, qid: str) -> dict:
         """The answer spec of one question for this student (as in the answer key)."""
@@ -158,7 +143,7 @@ class Assignment:
     # -- showing
 
     def header_markdown(self) -> str:
-        labels = _LABELS[self.lang]
+        labels = _labels(self.lang)
         source = labels["from"].get(self.identity.source, self.identity.source)
         lines = [f"**{labels['student']}:** `{self.student_id}` ({source})"]
         notice = self.identity.notice(self.lang)
@@ -167,9 +152,8 @@ class Assignment:
         return "\n".join(lines)
 
     def exercise_markdown(self, exercise: str) -> str:
-        from exgen.render.common import format_points, pick, question_id, question_letter
-        from exgen.render.markdown import _prefixed, statement_blocks
-        from exgen.render.richtext import to_markdown
+        from exgen.render.common import format_points, question_id
+        from exgen.render.markdown import question_markdown, statement_blocks
 
         variant = self.variant(exercise)
         lang = self.lang
@@ -180,8 +164,8 @@ class Assignment:
             if qid not in self.questions:
                 continue
             tail = (f" *({format_points(self.questions[qid]['points'], lang)}; "
-                    f"{_LABELS[lang]['answer_in']} `{self.questions[qid]['variable']}`)*")
-            parts.append(_prefixed(f"**({question_letter(index)})**", to_markdown(pick(q.prompt, lang))) + tail)
+                    f"{_labels(lang)['answer_in']} `{self.questions[qid]['variable']}`)*")
+            parts.append(question_markdown(q, index, lang) + tail)
         return "\n\n".join(parts)
 
     def statement_figures_png(self, exercise: str) -> list[bytes]:
@@ -192,7 +176,7 @@ class Assignment:
             return []
         from exgen.render import plots
 
-        canvas = plots._Canvas()
+        canvas = plots.Canvas()
         try:
             return [canvas.png(f, self.lang, "") for f in figures]
         finally:

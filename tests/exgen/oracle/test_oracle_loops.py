@@ -133,6 +133,14 @@ def expr_of(block):
 # --------------------------------------------------------------------------------------------
 
 
+def fast_and_slow(fast_seed: int, slow_seed: int, parts: int = 1):
+    """The (n, seeds) of a property run: N_FAST cases by default; N_SLOW under the slow marker,
+    in `parts` runs of N_SLOW // parts cases (seeds slow_seed, slow_seed + 1, ...)."""
+    slow = (N_SLOW // parts, tuple(range(slow_seed, slow_seed + parts)))
+    return pytest.mark.parametrize(
+        "n, seeds", [(N_FAST, (fast_seed,)), pytest.param(*slow, marks=pytest.mark.slow)], ids=["fast", "slow"])
+
+
 def run_ess(n, seed):
     rng = random.Random(seed)
     stats = Counter()
@@ -181,13 +189,10 @@ def check_ess(n, seed):
     assert stats["e_y_ss:None"] > 0  # unstable prefilters
 
 
-def test_ess_vs_oracle():
-    check_ess(N_FAST, 1)
-
-
-@pytest.mark.slow
-def test_ess_vs_oracle_slow():
-    check_ess(N_SLOW, 1001)
+@fast_and_slow(1, 1001)
+def test_ess_vs_oracle(n, seeds):
+    for seed in seeds:
+        check_ess(n, seed)
 
 
 def test_ess_symbolic_gain_vs_oracle():
@@ -245,7 +250,7 @@ def test_ess_dcgain_confirmed_by_simulation():
     """The oracle's limits (dcgain approach) agree with long simulations on a few loops."""
     rng = random.Random(11)
     done = 0
-    ctl = oracle._lp_ctl()
+    ctl = oracle.python_control()
     while done < 12:
         g, h, f, inp = rand_loop(rng)
         o = oracle.oracle_ess(g, h, None, inp)
@@ -329,14 +334,9 @@ def run_pd(n, seed):
     return bad
 
 
-def test_pd_design_vs_oracle():
-    bad = run_pd(N_FAST, 2)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_pd_design_vs_oracle_slow():
-    bad = run_pd(N_SLOW, 1002)
+@fast_and_slow(2, 1002)
+def test_pd_design_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_pd(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -360,14 +360,9 @@ def run_pd_inverse(n, seed):
     return bad
 
 
-def test_pd_inverse_vs_oracle():
-    bad = run_pd_inverse(N_FAST, 3)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_pd_inverse_vs_oracle_slow():
-    bad = run_pd_inverse(N_SLOW, 1003)
+@fast_and_slow(3, 1003)
+def test_pd_inverse_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_pd_inverse(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -404,16 +399,9 @@ def run_specs(n, seed):
     return bad
 
 
-def test_specs_vs_simulation():
-    bad = run_specs(N_FAST, 4)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_specs_vs_simulation_slow():
-    bad = []
-    for part in range(10):
-        bad += run_specs(N_SLOW // 10, 1004 + part)
+@fast_and_slow(4, 1004, parts=10)
+def test_specs_vs_simulation(n, seeds):
+    bad = [b for seed in seeds for b in run_specs(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -461,16 +449,9 @@ def run_spec_inverses(n, seed):
     return bad
 
 
-def test_spec_inverses_vs_simulation():
-    bad = run_spec_inverses(N_FAST, 6)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_spec_inverses_vs_simulation_slow():
-    bad = []
-    for part in range(10):
-        bad += run_spec_inverses(N_SLOW // 10, 1006 + part)
+@fast_and_slow(6, 1006, parts=10)
+def test_spec_inverses_vs_simulation(n, seeds):
+    bad = [b for seed in seeds for b in run_spec_inverses(n, seed)]
     assert not bad, bad[:3]
 
 
@@ -673,24 +654,23 @@ def run_large_gain(n, seed):
     return bad
 
 
-def test_large_gain_vs_oracle():
-    bad = run_large_gain(N_FAST, 10)
-    assert not bad, bad[:3]
-
-
-@pytest.mark.slow
-def test_large_gain_vs_oracle_slow():
-    bad = run_large_gain(N_SLOW, 1010)
+@fast_and_slow(10, 1010)
+def test_large_gain_vs_oracle(n, seeds):
+    bad = [b for seed in seeds for b in run_large_gain(n, seed)]
     assert not bad, bad[:3]
 
 
 def test_oracle_shares_no_code_with_the_exact_path():
     import ast
     import inspect
+    from pathlib import Path
 
-    tree = ast.parse(inspect.getsource(oracle))
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom):
-            assert not (node.module or "").startswith("exgen"), node.module
-        elif isinstance(node, ast.Import):
-            assert not any(a.name.startswith("exgen") for a in node.names)
+    package = Path(inspect.getfile(oracle)).parent
+    for path in sorted(package.glob("*.py")):  # every module of the package
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                assert node.level <= 1, (path.name, node.module)  # relative: only its own package
+                assert not (node.module or "").startswith("exgen"), node.module
+            elif isinstance(node, ast.Import):
+                assert not any(a.name.startswith("exgen") for a in node.names)
