@@ -10,21 +10,14 @@ from __future__ import annotations
 
 import functools
 import re
-from fractions import Fraction
 
 import sympy
 from sympy import S
 from sympy.printing.str import StrPrinter
 
-from grader.parse import (
-    DEFAULT_LIMITS,
-    GREEK,
-    RESERVED_NAMES,
-    RealSet,
-    Relation,
-    Span,
-    is_valid_name,
-)
+from grader.parse import DEFAULT_LIMITS, RESERVED_NAMES, RealSet, Relation, Span, is_valid_name
+from grader.parse.realset import as_sympy
+from grader.parse.vocabulary import GREEK
 
 __all__ = ["format_value", "format_set", "format_human"]
 
@@ -33,15 +26,12 @@ _ALLOWED_ATOMS = (S.Pi, S.Exp1, S.ImaginaryUnit, S.Infinity, S.NegativeInfinity)
 
 
 def _exact(value) -> sympy.Expr:
-    if isinstance(value, bool):
-        raise ValueError("format_value: a bool is not a value")
-    if isinstance(value, int):
-        return sympy.Integer(value)
-    if isinstance(value, Fraction):
-        return sympy.Rational(value.numerator, value.denominator)
-    if isinstance(value, sympy.Basic):
-        return value
-    raise ValueError(f"format_value: not an exact SymPy value: {type(value).__name__}")
+    expr = as_sympy(value)
+    if expr is None:
+        if isinstance(value, bool):
+            raise ValueError("format_value: a bool is not a value")
+        raise ValueError(f"format_value: not an exact SymPy value: {type(value).__name__}")
+    return expr
 
 
 def _check(expr: sympy.Basic) -> None:
@@ -158,6 +148,11 @@ def _decimal(r: sympy.Rational, lang: str) -> str | None:
     return ("-" if p < 0 else "") + text
 
 
+def _printed_as(text: str):
+    """A printer method that writes one fixed text (for a constant)."""
+    return lambda self, expr: text
+
+
 class _HumanPrinter(StrPrinter):
     def __init__(self, lang: str):
         super().__init__()
@@ -167,20 +162,11 @@ class _HumanPrinter(StrPrinter):
         text = _decimal(expr, self._lang)
         return text if text is not None else super()._print_Rational(expr)
 
-    def _print_Infinity(self, expr):
-        return "∞"
-
-    def _print_NegativeInfinity(self, expr):
-        return "-∞"
-
-    def _print_ImaginaryUnit(self, expr):
-        return "j"
-
-    def _print_Pi(self, expr):
-        return "π"
-
-    def _print_Exp1(self, expr):
-        return "e"
+    _print_Infinity = _printed_as("∞")
+    _print_NegativeInfinity = _printed_as("-∞")
+    _print_ImaginaryUnit = _printed_as("j")
+    _print_Pi = _printed_as("π")
+    _print_Exp1 = _printed_as("e")
 
     def _print_Symbol(self, expr):
         name = expr.name
