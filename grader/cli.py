@@ -15,6 +15,7 @@ import argparse
 import json
 import sys
 
+from grader import key as answer_key
 from grader import messages as M
 from grader.compare import TYPES, SpecError, check
 
@@ -155,37 +156,20 @@ def _spec_from_key(args) -> tuple[dict, str]:
         if getattr(args, flag) is not None:
             raise _UserError(f"--{flag} cannot be used with --key (the key has it)")
     try:
-        with open(args.key, encoding="utf-8-sig") as fh:
-            key = json.load(fh)
-    except FileNotFoundError:
-        raise _UserError(f"{args.key}: no such file") from None
-    except OSError as exc:
-        raise _UserError(f"{args.key}: cannot read: {exc.strerror or exc}") from None
-    except json.JSONDecodeError as exc:
-        raise _UserError(f"{args.key}:{exc.lineno}:{exc.colno}: not valid JSON: {exc.msg}") \
-            from None
-    except UnicodeDecodeError:
-        raise _UserError(f"{args.key}: not UTF-8 text") from None
-    if not isinstance(key, dict) or key.get("format") != "exgen-key":
-        raise _UserError(f"{args.key}: not an exgen answer key (no \"format\": \"exgen-key\")")
-    if key.get("version") != 1:
-        raise _UserError(f"{args.key}: key format version {key.get('version')!r} is not "
-                         "supported (this grader reads version 1)")
-    students = key.get("students")
-    if not isinstance(students, dict):
-        raise _UserError(f"{args.key}: the key has no students")
-    student = students.get(args.student)
-    if not isinstance(student, dict):
+        key = answer_key.read(args.key)
+    except answer_key.KeyFileError as exc:
+        raise _UserError(str(exc)) from None
+    entry = key.entry(args.student)
+    if entry is None:
         raise _UserError(f"{args.key}: unknown student {args.student!r}")
-    answers = student.get("answers") or {}
-    spec = answers.get(args.question) if isinstance(answers, dict) else None
-    if not isinstance(spec, dict):
-        known = ", ".join(sorted(answers)) if isinstance(answers, dict) else ""
+    spec = entry.answers.get(args.question)
+    if spec is None:
+        known = ", ".join(sorted(entry.answers))
         raise _UserError(f"{args.key}: student {args.student!r} has no question "
                          f"{args.question!r}" + (f" (questions: {known})" if known else ""))
     lang = args.lang
     if lang is None:
-        langs = [x for x in key.get("languages") or [] if x in M.LANGS]
+        langs = [x for x in key.languages if x in M.LANGS]
         lang = langs[0] if langs else "en"
     return spec, lang
 

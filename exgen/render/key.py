@@ -1,73 +1,49 @@
-"""The JSON answer key the grader reads (`DIR/key.json`), per docs/contracts.md.
+"""The answer key of a problem set (`DIR/key.json`): a `grader.key.Key` with an entry per
+student, written by `grader.key` (the one writer of the format, docs/contracts.md).
 
-`{"format": "exgen-key", "version": 1, "set", "languages", "questions": [...],
-"students": {id: {"name", "variants": {exercise: key}, "answers": {qid: spec}}}}` with every
-answer spec of every student (their mistakes carry feedback in every language of the bank).
-Sorted keys, indent 1, UTF-8 (ensure_ascii=False), trailing newline: same set, same bytes.
+Every answer spec of every student is there (their mistakes carry feedback in every language
+of the bank), with its question id and points; the same set, the same bytes.
 """
 
 from __future__ import annotations
 
 import copy
-import json
 from pathlib import Path
-from typing import Any
 
-from exgen.render.common import atomic_write_text, json_number, languages, pick, question_id
+from grader import key as answer_key
+from exgen.render.common import languages, pick, question_id
 from exgen.model.variant import ProblemSet
 
-FORMAT = "exgen-key"
-VERSION = 1
 
-
-def build(pset: ProblemSet) -> dict[str, Any]:
-    """The key as a plain dict."""
-    langs = list(languages(pset))
-    questions: list[dict[str, Any]] = []
-    seen: set[str] = set()
-    students: dict[str, Any] = {}
+def build(pset: ProblemSet) -> answer_key.Key:
+    """The key of the set: the questions table and one student entry per sheet."""
+    langs = tuple(languages(pset))
+    questions: dict[str, answer_key.Question] = {}
+    entries: dict[str, answer_key.Entry] = {}
     for sheet in pset.sheets:
-        answers: dict[str, Any] = {}
+        answers = {}
         for variant in sheet.variants:
             for q in variant.questions:
                 qid = question_id(variant, q)
                 spec = copy.deepcopy(dict(q.answer))
                 spec["id"] = qid
-                spec["points"] = json_number(q.points)
+                spec["points"] = answer_key.json_number(q.points)
                 answers[qid] = spec
-                if qid not in seen:
-                    seen.add(qid)
-                    questions.append({
-                        "id": qid,
-                        "exercise": variant.exercise,
-                        "points": json_number(q.points),
-                        "type": spec.get("type", ""),
-                        "title": {lang: pick(variant.title, lang) for lang in langs},
-                    })
-        students[sheet.student.id] = {
-            "name": sheet.student.name,
-            "variants": {v.exercise: v.key for v in sheet.variants},
-            "answers": answers,
-        }
-    return {
-        "format": FORMAT,
-        "version": VERSION,
-        "set": pset.id,
-        "languages": langs,
-        "questions": questions,
-        "students": students,
-    }
+                if qid not in questions:
+                    questions[qid] = answer_key.Question(
+                        id=qid, points=float(q.points), exercise=variant.exercise,
+                        type=spec.get("type", ""),
+                        title={lang: pick(variant.title, lang) for lang in langs})
+        entries[sheet.student.id] = answer_key.Entry(
+            id=sheet.student.id, answers=answers, name=sheet.student.name,
+            variants={v.exercise: v.key for v in sheet.variants})
+    return answer_key.Key(set=pset.id, languages=langs, questions=tuple(questions.values()),
+                          entries=entries)
 
 
 def dumps(pset: ProblemSet) -> str:
-    key = build(pset)
-    try:
-        text = json.dumps(key, sort_keys=True, indent=1, ensure_ascii=False, allow_nan=False)
-    except (TypeError, ValueError) as err:
-        raise ValueError(f"answer key is not plain JSON ({err}); "
-                         "answer specs must hold strings, numbers, lists and dicts") from None
-    return text + "\n"
+    return answer_key.dumps(build(pset))
 
 
 def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
-    return [atomic_write_text(Path(out_dir) / "key.json", dumps(pset))]
+    return [answer_key.write(build(pset), Path(out_dir) / "key.json")]

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pytest
 
-from grader import batch
-from grader.batch import GradeInputError, grade_command, grade_file
+from grader import files
+from grader.batch import GradeInputError, command, grade_command, grade_file
 from repo_paths import DATA as _DATA
 
 DATA = _DATA / "batch"
@@ -539,7 +539,7 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
             raise OSError(28, "No space left on device")
         return real_replace(src, dst)
 
-    monkeypatch.setattr(batch.os, "replace", failing_replace)
+    monkeypatch.setattr(files.os, "replace", failing_replace)
     with pytest.raises(GradeInputError, match="No space left"):
         grade_file(key_path, path, out, evaluate=fake_evaluate)
     monkeypatch.undo()
@@ -628,8 +628,8 @@ def test_bad_csv_is_one_line_and_exit_2(tmp_path, capsys):
 
 
 def test_cli_success_is_exit_0_with_one_line(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(batch, "_default_evaluate", lambda: fake_evaluate)
-    monkeypatch.setattr(batch, "_validate_specs", lambda key: None)
+    monkeypatch.setattr(command, "_default_evaluate", lambda: fake_evaluate)
+    monkeypatch.setattr(command, "_validate_specs", lambda key: None)
     key = write_key(tmp_path / "k.json", make_key(["a"], languages=("en",)))
     path = tmp_path / "r.csv"
     path.write_text("id,q1.k\na,1\n,2\n", encoding="utf-8")

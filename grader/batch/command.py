@@ -1,0 +1,141 @@
+"""``grader grade``: the batch's stages in order, key and responses in, the reports out.
+
+read the key (:mod:`grader.key`) -> read and plan the responses (:mod:`.responses`) -> grade
+in the sandbox pool (:mod:`.run`) -> build the reports (:mod:`.reports`) -> write them
+atomically (:mod:`grader.files`), removing stale feedback files.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from pathlib import Path
+
+from grader import key as answer_key
+from grader.batch import reports
+from grader.batch.errors import GradeInputError
+from grader.batch.plan import grading_tasks
+from grader.batch.responses import read_responses
+from grader.batch.run import run_grading, warm_up, warm_up_specs
+from grader.files import atomic_write
+
+__all__ = ["DEFAULT_JOBS", "DEFAULT_TIMEOUT", "Summary", "grade_file", "grade_command"]
+
+DEFAULT_JOBS = 2
+DEFAULT_TIMEOUT = 2.0
+
+
+@dataclasses.dataclass
+class Summary:
+    """What :func:`grade_file` did (the same figures are in ``report.json``)."""
+
+    out_dir: str
+    layout: str
+    delimiter: str
+    encoding: str
+    lang: str
+    records: int            # CSV records after the header, each accounted for in report.json
+    students: int           # rows of grades.csv
+    unknown_students: int
+    answers_graded: int     # answers sent to the grader
+    could_not_grade: int    # timeouts and dead workers among them
+    reported: int           # records listed as reported in summary.md
+    files: list = dataclasses.field(repr=False)  # written, relative to out_dir, sorted
+
+
+def _default_evaluate():
+    from grader.compare import evaluate
+
+    return evaluate
+
+
+def _validate_specs(key: answer_key.Key) -> None:
+    """The structure of every spec, through grader.compare.validate_spec (no SymPy)."""
+    from grader.compare import validate_spec
+
+    for sid in sorted(key.entries):
+        for qid, spec in key.entries[sid].answers.items():
+            try:
+                validate_spec(spec)
+            except Exception as exc:  # SpecError, one line
+                text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+                raise GradeInputError(f"{key.source}: student {sid!r}, question {qid!r}: "
+                                      f"{text}") from None
+
+
+def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_JOBS,
+               timeout: float = DEFAULT_TIMEOUT, *, evaluate=None, pool=None) -> Summary:
+    """Grade a CSV of responses against a key; write the output files; return a Summary.
+
+    ``evaluate(spec, answer, lang=...)`` defaults to ``grader.evaluate`` (pass another module
+    level function to test); ``pool`` lets a caller reuse a :class:`grader.sandbox.Pool`.
+    """
+    if jobs is None or int(jobs) < 1:
+        raise GradeInputError("--jobs must be at least 1")
+    if timeout is None or not (float(timeout) > 0):
+        raise GradeInputError("--timeout must be a positive number of seconds")
+    try:
+        key = answer_key.read(key_path)
+    except answer_key.KeyFileError as exc:
+        raise GradeInputError(str(exc)) from None
+    preload = ()
+    if evaluate is None:
+        evaluate = _default_evaluate()
+        _validate_specs(key)
+        preload = ("grader.answers",)  # SymPy imported once here, not in every worker
+    csv_path = Path(csv_path)
+    responses = read_responses(csv_path, key, lang)
+    out = Path(out_dir) if out_dir else csv_path.parent / f"{csv_path.stem}-grades"
+    if out.exists() and not out.is_dir():
+        raise GradeInputError(f"{out}: exists and is not a directory")
+
+    cells, tasks = grading_tasks(key, responses.plan)
+    if preload and tasks and pool is None:
+        warm_up(warm_up_specs(key), evaluate)  # the key's text is in the grader's (en) syntax
+    results = run_grading(tasks, evaluate, responses.lang, int(jobs), float(timeout), pool,
+                          preload)
+    for (sid, qid, _spec, _answer), result in zip(tasks, results):
+        cells[(sid, qid)]["result"] = result
+    files, report = reports.build(key, responses, cells, len(tasks), timeout, csv_path.name)
+    _write(out, files)
+    totals = report["totals"]
+    return Summary(out_dir=str(out), layout=responses.layout.kind,
+                   delimiter=responses.delimiter, encoding=responses.encoding,
+                   lang=responses.lang, records=report["input"]["records"],
+                   students=totals["students"], unknown_students=totals["unknown_students"],
+                   answers_graded=totals["answers_graded"],
+                   could_not_grade=totals["could_not_grade"], reported=totals["reported_rows"],
+                   files=sorted(files))
+
+
+def _write(out: Path, files: dict[str, bytes]) -> None:
+    """The feedback files first, then grades.csv, summary.md and report.json (a reader that
+    sees the report sees everything it names); stale feedback files of earlier runs go."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        order = sorted(f for f in files if f.startswith("feedback/")) + \
+            ["grades.csv", "summary.md", "report.json"]
+        for name in order:
+            atomic_write(out / name, files[name], if_changed=True)
+        keep = {Path(f).name for f in files if f.startswith("feedback/")}
+        for stale in sorted((out / "feedback").glob("*.md")):
+            if stale.name not in keep:
+                stale.unlink()
+    except OSError as exc:
+        raise GradeInputError(f"{out}: cannot write: {exc.strerror or exc}") from None
+
+
+def grade_command(args) -> int:
+    """``grader grade``: 0 when graded (even with reported rows), 2 on a user error."""
+    try:
+        summary = grade_file(args.key, args.responses, getattr(args, "out", None),
+                             lang=getattr(args, "lang", None),
+                             jobs=getattr(args, "jobs", None) or DEFAULT_JOBS,
+                             timeout=getattr(args, "timeout", None) or DEFAULT_TIMEOUT)
+    except GradeInputError as exc:
+        print(f"grader: error: {exc}", file=sys.stderr)
+        return 2
+    print(f"graded {summary.students} students ({summary.answers_graded} answers, "
+          f"{summary.could_not_grade} could not be graded, {summary.reported} rows reported) "
+          f"-> {summary.out_dir}")
+    return 0

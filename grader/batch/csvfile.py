@@ -1,0 +1,122 @@
+"""A CSV file as spreadsheets and LMSs export it: bytes -> text (its encoding), the
+delimiter, and records that keep their line number and raw text (nothing is dropped)."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import io
+import re
+
+__all__ = ["Record", "decode", "detect_delimiter", "split_records", "strip_cell", "shorten"]
+
+
+@dataclasses.dataclass
+class Record:
+    """One CSV record."""
+
+    line: int               # first physical line of the record (1-based)
+    fields: list
+    raw: str                # the physical text of the record
+    error: str = ""         # csv module error, if any
+
+
+def decode(data: bytes) -> tuple[str, str]:
+    """(text, encoding): a BOM decides (UTF-8, UTF-16), else strict UTF-8, else Windows-1252
+    (what Excel writes), else Latin-1."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        try:
+            return data[3:].decode("utf-8"), "utf-8-sig"
+        except UnicodeDecodeError:
+            pass
+    elif data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        try:
+            return data.decode("utf-16"), "utf-16"
+        except UnicodeDecodeError:
+            pass
+    try:
+        return data.decode("utf-8"), "utf-8"
+    except UnicodeDecodeError:
+        pass
+    try:
+        return data.decode("cp1252"), "windows-1252"
+    except UnicodeDecodeError:
+        return data.decode("latin-1"), "latin-1"
+
+
+def detect_delimiter(text: str) -> str:
+    """``,``, ``;`` or tab: the one that splits the header, and the rows after it, the same
+    way; ``csv.Sniffer`` breaks ties."""
+    sample = text[:65536]
+    cut = sample.rfind("\n")
+    if 0 < cut < len(sample) - 1 and len(text) > len(sample):
+        sample = sample[:cut + 1]
+    scores = {}
+    for delim in (",", ";", "\t"):
+        rows = []
+        try:
+            for row in csv.reader(io.StringIO(sample, newline=""), delimiter=delim):
+                if row:
+                    rows.append(len(row))
+                if len(rows) >= 50:
+                    break
+        except csv.Error:
+            pass
+        if not rows or rows[0] < 2:
+            scores[delim] = 0.0
+            continue
+        rest = rows[1:]
+        consistent = (sum(1 for n in rest if n == rows[0]) / len(rest)) if rest else 1.0
+        scores[delim] = rows[0] * consistent
+    best = max(scores.values())
+    if best <= 0:
+        return ","
+    tied = [d for d in (",", ";", "\t") if scores[d] == best]
+    if len(tied) == 1:
+        return tied[0]
+    try:
+        sniffed = csv.Sniffer().sniff(sample, delimiters="".join(tied)).delimiter
+        if sniffed in tied:
+            return sniffed
+    except csv.Error:
+        pass
+    return tied[0]
+
+
+def split_records(text: str, delimiter: str) -> list[Record]:
+    """Every record of the text, an unreadable one with its csv error."""
+    lines = re.split(r"\r\n|\r|\n", text)
+    reader = csv.reader(io.StringIO(text, newline=""), delimiter=delimiter)
+    records, previous = [], 0
+    # the csv module refuses fields over 128 KB and does not recover cleanly after that error;
+    # a huge answer is the parser's to refuse (with its own message), so lift the limit while
+    # this file is read
+    old_limit = csv.field_size_limit()
+    csv.field_size_limit(max(old_limit, len(text) + 1))
+    try:
+        while True:
+            try:
+                fields = next(reader)
+                error = ""
+            except StopIteration:
+                break
+            except csv.Error as exc:
+                fields, error = [], str(exc)
+            start, end = previous + 1, reader.line_num
+            previous = end
+            raw = "\n".join(lines[start - 1:end])
+            records.append(Record(start, fields, raw, error))
+    finally:
+        csv.field_size_limit(old_limit)
+    return records
+
+
+def strip_cell(value: str) -> str:
+    return value.strip().strip("\ufeff")
+
+
+def shorten(text: str, limit: int = 300) -> str:
+    """Text of a record as a message or a report shows it."""
+    if len(text) <= limit:
+        return text
+    return text[:limit] + f"… ({len(text)} characters)"
