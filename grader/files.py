@@ -1,4 +1,5 @@
-"""Files read with one-line errors, and files written whole or not at all.
+"""Files read with one-line errors, files written whole or not at all, and the grader's text
+catalogues (``grader/texts/<name>.yaml``).
 
 The one implementation of the atomic write (a temporary file in the same folder, fsync,
 ``os.replace``) for the grader and for exgen: a reader never sees half a file, and a failed
@@ -7,11 +8,15 @@ write leaves the old file and no temporary one behind.
 
 from __future__ import annotations
 
+import functools
 import os
 import tempfile
 from pathlib import Path
 
-__all__ = ["FileError", "read_bytes", "atomic_write"]
+__all__ = ["FileError", "read_bytes", "atomic_write", "TEXTS_DIR", "LANGS", "read_texts"]
+
+TEXTS_DIR = Path(__file__).with_name("texts")
+LANGS = ("en", "pt")
 
 
 class FileError(Exception):
@@ -62,3 +67,18 @@ def atomic_write(path, data: bytes | str, *, if_changed: bool = False) -> Path:
         raise
     return path
 
+
+@functools.cache
+def read_texts(name: str) -> dict[str, dict[str, str]]:
+    """The catalogue ``grader/texts/<name>.yaml``: key -> ``{"en": template, "pt": template}``
+    (``str.format`` templates), read once, when first asked for (PyYAML is imported then)."""
+    import yaml
+
+    path = TEXTS_DIR / f"{name}.yaml"
+    with path.open(encoding="utf-8") as fh:
+        texts = yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}
+    for key, by_lang in texts.items():
+        if not isinstance(by_lang, dict) or set(by_lang) != set(LANGS) or not all(
+                isinstance(v, str) for v in by_lang.values()):
+            raise ValueError(f"{path}: {key!r} must give one text per language {LANGS}")
+    return texts

@@ -21,6 +21,7 @@ from pathlib import Path
 from grader import messages
 from grader.batch.csvfile import shorten
 from grader.batch.responses import Responses
+from grader.files import read_texts
 from grader.key import Key
 
 __all__ = ["build"]
@@ -37,7 +38,7 @@ def build(key: Key, responses: Responses, cells: dict, answers_graded: int, time
     and report.json's content. ``cells`` are :func:`grader.batch.plan.grading_tasks`' with
     each graded cell's verdict dict under ``"result"``."""
     lang, plan, layout = responses.lang, responses.plan, responses.layout
-    labels = _LABELS[lang]
+    labels = _texts("feedback", lang)
     students_out, grade_rows, q_stats, could_not = _students(key, plan, cells, labels)
 
     buf = io.StringIO()
@@ -91,6 +92,14 @@ def build(key: Key, responses: Responses, cells: dict, answers_graded: int, time
     return files, report
 
 
+def _texts(prefix: str, lang: str) -> dict[str, str]:
+    """The texts of grader/texts/batch.yaml whose key starts with ``prefix-``, in ``lang``, by
+    the rest of their key."""
+    start = prefix + "-"
+    return {key[len(start):]: by_lang[lang] for key, by_lang in read_texts("batch").items()
+            if key.startswith(start)}
+
+
 def _students(key: Key, plan, cells: dict, labels: dict):
     """Per student of the key (then per unknown student seen): report.json's entry and
     grades.csv's row; per question the counts of outcomes; how many could not be graded."""
@@ -135,7 +144,7 @@ def _students(key: Key, plan, cells: dict, labels: dict):
                     st[cat] += 1
                 if cat == "timeout":
                     could_not += 1
-                    issues.append(f"{q.id}: {labels['could not grade']} ({result['note']})")
+                    issues.append(f"{q.id}: {labels['could-not-grade']} ({result['note']})")
                     row_cells.append("")
                 elif cat == "no-key":
                     row_cells.append("")
@@ -164,36 +173,6 @@ def _students(key: Key, plan, cells: dict, labels: dict):
                              "max": round(maxi, 6) if entry is not None else None,
                              "issues": issues, "answers": answers_out})
     return students_out, grade_rows, q_stats, could_not
-
-
-#: texts of the feedback files and of grades.csv's issues
-_LABELS = {
-    "en": {
-        "feedback": "Feedback", "set": "Set", "total": "Total",
-        "answer": "Answer (as typed)", "understood": "Understood", "verdict": "Verdict",
-        "comment": "Feedback", "points": "Points", "right": "correct", "partial": "partial credit",
-        "wrong": "not correct", "unparsable": "could not read the answer",
-        "timeout": "could not grade (time limit) — try a simpler form",
-        "worker-error": "could not grade — try a simpler form",
-        "error": "could not grade (internal error)", "missing": "no answer",
-        "no-key": "not in your answer key", "unknown": "You are not in the answer key: "
-        "nothing was graded. Ask your instructor.",
-        "could not grade": "could not grade",
-    },
-    "pt": {
-        "feedback": "Devolutiva", "set": "Lista", "total": "Total",
-        "answer": "Resposta (como digitada)", "understood": "Entendido", "verdict": "Resultado",
-        "comment": "Comentário", "points": "Pontos", "right": "correto",
-        "partial": "crédito parcial", "wrong": "incorreto",
-        "unparsable": "não foi possível ler a resposta",
-        "timeout": "não foi possível corrigir (tempo esgotado) — tente uma forma mais simples",
-        "worker-error": "não foi possível corrigir — tente uma forma mais simples",
-        "error": "não foi possível corrigir (erro interno)", "missing": "sem resposta",
-        "no-key": "não está no seu gabarito", "unknown": "Você não está no gabarito: nada foi "
-        "corrigido. Fale com o professor.",
-        "could not grade": "não foi possível corrigir",
-    },
-}
 
 
 def _fmt(x: float) -> str:
@@ -270,7 +249,7 @@ def _category(result: dict | None, state: str) -> str:
 
 def _verdict_label(cat: str, result: dict | None, labels: dict, lang: str) -> str:
     if cat == "timeout":
-        return labels.get(result["note"], labels["could not grade"])
+        return labels.get(result["note"], labels["could-not-grade"])
     if cat == "partial":
         return f"{labels['partial']} ({_fmt_l(result['score'], lang)})"
     return labels[cat]
@@ -294,7 +273,7 @@ def _understood_line(text: str, labels: dict, lang: str) -> str:
 
 def _feedback_md(st: dict, key: Key, labels: dict, lang: str) -> str:
     head = st["id"] + (f" — {st['name']}" if st["name"] else "")
-    lines = [f"# {labels['feedback']}: {_md_text(head)}", ""]
+    lines = [f"# {labels['heading']}: {_md_text(head)}", ""]
     if key.set:
         lines.append(f"{labels['set']}: {_md_text(key.set)}  ")
     if not st["known"]:
@@ -325,39 +304,8 @@ def _feedback_md(st: dict, key: Key, labels: dict, lang: str) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
-#: texts of summary.md
-_SUMMARY = {
-    "en": {"title": "Summary", "file": "Responses", "questions": "Questions",
-           "question": "question", "points": "points", "mean": "mean score",
-           "right": "right", "partial": "partial", "wrong": "wrong", "unparsable": "unparsable",
-           "timeout": "could not grade", "missing": "missing", "notes": "Notes",
-           "mistakes": "Known mistakes", "note": "note", "count": "count", "share": "share",
-           "reported": "Reported rows", "line": "line", "status": "status",
-           "student": "student", "detail": "detail", "contents": "contents",
-           "none": "None.", "mean_def": "Mean score: over the students who have the question "
-           "in their key, a missing answer counting 0 and an answer that could not be graded "
-           "left out; 1 = full marks.",
-           "students": "students in the key", "unknown": "unknown students",
-           "graded": "answers graded", "records": "records", "lang": "language",
-           "failures": "Answers that could not be graded (not timeouts)"},
-    "pt": {"title": "Resumo", "file": "Respostas", "questions": "Questões",
-           "question": "questão", "points": "pontos", "mean": "nota média",
-           "right": "certas", "partial": "parciais", "wrong": "erradas",
-           "unparsable": "ilegíveis", "timeout": "não corrigidas", "missing": "em branco",
-           "notes": "Notas", "mistakes": "Erros conhecidos", "note": "nota", "count": "vezes",
-           "share": "fração", "reported": "Linhas relatadas", "line": "linha",
-           "status": "situação", "student": "aluno", "detail": "detalhe",
-           "contents": "conteúdo", "none": "Nenhuma.",
-           "mean_def": "Nota média: entre os alunos que têm a questão no gabarito, resposta em "
-           "branco conta 0 e resposta não corrigida fica de fora; 1 = nota máxima.",
-           "students": "alunos no gabarito", "unknown": "alunos desconhecidos",
-           "graded": "respostas corrigidas", "records": "registros", "lang": "idioma",
-           "failures": "Respostas que não puderam ser corrigidas (sem ser por tempo)"},
-}
-
-
 def _summary_md(report: dict, key: Key, lang: str) -> str:
-    t = _SUMMARY[lang]
+    t = _texts("summary", lang)
     inp, tot = report["input"], report["totals"]
     delim = {"\t": "tab"}.get(inp["delimiter"], inp["delimiter"])
     lines = [f"# {t['title']}" + (f" — {_md_text(key.set)}" if key.set else ""), ""]
@@ -380,7 +328,7 @@ def _summary_md(report: dict, key: Key, lang: str) -> str:
         lines.append(f"| {_md_cell(q['id'])} | {_fmt_l(q['points'], lang)} | {mean} | "
                      f"{c['right']} | {c['partial']} | {c['wrong']} | {c['unparsable']} | "
                      f"{c['timeout']} | {c['missing']} |")
-    lines += ["", t["mean_def"], ""]
+    lines += ["", t["mean-def"], ""]
     for q in report["questions"]:
         title = f" — {_md_text(q['title'])}" if q["title"] else ""
         lines += [f"### {_md_text(q['id'])}{title}", ""]

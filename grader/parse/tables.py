@@ -61,7 +61,7 @@ def parse_table(text: str, *, names: Iterable[str] | None = None,
                 raise error("too_many_items", ctx.pos(e[0]), max=ctx.limits.max_items)
         table.append(row_values)
     if not table:
-        raise error("empty")
+        raise error("empty_answer")
     return table
 
 

@@ -191,7 +191,7 @@ def drop_newlines(toks: list[Token]) -> list[Token]:
 def refuse_empty(toks: list[Token]) -> list[Token]:
     """Nothing but line breaks: the ``empty`` error."""
     if all(t.kind in ("nl", "end") for t in toks):
-        raise error("empty")
+        raise error("empty_answer")
     return toks
 
 
