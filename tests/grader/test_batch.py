@@ -645,27 +645,20 @@ def test_cli_success_is_exit_0_with_one_line(tmp_path, capsys, monkeypatch):
 
 def test_with_the_real_evaluate(tmp_path):
     pytest.importorskip("grader.answers", exc_type=ImportError)  # until parse/text land
+    answers = {
+        "n": {"type": "number", "expected": "15/2"},
+        "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
+              "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
+                            "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
+        "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
+              "names": ["K_P", "K_D"]},
+        "y": {"type": "yesno", "expected": "yes"},
+        "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
+    }
     key = {"format": "exgen-key", "version": 1, "set": "real", "languages": ["pt", "en"],
            "questions": [{"id": q, "points": 1} for q in ("n", "r", "g", "y", "t")],
-           "students": {"s1": {"name": "A", "answers": {
-               "n": {"type": "number", "expected": "15/2"},
-               "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
-                     "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
-                                   "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
-               "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
-                     "names": ["K_P", "K_D"]},
-               "y": {"type": "yesno", "expected": "yes"},
-               "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
-           }}, "s2": {"name": "B", "answers": {
-               "n": {"type": "number", "expected": "15/2"},
-               "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
-                     "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
-                                   "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
-               "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
-                     "names": ["K_P", "K_D"]},
-               "y": {"type": "yesno", "expected": "yes"},
-               "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
-           }}}}
+           "students": {"s1": {"name": "A", "answers": answers},
+                        "s2": {"name": "B", "answers": answers}}}
     key_path = write_key(tmp_path / "k.json", key)
     path = tmp_path / "r.csv"
     # fields holding ';' are quoted by the csv module, as a spreadsheet would

@@ -107,26 +107,30 @@ def gen_number(rng):
     return rng.choice(NUMBERS)
 
 
+def _binary(sub, rng):
+    return f"{sub()}{rng.choice(BINOPS)}{sub()}"
+
+
+# the forms of a compound expression, drawn uniformly (a binary operation twice as often);
+# each gets `sub`, which draws a subexpression, and the random generator
+FORMS = [
+    _binary,
+    _binary,
+    lambda sub, rng: f"-{sub()}",
+    lambda sub, rng: f"({sub()})",
+    lambda sub, rng: f"[{sub()}]",
+    lambda sub, rng: f"{rng.choice(FUNCTIONS)}({sub()})",
+    lambda sub, rng: f"({sub()})^({sub()})",
+    lambda sub, rng: f"{sub()}{rng.choice('²³⁻¹')}",
+    lambda sub, rng: f"CRootOf({sub()}, {rng.randint(-3, 3)})",
+]
+
+
 def gen_expr(rng, depth=0):
     if depth >= 4 or rng.random() < 0.3:
         return gen_number(rng) if rng.random() < 0.5 else rng.choice(NAMES)
-    k = rng.randrange(9)
-    sub = lambda: gen_expr(rng, depth + 1)  # noqa: E731
-    if k <= 1:
-        return f"{sub()}{rng.choice(BINOPS)}{sub()}"
-    if k == 2:
-        return f"-{sub()}"
-    if k == 3:
-        return f"({sub()})"
-    if k == 4:
-        return f"[{sub()}]"
-    if k == 5:
-        return f"{rng.choice(FUNCTIONS)}({sub()})"
-    if k == 6:
-        return f"({sub()})^({sub()})"
-    if k == 7:
-        return f"{sub()}{rng.choice('²³⁻¹')}"
-    return f"CRootOf({sub()}, {rng.randint(-3, 3)})"
+    form = FORMS[rng.randrange(len(FORMS))]
+    return form(lambda: gen_expr(rng, depth + 1), rng)
 
 
 seeds = st.integers(0, 2**64 - 1)

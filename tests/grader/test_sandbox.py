@@ -248,25 +248,6 @@ def test_bad_arguments():
         run_bounded(square, 1, timeout=0)
 
 
-def test_overhead_is_measured(capsys):
-    """Per-task overhead and cold start (printed, not asserted: timings vary by machine)."""
-    start = time.perf_counter()
-    with Pool(workers=1, timeout=1.0) as p:
-        p.run(square, 1)
-        cold = time.perf_counter() - start
-        n = 500
-        start = time.perf_counter()
-        for i in range(n):
-            p.run(square, i)
-        single = (time.perf_counter() - start) / n
-        start = time.perf_counter()
-        p.map(square, range(n))
-        mapped = (time.perf_counter() - start) / n
-    with capsys.disabled():
-        print(f"\n[sandbox] cold start + first task {cold * 1e3:.1f} ms; per task: "
-              f"run() {single * 1e3:.3f} ms, map() {mapped * 1e3:.3f} ms")
-
-
 def test_a_forked_child_gets_its_own_default_pool():
     parent_worker = run_bounded(pid, timeout=1.0)
     read_end, write_end = os.pipe()
