@@ -28,7 +28,8 @@ def verdict_dict(verdict) -> dict:
         data = {k: getattr(verdict, k, None) for k in
                 ("correct", "score", "feedback", "note", "understood")}
     score = data.get("score")
-    finite = isinstance(score, (int, float)) and not isinstance(score, bool) and math.isfinite(score)
+    finite = (isinstance(score, (int, float)) and not isinstance(score, bool)
+              and math.isfinite(score))
     score = float(score) if finite else (1.0 if data.get("correct") else 0.0)
     return {"correct": bool(data.get("correct")), "score": min(1.0, max(0.0, score)),
             "feedback": str(data.get("feedback") or ""), "note": str(data.get("note") or ""),

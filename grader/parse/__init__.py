@@ -16,8 +16,9 @@ no ``lambdify``. Every parse runs the same stages in order, each a module of its
 
 :mod:`~grader.parse.sets` (the set grammar -> :class:`RealSet`), :mod:`~grader.parse.lists`
 and :mod:`~grader.parse.tables` compose the same stages for sets, lists, assignments and
-tables; :mod:`~grader.parse.errors` holds :class:`ParseError` and its bilingual messages,
-:mod:`~grader.parse.limits` the bounds, :mod:`~grader.parse.vocabulary` the allowed words.
+tables; :mod:`~grader.parse.errors` holds :class:`ParseError` (its messages, in English and
+Portuguese, are grader/texts/parse.yaml), :mod:`~grader.parse.limits` the bounds,
+:mod:`~grader.parse.vocabulary` the allowed words.
 Numbers are made exact from their digit strings (``7.5`` -> ``Rational(15, 2)``).
 """
 

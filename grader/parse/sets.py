@@ -325,12 +325,14 @@ class _SetGrammar(Grammar):
             raise self.err("chain_too_long", ops[2][1])
         if len(ops) == 2:
             a, b = ops[0][0], ops[1][0]
-            if not ((a in ("<", "<=") and b in ("<", "<=")) or (a in (">", ">=") and b in (">", ">="))):
+            rising, falling = ("<", "<="), (">", ">=")
+            if not ((a in rising and b in rising) or (a in falling and b in falling)):
                 raise self.err("chain_direction", ops[1][1])
         sides = [self.one(t) for t in terms]
         result = RealSet.reals()
         for k, (op, tok) in enumerate(ops):
-            result = result.intersection(self.condition(sides[k], op, sides[k + 1], toks[k], tok))
+            result = result.intersection(
+                self.condition(sides[k], op, sides[k + 1], toks[k], tok))
         return result
 
     def condition(self, a, op: str, b, tok: Token, op_tok: Token) -> RealSet:
@@ -338,7 +340,8 @@ class _SetGrammar(Grammar):
         syms = a.free_symbols | b.free_symbols
         var = self.setvar
         if not syms:
-            raise self.err("no_variable", op_tok, var=str(var) if var is not None else "a variable")
+            raise self.err("no_variable", op_tok,
+                           var=str(var) if var is not None else "a variable")
         if var is None:
             if len(syms) > 1:
                 two = sorted(str(s) for s in syms)[:2]

@@ -19,8 +19,8 @@ from grader.parse.errors import error, show
 from grader.parse.limits import Limits
 from grader.parse.vocabulary import GREEK
 
-__all__ = ["Token", "OPEN_CLOSE", "is_op", "tokenize", "token_text", "drop_newlines", "refuse_empty",
-           "strip_outer", "EXPRESSION", "LINES", "LIST"]
+__all__ = ["Token", "OPEN_CLOSE", "is_op", "tokenize", "token_text", "drop_newlines",
+           "refuse_empty", "strip_outer", "EXPRESSION", "LINES", "LIST"]
 
 
 class Token(NamedTuple):

@@ -522,13 +522,18 @@ def test_hostile_text_is_escaped_in_outputs(tmp_path):
     assert not (tmp_path / "etc").exists()
 
 
-def test_writes_are_atomic(tmp_path, monkeypatch):
-    key = make_key(["a", "b"], languages=("en",))
-    key_path = write_key(tmp_path / "k.json", key)
+def graded_once(tmp_path, csv_text):
+    """Students a and b (English), a CSV of responses graded once: (key, CSV, out folder)."""
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=("en",)))
     path = tmp_path / "r.csv"
-    path.write_text("id,q1.k\na,1\nb,2\n", encoding="utf-8")
+    path.write_text(csv_text, encoding="utf-8")
     out = tmp_path / "out"
     grade_file(key_path, path, out, evaluate=fake_evaluate)
+    return key_path, path, out
+
+
+def test_writes_are_atomic(tmp_path, monkeypatch):
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nb,2\n")
     before = snapshot(out)
     path.write_text("id,q1.k\na,3\nb,4\n", encoding="utf-8")  # new answers: every file changes
     real_replace, calls = os.replace, []
@@ -552,12 +557,7 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
 
 
 def test_stale_feedback_files_are_removed(tmp_path):
-    key = make_key(["a", "b"], languages=("en",))
-    key_path = write_key(tmp_path / "k.json", key)
-    path = tmp_path / "r.csv"
-    path.write_text("id,q1.k\na,1\nzz,2\n", encoding="utf-8")
-    out = tmp_path / "out"
-    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nzz,2\n")
     assert (out / "feedback" / "zz.md").exists()
     path.write_text("id,q1.k\na,1\n", encoding="utf-8")
     grade_file(key_path, path, out, evaluate=fake_evaluate)
