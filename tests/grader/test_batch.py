@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pytest
 
-from grader import batch
-from grader.batch import GradeInputError, grade_command, grade_file
+from grader import files
+from grader.batch import GradeInputError, command, grade_command, grade_file
 from repo_paths import DATA as _DATA
 
 DATA = _DATA / "batch"
@@ -522,13 +522,18 @@ def test_hostile_text_is_escaped_in_outputs(tmp_path):
     assert not (tmp_path / "etc").exists()
 
 
-def test_writes_are_atomic(tmp_path, monkeypatch):
-    key = make_key(["a", "b"], languages=("en",))
-    key_path = write_key(tmp_path / "k.json", key)
+def graded_once(tmp_path, csv_text):
+    """Students a and b (English), a CSV of responses graded once: (key, CSV, out folder)."""
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=("en",)))
     path = tmp_path / "r.csv"
-    path.write_text("id,q1.k\na,1\nb,2\n", encoding="utf-8")
+    path.write_text(csv_text, encoding="utf-8")
     out = tmp_path / "out"
     grade_file(key_path, path, out, evaluate=fake_evaluate)
+    return key_path, path, out
+
+
+def test_writes_are_atomic(tmp_path, monkeypatch):
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nb,2\n")
     before = snapshot(out)
     path.write_text("id,q1.k\na,3\nb,4\n", encoding="utf-8")  # new answers: every file changes
     real_replace, calls = os.replace, []
@@ -539,7 +544,7 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
             raise OSError(28, "No space left on device")
         return real_replace(src, dst)
 
-    monkeypatch.setattr(batch.os, "replace", failing_replace)
+    monkeypatch.setattr(files.os, "replace", failing_replace)
     with pytest.raises(GradeInputError, match="No space left"):
         grade_file(key_path, path, out, evaluate=fake_evaluate)
     monkeypatch.undo()
@@ -552,12 +557,7 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
 
 
 def test_stale_feedback_files_are_removed(tmp_path):
-    key = make_key(["a", "b"], languages=("en",))
-    key_path = write_key(tmp_path / "k.json", key)
-    path = tmp_path / "r.csv"
-    path.write_text("id,q1.k\na,1\nzz,2\n", encoding="utf-8")
-    out = tmp_path / "out"
-    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nzz,2\n")
     assert (out / "feedback" / "zz.md").exists()
     path.write_text("id,q1.k\na,1\n", encoding="utf-8")
     grade_file(key_path, path, out, evaluate=fake_evaluate)
@@ -628,8 +628,8 @@ def test_bad_csv_is_one_line_and_exit_2(tmp_path, capsys):
 
 
 def test_cli_success_is_exit_0_with_one_line(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(batch, "_default_evaluate", lambda: fake_evaluate)
-    monkeypatch.setattr(batch, "_validate_specs", lambda key: None)
+    monkeypatch.setattr(command, "_default_evaluate", lambda: fake_evaluate)
+    monkeypatch.setattr(command, "_validate_specs", lambda key: None)
     key = write_key(tmp_path / "k.json", make_key(["a"], languages=("en",)))
     path = tmp_path / "r.csv"
     path.write_text("id,q1.k\na,1\n,2\n", encoding="utf-8")
@@ -645,27 +645,20 @@ def test_cli_success_is_exit_0_with_one_line(tmp_path, capsys, monkeypatch):
 
 def test_with_the_real_evaluate(tmp_path):
     pytest.importorskip("grader.answers", exc_type=ImportError)  # until parse/text land
+    answers = {
+        "n": {"type": "number", "expected": "15/2"},
+        "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
+              "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
+                            "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
+        "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
+              "names": ["K_P", "K_D"]},
+        "y": {"type": "yesno", "expected": "yes"},
+        "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
+    }
     key = {"format": "exgen-key", "version": 1, "set": "real", "languages": ["pt", "en"],
            "questions": [{"id": q, "points": 1} for q in ("n", "r", "g", "y", "t")],
-           "students": {"s1": {"name": "A", "answers": {
-               "n": {"type": "number", "expected": "15/2"},
-               "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
-                     "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
-                                   "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
-               "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
-                     "names": ["K_P", "K_D"]},
-               "y": {"type": "yesno", "expected": "yes"},
-               "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
-           }}, "s2": {"name": "B", "answers": {
-               "n": {"type": "number", "expected": "15/2"},
-               "r": {"type": "set", "expected": "(15/2, oo)", "variable": "K", "names": ["K"],
-                     "mistakes": [{"expected": "(0, oo)", "note": "mistake:positive-coefficients",
-                                   "score": 0, "feedback": {"pt": "só coef.", "en": "only"}}]},
-               "g": {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"},
-                     "names": ["K_P", "K_D"]},
-               "y": {"type": "yesno", "expected": "yes"},
-               "t": {"type": "tf", "expected": "1/(s+1)", "variable": "s", "names": ["s"]},
-           }}}}
+           "students": {"s1": {"name": "A", "answers": answers},
+                        "s2": {"name": "B", "answers": answers}}}
     key_path = write_key(tmp_path / "k.json", key)
     path = tmp_path / "r.csv"
     # fields holding ';' are quoted by the csv module, as a spreadsheet would
