@@ -37,10 +37,12 @@ def read_bytes(path, what: str) -> bytes:
         raise FileError(f"{path}: cannot read: {exc.strerror or exc}") from None
 
 
-def atomic_write(path, data: bytes | str, *, if_changed: bool = False) -> Path:
+def atomic_write(path, data: bytes | str, *, if_changed: bool = False, sync: bool = True) -> Path:
     """Write ``data`` (``str`` as UTF-8) to ``path``, creating its folder: through a temporary
     file in the same folder, flushed to disk, then moved into place with ``os.replace``. With
-    ``if_changed`` a file that already holds these bytes is left as it is. Returns ``path``."""
+    ``if_changed`` a file that already holds these bytes is left as it is. ``sync=False`` skips
+    the fsync (readers still never see half a file; a crash may lose the new file, which suits
+    outputs that the next run rewrites whole, thousands at a time). Returns ``path``."""
     path = Path(path)
     if isinstance(data, str):
         data = data.encode("utf-8")
@@ -55,8 +57,9 @@ def atomic_write(path, data: bytes | str, *, if_changed: bool = False) -> Path:
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
+            if sync:
+                fh.flush()
+                os.fsync(fh.fileno())
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:

@@ -17,7 +17,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 import time
 import unicodedata
 from concurrent.futures import ProcessPoolExecutor
@@ -25,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
+from grader.files import atomic_write
 from exgen.bank import (
     Bank,
     SetRecipe,
@@ -461,22 +461,6 @@ class Summary:
         return display_path(path)
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
 def _renderers(formats: Sequence[str]):
     try:
         from exgen.render import RENDERERS
@@ -613,7 +597,7 @@ def generate(
     finally:
         if pool is not None:
             pool.shutdown(wait=True, cancel_futures=True)
-    _atomic_write_text(out / "summary.txt", summary.text(relative=True))
+    atomic_write(out / "summary.txt", summary.text(relative=True), sync=False)
     return summary
 
 

@@ -38,7 +38,8 @@ from exgen.bank import SetRecipe
 from exgen.model.errors import UserError
 from exgen.nbgrader.interface import (DATA_FILE, ID_VARIABLE, SET_FILE, assignment_data, data_text, setup_source,
                                       show_source, solution_source, test_source, variable_name)
-from exgen.render.common import (atomic_write_bytes, atomic_write_text, json_number, pick, question_id,
+from grader.key import json_number
+from exgen.render.common import (atomic_write_bytes, atomic_write_text, pick, question_id,
                                  question_letter)
 
 CELL_TIMEOUT = 120  # s per cell: drawing a variant and a cold SymPy cache on a loaded machine

@@ -6,12 +6,11 @@ Nothing here knows a kind or a format; everything reads `exgen.model.variant` da
 from __future__ import annotations
 
 import hashlib
-import os
 import re
-import tempfile
 from pathlib import Path
 
 from exgen.model.variant import Figure, ProblemSet, Student, Text, Variant
+from grader.files import atomic_write
 
 # Words the renderers put around the data, per language ("en" is the fallback).
 LABELS: dict[str, dict[str, str]] = {
@@ -94,12 +93,6 @@ def format_points(points: float, lang: str) -> str:
     return f"{number} {word}"
 
 
-def json_number(value: float) -> int | float:
-    """2.0 -> 2 (as the key's examples write points), 1.5 -> 1.5."""
-    f = float(value)
-    return int(f) if f.is_integer() else f
-
-
 _SAFE_STEM = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,79}$")
 
 
@@ -117,28 +110,14 @@ def safe_stem(name: str) -> str:
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> Path:
-    """Write `data` to `path` through a temporary file in the same folder and os.replace."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-    return path
+    """An output file written whole or not at all (grader.files.atomic_write; no fsync: a
+    run writes thousands of files, and the next run rewrites them)."""
+    return atomic_write(path, data, sync=False)
 
 
 def atomic_write_text(path: Path, text: str) -> Path:
-    if not text.endswith("\n"):
-        text += "\n"
-    return atomic_write_bytes(path, text.encode("utf-8"))
+    """A text output file, ending with a newline."""
+    return atomic_write_bytes(path, (text if text.endswith("\n") else text + "\n").encode("utf-8"))
 
 
 def student_title(student: Student) -> str:
