@@ -16,7 +16,10 @@ import json
 import sys
 
 from grader import messages as M
-from grader.compare import TYPES, SpecError, check
+from grader.answers import TYPES
+from grader.compare import SpecError, check
+
+_TEXTS = M.catalogue("cli")
 
 
 class _UserError(Exception):
@@ -34,7 +37,7 @@ def _build_parser() -> argparse.ArgumentParser:
                        description="Check one answer. Either --type and --expected, or --key, "
                                    "--student and --question.")
     c.add_argument("answer", nargs="?", metavar="ANSWER", help="the answer as a student types it")
-    c.add_argument("--type", choices=TYPES, help="answer type")
+    c.add_argument("--type", choices=tuple(TYPES), help="answer type")
     c.add_argument("--expected", metavar="VALUE", help="the right answer, in the grader's syntax")
     c.add_argument("--key", metavar="KEY.json", help="an answer key written by exgen")
     c.add_argument("--student", metavar="ID", help="student id in the key")
@@ -215,13 +218,13 @@ def _friendly(verdict, lang: str) -> str:
     if verdict.understood:
         lines.append(verdict.understood)
     if verdict.note in ("unparsable", "timeout", "worker-error"):
-        lines.append(M.text("cli-result-ungraded", lang))
+        lines.append(_TEXTS.text("cli-result-ungraded", lang))
     else:
         key = "cli-result-correct" if verdict.correct else "cli-result-wrong"
-        lines.append(M.text(key, lang, score=M.format_score(verdict.score, lang)))
+        lines.append(_TEXTS.text(key, lang, score=M.format_score(verdict.score, lang)))
     lines.append(verdict.feedback)
     if verdict.note not in ("correct", "wrong"):
-        lines.append(M.text("cli-note", lang, note=verdict.note))
+        lines.append(_TEXTS.text("cli-note", lang, note=verdict.note))
     return "\n".join(lines)
 
 

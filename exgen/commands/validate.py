@@ -23,13 +23,15 @@ from typing import Any, Sequence
 from exgen.bank import Bank, Exercise, SetRecipe, load_any, shipped_banks
 from exgen.model.errors import UserError
 from exgen.sampling import DrawStats, Unsatisfiable, _numbers, canonical, draw_variant, value_text
+from grader.answers import TYPES
 
 VALIDATION_SEED = "validate"
 DEFAULT_SAMPLES = 200
 CHUNK = 25  # samples per block (an unsatisfiable draw ends its block): fixed, so the report does not depend on --jobs
 LOW_ACCEPTANCE = 0.05
 
-NUMERIC_TYPES = ("number", "integer", "list", "assignments", "table", "set")
+# the answer types whose numbers span a range worth reporting (lowest..highest): they say so
+NUMERIC_TYPES = tuple(name for name, kind in TYPES.items() if kind.spread)
 
 
 @dataclass

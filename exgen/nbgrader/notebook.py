@@ -40,6 +40,7 @@ from exgen.model.errors import UserError
 from exgen.nbgrader.runtime import DATA_FILE, FORMAT, ID_VARIABLE, VERSION, variable_name
 from exgen.render.common import (atomic_write_bytes, atomic_write_text, json_number, pick, question_id,
                                  question_letter)
+from grader.answers import answer_type
 
 SET_FILE = "exgen_set.yaml"
 CELL_TIMEOUT = 120  # s per cell: drawing a variant and a cold SymPy cache on a loaded machine
@@ -75,22 +76,6 @@ _TEXT = {
         "answer": "answer in {var}; format, for example: {example}",
         "end": "The end. Run every cell (Kernel → Restart & Run All) before you submit.",
     },
-}
-
-# what an answer of each type looks like, for the comment of the answer cell
-_EXAMPLES = {
-    "number": {"en": '"15/2" or 7.5', "pt": '"15/2" ou 7.5'},
-    "integer": {"en": "2", "pt": "2"},
-    "complex": {"en": '"-1 + 2j"', "pt": '"-1 + 2j"'},
-    "list": {"en": '"-1, -2 + 3j, -2 - 3j"', "pt": '"-1; -2 + 3j; -2 - 3j"'},
-    "expression": {"en": '"2*zeta*wn - 1"', "pt": '"2*zeta*wn - 1"'},
-    "tf": {"en": '"(s + 1)/(s^2 + 2s + 5)"', "pt": '"(s + 1)/(s^2 + 2s + 5)"'},
-    "polynomial": {"en": '"s^3 + 2s^2 + K"', "pt": '"s^3 + 2s^2 + K"'},
-    "set": {"en": '"(0, 2) U (3, oo)"', "pt": '"]0; 2[ U ]3; +∞["'},
-    "assignments": {"en": '"K_P = 9, K_D = 2"', "pt": '"K_P = 9; K_D = 2"'},
-    "choice": {"en": '"{options}"', "pt": '"{options}"'},
-    "yesno": {"en": "True or False", "pt": "True ou False"},
-    "table": {"en": '"1, 3\\n2, K" (one row per line)', "pt": '"1; 3\\n2; K" (uma linha por linha)'},
 }
 
 
@@ -147,11 +132,8 @@ def questions_of(recipe: SetRecipe, sample_variants: dict) -> list[QuestionCell]
 
 
 def _example(q: QuestionCell, lang: str) -> str:
-    ex = _EXAMPLES.get(q.type, {}).get(lang, '"..."')
-    if q.type == "choice":
-        sep = '" | "'
-        ex = ex.format(options=sep.join(q.options) if q.options else "...")
-    return ex
+    """What an answer looks like, for the comment of the answer cell: the type says."""
+    return answer_type(q.type).example(lang, q.options)
 
 
 def build_notebook(recipe: SetRecipe, questions: list[QuestionCell], lang: str, titles: dict):

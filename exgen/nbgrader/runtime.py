@@ -203,12 +203,9 @@ def expected_text(spec: dict, lang: str) -> str:
     """An answer spec's expected value as a student would type it in ``lang``: the same text a
     notebook value becomes (grader.notebook.answer_text), except that a list written with
     commas in the key is rewritten with ``;`` for Portuguese (there the comma is decimal)."""
-    expected, kind = spec.get("expected"), spec.get("type")
-    if isinstance(expected, str) and lang == "pt" and kind in ("list", "complex") and "," in expected:
-        from grader.parse import parse_list
+    from grader.answers import answer_type
 
-        return "; ".join(str(x) for x in parse_list(expected, lang="en"))
-    return gnb.answer_text(expected, lang, kind=kind)
+    return answer_type(spec.get("type")).typed_text(spec, lang)
 
 
 # ------------------------------------------------------------------- what the cells call

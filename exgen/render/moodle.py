@@ -3,16 +3,12 @@ per pre-generated variant, as R/exams does for Moodle.
 
 Each sheet of the ProblemSet is one variant (the pipeline draws `--variants N` pseudo-students
 v001..vNNN for this format). A question is a Cloze ("multianswer") question: the statement,
-then one embedded answer field per part —
-
-- number / integer: NUMERICAL with the key's tolerance (max(rtol·|x|, atol); 0 for integers);
-- set (a stability range): for each interval, its lower and upper bound as NUMERICAL fields,
-  an infinite bound as SHORTANSWER accepting `oo`, `inf`, `∞` (with the sign);
-- assignments: one NUMERICAL field per name;
-- choice / yes-no: MULTICHOICE;
-- anything else (transfer functions, polynomials, expressions, lists, tables): SHORTANSWER with
-  the exact answer text; Moodle compares strings, so such parts are better graded with
-  `grader grade` from an exported response CSV — the question text says so.
+then per part the answer's fields, as its answer type asks it (``grader.answers``: the type's
+``moodle`` gives texts and NUMERICAL, SHORTANSWER or MULTICHOICE fields, several for one answer
+when need be — a stability range as its bounds, named gains one field each). A type asked as
+text (transfer functions, polynomials, expressions, lists, tables) is compared as a string by
+Moodle, so such parts are better graded with `grader grade` from an exported response CSV —
+the question text says so.
 
 Known wrong answers become wrong-answer alternatives with their feedback, where Moodle's field
 type can express them (NUMERICAL and SHORTANSWER). The general feedback is the worked solution,
@@ -26,18 +22,15 @@ import base64
 import html
 import re
 from pathlib import Path
-from typing import Any
-
-import sympy
 
 from exgen.render import plots
 from exgen.render.common import atomic_write_text, label, languages, pick
 from exgen.render.richtext import Node, parse_blocks, parse_inline
 from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
+from grader.answers import answer_type, asking
 
 # Characters with a meaning inside a Cloze field: escaped with a backslash in answers/feedback.
 _CLOZE_SPECIAL = re.compile(r"([}#~/\"\\=])")
-_INFINITY_WORDS = ("oo", "inf", "∞", "infinity", "infinito")
 
 
 # ---------------------------------------------------------------------------- rich text -> HTML
@@ -92,123 +85,39 @@ def _cloze_text(text: str) -> str:
     return _CLOZE_SPECIAL.sub(r"\\\1", text)
 
 
-def _feedback(spec: dict, lang: str, default: str = "") -> str:
-    fb = spec.get("feedback")
-    return _cloze_text(pick(fb, lang) if isinstance(fb, dict) else (fb or default))
-
-
-def _value(text: Any) -> sympy.Expr:
-    from grader.parse import parse_expr
-
-    return parse_expr(str(text), imaginary=True)
-
-
-def _float(x: sympy.Expr) -> float:
-    return float(sympy.N(x, 17))
-
-
 def _num(x: float) -> str:
     return repr(round(x, 12)) if x != int(x) or abs(x) > 1e15 else str(int(x))
 
 
-def _tolerance(spec: dict, x: float, integer: bool = False) -> float:
-    if integer:
-        return 0.0
-    rtol = float(spec.get("rtol", 1e-3))
-    atol = float(spec.get("atol", 1e-9))
-    return max(rtol * abs(x), atol)
+def _cloze(field, weight: int) -> str:
+    """One answer field in Cloze syntax, worth ``weight``."""
+    if isinstance(field, asking.Numerical):
+        alts = [f"%100%{_num(field.value)}:{_num(field.tolerance)}"]
+        alts += [f"%0%{_num(w)}:{_num(tol)}#{_cloze_text(fb)}" for w, tol, fb in field.wrong]
+        return "{" + f"{weight}:NUMERICAL:" + "~".join(alts) + "}"
+    if isinstance(field, asking.ShortAnswer):
+        alts = [f"%100%{_cloze_text(r)}" for r in field.right]
+        alts += [f"%0%{_cloze_text(w)}#{_cloze_text(fb)}" for w, fb in field.wrong]
+        return "{" + f"{weight}:SHORTANSWER:" + "~".join(alts) + "}"
+    alts = [("%100%" if right else "%0%") + _cloze_text(text) + (f"#{_cloze_text(fb)}" if fb else "")
+            for text, right, fb in field.options]
+    return "{" + f"{weight}:MULTICHOICE:" + "~".join(alts) + "}"
 
 
-def _numerical(spec: dict, value: sympy.Expr, points: int, lang: str, integer: bool = False,
-               mistakes: list[tuple[sympy.Expr, str]] = ()) -> str:
-    x = _float(value)
-    alts = [f"%100%{_num(x)}:{_num(_tolerance(spec, x, integer))}"]
-    for wrong, feedback in mistakes:
-        w = _float(wrong)
-        if abs(w - x) > 2 * _tolerance(spec, x, integer):
-            alts.append(f"%0%{_num(w)}:{_num(_tolerance(spec, w, integer))}#{feedback}")
-    return "{" + f"{points}:NUMERICAL:" + "~".join(alts) + "}"
-
-
-def _shortanswer(right: list[str], points: int, mistakes: list[tuple[str, str]] = ()) -> str:
-    alts = [f"%100%{_cloze_text(r)}" for r in right]
-    alts += [f"%0%{_cloze_text(w)}#{fb}" for w, fb in mistakes if w not in right]
-    return "{" + f"{points}:SHORTANSWER:" + "~".join(alts) + "}"
-
-
-def _multichoice(options: list[tuple[str, bool, str]], points: int) -> str:
-    alts = [("%100%" if ok else "%0%") + _cloze_text(text) + (f"#{fb}" if fb else "") for text, ok, fb in options]
-    return "{" + f"{points}:MULTICHOICE:" + "~".join(alts) + "}"
-
-
-def _mistakes(spec: dict, lang: str) -> list[tuple[str, str]]:
-    out = []
-    for m in spec.get("mistakes", ()) or ():
-        if isinstance(m.get("expected"), str):
-            out.append((m["expected"], _feedback(m, lang)))
-    return out
-
-
-def _bound_field(value: sympy.Expr, spec: dict, points: int, lang: str) -> str:
-    if value in (sympy.oo, -sympy.oo):
-        sign = "-" if value == -sympy.oo else ""
-        words = [sign + w for w in _INFINITY_WORDS] + ([f"+{w}" for w in _INFINITY_WORDS] if not sign else [])
-        return _shortanswer(words, points)
-    return _numerical(spec, value, points, lang)
+def _part(part, weight: int) -> str:
+    if isinstance(part, str):
+        return html.escape(part, quote=False)
+    if isinstance(part, asking.Math):
+        return f"\\({html.escape(part.tex)}\\)"
+    return _cloze(part, weight)
 
 
 def answer_fields(spec: dict, points: float, lang: str) -> tuple[str, bool]:
-    """The Cloze fields for one answer spec, and whether they grade it faithfully."""
-    kind = spec.get("type")
+    """The Cloze fields for one answer spec (as its answer type asks it), and whether they
+    grade it faithfully."""
+    asked = answer_type(spec.get("type")).moodle(spec, lang)
     weight = max(1, round(float(points)))
-    expected = spec.get("expected")
-    words = {"pt": ("de", "até", "ou", "sim", "não"), "en": ("from", "to", "or", "yes", "no")}.get(lang, ("from", "to", "or", "yes", "no"))
-    if kind in ("number", "integer") and isinstance(expected, str):
-        value = _value(expected)
-        if value in (sympy.oo, -sympy.oo) or not value.is_real:
-            return _shortanswer([expected], weight, _mistakes(spec, lang)), True
-        mistakes = []
-        for wrong, fb in _mistakes(spec, lang):
-            try:
-                w = _value(wrong)
-            except Exception:  # a mistake Moodle cannot express numerically
-                continue
-            if w.is_real and w not in (sympy.oo, -sympy.oo):
-                mistakes.append((w, fb))
-        return _numerical(spec, value, weight, lang, integer=kind == "integer", mistakes=mistakes), True
-    if kind == "set" and isinstance(expected, str):
-        from grader.parse import parse_set
-
-        spans = list(parse_set(expected, variable=spec.get("variable")))
-        if not spans:
-            return _shortanswer(["EmptySet", "{}", "∅"], weight), False
-        var = spec.get("variable") or "K"
-        parts = []
-        for sp in spans:
-            lo = _bound_field(sp.lo, spec, weight, lang)
-            hi = _bound_field(sp.hi, spec, weight, lang)
-            parts.append(f"\\({var}\\) {words[0]} {lo} {words[1]} {hi}")
-        return f" {words[2]} ".join(parts), all(not sp.lo_closed and not sp.hi_closed for sp in spans)
-    if kind == "assignments" and isinstance(expected, dict):
-        parts = []
-        for name in sorted(expected):
-            value = _value(expected[name])
-            parts.append(f"\\({html.escape(name)}\\) = " + _numerical(spec, value, weight, lang))
-        return "; ".join(parts), True
-    if kind == "yesno":
-        truth = expected if isinstance(expected, bool) else str(expected).strip().lower() in ("yes", "sim", "true", "1")
-        return _multichoice([(words[3], truth, ""), (words[4], not truth, "")], weight), True
-    if kind == "choice":
-        options = spec.get("options", [])
-        opts = []
-        for opt in options:
-            oid = opt.get("id") if isinstance(opt, dict) else str(opt)
-            text = pick(opt.get("label"), lang) if isinstance(opt, dict) and opt.get("label") else oid
-            opts.append((text, oid == expected, ""))
-        if opts:
-            return _multichoice(opts, weight), True
-    text = expected if isinstance(expected, str) else str(expected)
-    return _shortanswer([text], weight, _mistakes(spec, lang)), False
+    return "".join(_part(part, weight) for part in asked.parts), asked.faithful
 
 
 # ---------------------------------------------------------------------------- questions

@@ -284,51 +284,20 @@ def failed_constraint(ex: Exercise, values: dict) -> str | None:
 
 
 def _numbers(answer: dict) -> list:
-    """The exact numbers in an answer spec's `expected` (for the generic filters)."""
-    from grader import parse
+    """The exact numbers in an answer spec's `expected` (for the generic filters): its answer
+    type says which."""
+    from grader.answers import TYPES
 
-    typ = answer.get("type")
-    expected = answer.get("expected")
-    names = None  # only the numbers matter here: any identifier may appear
-
-    def one(text, imaginary=False):
-        if isinstance(text, (int, float)) and not isinstance(text, bool):
-            return sympy.nsimplify(text) if isinstance(text, float) else sympy.Integer(text)
-        return parse.parse_expr(str(text), names=names, imaginary=imaginary)
-
-    if typ in ("number", "integer"):
-        return [one(expected)]
-    if typ == "complex":
-        z = one(expected, imaginary=True)
-        return [sympy.re(z), sympy.im(z)]
-    if typ == "list":
-        if isinstance(expected, list):
-            return [one(x) for x in expected]
-        return list(parse.parse_list(str(expected), names=names))
-    if typ == "assignments" and isinstance(expected, dict):
-        return [one(v) for _, v in sorted(expected.items())]
-    if typ == "table" and isinstance(expected, list):
-        return [one(x) for row in expected for x in row]
-    if typ == "set":
-        rs = parse.parse_set(str(expected), variable=answer.get("variable", "K"), names=names)
-        spans = getattr(rs, "spans", rs)
-        out = []
-        for span in spans:
-            for end in (span.lo, span.hi):
-                if end.is_finite:
-                    out.append(end)
-        return out
-    return []
+    kind = TYPES.get(answer.get("type"))
+    return kind.numbers(answer) if kind is not None else []
 
 
 def _symbolic_numbers(answer: dict) -> list:
     """The rational numbers appearing in a symbolic answer (coefficients of a tf, ...)."""
-    from grader import parse
+    from grader.answers import TYPES
 
-    if answer.get("type") not in ("expression", "tf", "polynomial"):
-        return []
-    expr = parse.parse_expr(str(answer.get("expected")), names=None)
-    return sorted(expr.atoms(sympy.Rational), key=canonical)
+    kind = TYPES.get(answer.get("type"))
+    return sorted(kind.coefficients(answer), key=canonical) if kind is not None else []
 
 
 def failed_filter(ex: Exercise, variant) -> tuple[str, str] | None:

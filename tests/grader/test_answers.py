@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from grader import evaluate
-from grader.compare import TYPES
+from grader.answers import TYPES
 from repo_paths import DATA as _DATA
 
 DATA = _DATA / "labelled"

@@ -1,0 +1,104 @@
+"""Reading helpers the answer types share: a key's value through ``grader.parse`` (memoized),
+the names a student may use, ``K = 7.5`` and the words of a choice, and values shown back.
+Nothing here evaluates text.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import unicodedata
+
+import sympy as sp
+
+from grader import parse as P
+from grader import text as T
+from grader.answers.base import Prepared
+
+__all__ = ["parse_trusted", "exact_number", "spec_names", "symbols_of", "allow_names_from_values",
+           "split_lhs", "words", "semicolon_list", "human"]
+
+
+@functools.lru_cache(maxsize=4096)
+def parse_trusted(text: str, names, aliases, imaginary: bool):
+    """``P.parse_expr`` of an instructor's value (English, default limits), memoized: a spec's
+    expected value and mistakes are read again whenever a spec that contains them is prepared.
+    `names` is a frozenset or None, `aliases` a sorted tuple of pairs or None."""
+    return P.parse_expr(text, names=None if names is None else set(names),
+                        aliases=None if aliases is None else dict(aliases), lang="en",
+                        imaginary=imaginary)
+
+
+def exact_number(value, imaginary: bool = False):
+    """A number of a key, exactly: a JSON number, or a string read with any name allowed."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return sp.nsimplify(value) if isinstance(value, float) else sp.Integer(value)
+    return P.parse_expr(str(value), names=None, imaginary=imaginary)
+
+
+def spec_names(p: Prepared):
+    names = p.spec.get("names")
+    return None if names is None else set(names) | ({p.variable} if p.variable else set())
+
+
+def symbols_of(values) -> set[str]:
+    out = set()
+    for v in values:
+        if isinstance(v, sp.Basic):
+            out |= {s.name for s in v.free_symbols}
+        elif isinstance(v, dict):
+            out |= set(v) | symbols_of(v.values())
+        elif isinstance(v, (list, tuple)):
+            out |= symbols_of(v)
+    return out
+
+
+def allow_names_from_values(p: Prepared, values) -> None:
+    """Names a student may use: the spec's ``names`` if given, else every name in the expected
+    value and the mistakes, plus the variable."""
+    if p.spec.get("names") is not None:
+        p.names = frozenset(spec_names(p) | symbols_of(values))
+    else:
+        p.names = frozenset(symbols_of(values) | ({p.variable} if p.variable else set()))
+
+
+_LHS = re.compile(r"\s*([^\W\d]\w*)\s*(?:\(\s*([^\W\d]\w*)\s*\))?\s*=(?![=<>])")
+
+
+def split_lhs(text: str) -> tuple[str | None, str]:
+    """``"G(s) = 1/(s+1)"`` -> ``("G(s)", "1/(s+1)")``; ``"K = 7.5"`` -> ``("K", "7.5")``.
+
+    Only a single leading ``name =`` or ``name(arg) =`` is taken off (the rest must contain no
+    other ``=``); the rest is read by grader.parse as usual."""
+    match = _LHS.match(text[:200])
+    if not match:
+        return None, text
+    rest = text[match.end():]
+    if "=" in rest:
+        return None, text
+    lhs = match.group(1) + (f"({match.group(2)})" if match.group(2) else "")
+    return lhs, rest
+
+
+def words(text: str) -> str:
+    """Normalized words of a choice or yes/no answer: NFKC, case-folded, accents off, spaces
+    collapsed, surrounding punctuation off."""
+    text = unicodedata.normalize("NFKC", text).casefold()
+    text = "".join(c for c in unicodedata.normalize("NFD", text)
+                   if not unicodedata.combining(c))
+    text = re.sub(r"\s+", " ", text).strip()
+    return text.strip(" \t\"'`.,;:!?()[]{}<>«»“”‘’")
+
+
+def semicolon_list(spec: dict, lang: str) -> str | None:
+    """A key's list written with commas, as a student types it in Portuguese: with ``;``
+    (there the comma is decimal). None when there is nothing to rewrite."""
+    expected = spec.get("expected")
+    if isinstance(expected, str) and lang == "pt" and "," in expected:
+        return "; ".join(str(x) for x in P.parse_list(expected, lang="en"))
+    return None
+
+
+def human(value, lang: str, **kw) -> str:
+    """A value as a person reads it, in ``lang`` (grader.text)."""
+    return T.format_human(value, lang=lang, **kw)

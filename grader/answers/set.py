@@ -1,0 +1,236 @@
+"""set: a subset of the real line in one variable (default K): the stability-range type.
+
+Read from intervals, inequalities and unions (``]7,5; +∞[``, ``K > 7.5``, ``(0, 1) U (1, oo)``)
+into canonical disjoint intervals; endpoints compared with the tolerance, endpoint types
+exactly, with a note for each way to be almost right (a closed endpoint, a missing bound, a
+missing excluded point, a missing part). Asked in Moodle as the bounds of each interval (a
+NUMERICAL field each; an infinite bound a text field accepting ``oo``, ``inf``, ``∞``), which
+grade the answer faithfully when every endpoint is open.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import sympy as sp
+
+from grader import parse as P
+from grader.answers import asking
+from grader.answers.base import AnswerType, Outcome, ok, wrong
+from grader.answers.functions import exact_zero
+from grader.answers.numeric import value_at
+from grader import pyvalues
+from grader.pyvalues import separator
+from grader.answers.reading import human, spec_names
+from grader.spec import NUMERIC_KEYS, Schema
+
+__all__ = ["Set", "SetValue", "End"]
+
+INFINITY_WORDS = ("oo", "inf", "∞", "infinity", "infinito")
+_EMPTY_FIELD = ("EmptySet", "{}", "∅")
+
+
+@dataclass(frozen=True)
+class End:
+    expr: object
+    x: float  # math.inf / -math.inf for the infinities
+    closed: bool
+
+
+@dataclass(frozen=True)
+class SetValue:
+    raw: object  # the RealSet from grader.parse (for display)
+    spans: tuple  # ((End lo, End hi), ...)
+
+
+def _end(expr, closed) -> End:
+    if expr is sp.S.Infinity:
+        return End(expr, math.inf, False)
+    if expr is sp.S.NegativeInfinity:
+        return End(expr, -math.inf, False)
+    z = value_at(expr, {})
+    return End(expr, z.real, bool(closed))
+
+
+def _to_set(realset) -> SetValue:
+    spans = []
+    for span in realset:
+        spans.append((_end(span.lo, span.lo_closed), _end(span.hi, span.hi_closed)))
+    return SetValue(realset, tuple(spans))
+
+
+class Set(AnswerType):
+    name = "set"
+    schema = Schema(keys=NUMERIC_KEYS,
+                    partial={"bounds": 0.5, "endpoints": 0.5, "excluded": 0.5, "parts": 0.5})
+    notes = ("endpoint-closed", "endpoint-open", "missing-lower-bound", "missing-upper-bound",
+             "extra-bound", "wrong-endpoint", "missing-excluded-point", "extra-excluded-point",
+             "union-missing-part", "extra-part", "not-a-range", "not-exact")
+    default_variable = "K"
+    spread = True
+
+    def expected_value(self, raw, p):
+        names = spec_names(p) or {p.variable}
+        return _to_set(P.parse_set(str(raw), variable=p.variable, names=names,
+                                   aliases=p.aliases or None, lang="en"))
+
+    def finish(self, p):
+        p.names = frozenset(spec_names(p) or {p.variable})
+
+    def read(self, text, p, lang):
+        return _to_set(P.parse_set(text, variable=p.variable, names=p.names,
+                                   aliases=p.aliases, lang=lang))
+
+    def _same_x(self, a: End, b: End, p) -> bool:
+        if math.isinf(a.x) or math.isinf(b.x):
+            return a.x == b.x
+        return p.close(a.x, b.x)
+
+    def _same_end(self, a: End, b: End, p) -> bool:
+        return self._same_x(a, b, p) and a.closed == b.closed
+
+    def _same_span(self, s, e, p, types=True) -> bool:
+        same = self._same_end if types else self._same_x
+        return same(s[0], e[0], p) and same(s[1], e[1], p)
+
+    def judge(self, value, target, p):
+        S, E = value.spans, target.spans
+        if not E or not S:
+            return ok() if not E and not S else wrong()
+        if all(self._is_point(s) for s in S) and not all(self._is_point(e) for e in E):
+            return wrong("not-a-range", "not-a-range")
+        if len(S) == len(E) and all(self._same_span(s, e, p, types=False) for s, e in zip(S, E)):
+            for s, e in zip(S, E):
+                for a, b in ((s[0], e[0]), (s[1], e[1])):
+                    if a.closed != b.closed:
+                        key = "endpoint-closed" if a.closed else "endpoint-open"
+                        return wrong(key, key, p.weight("endpoints"), value=("value", a.expr))
+            exact = all(a.expr == b.expr or (not math.isinf(a.x) and exact_zero(a.expr - b.expr))
+                        for s, e in zip(S, E) for a, b in zip(s, e))
+            if exact:
+                return ok()
+            if p.exact:
+                return wrong("not-exact", "not-exact")
+            return ok("correct-exact", exact="{exact}")
+        merged_e = self._merge_points(E)
+        merged_s = self._merge_points(S)
+        if len(merged_e) < len(E) and len(S) == len(merged_e) and all(
+                self._same_span(s, e, p) for s, e in zip(S, merged_e)):
+            return wrong("missing-excluded-point", "missing-excluded-point",
+                         p.weight("excluded"))
+        if len(merged_s) < len(S) and len(merged_s) == len(E) and all(
+                self._same_span(s, e, p) for s, e in zip(merged_s, E)):
+            return wrong("extra-excluded-point", "extra-excluded-point")
+        matched_s = [any(self._same_span(s, e, p) for e in E) for s in S]
+        matched_e = [any(self._same_span(s, e, p) for s in S) for e in E]
+        if all(matched_s) and len(S) < len(E):
+            return wrong("union-missing-part", "union-missing-part",
+                         p.weight("parts") * len(S) / len(E))
+        if all(matched_e) and len(S) > len(E):
+            return wrong("extra-part", "extra-part")
+        if len(S) == len(E):
+            differing = [(s, e) for s, e in zip(S, E) if not self._same_span(s, e, p)]
+            if len(differing) == 1:
+                return self._bounds(*differing[0], p)
+        return wrong()
+
+    @staticmethod
+    def _is_point(span) -> bool:
+        return span[0].closed and span[1].closed and span[0].x == span[1].x
+
+    @staticmethod
+    def _merge_points(spans):
+        """Join parts that touch at one excluded point: (0, 1) U (1, oo) -> (0, oo)."""
+        out = []
+        for lo, hi in spans:
+            if out and out[-1][1].x == lo.x and not math.isinf(lo.x):
+                out[-1] = (out[-1][0], hi)
+            else:
+                out.append((lo, hi))
+        return tuple(out)
+
+    def _bounds(self, s, e, p) -> Outcome:
+        """One interval against one: which bound is right, which is missing or wrong."""
+        lo_ok, hi_ok = self._same_x(s[0], e[0], p), self._same_x(s[1], e[1], p)
+        if lo_ok == hi_ok:  # both wrong (both right is handled by the caller)
+            return wrong()
+        right, wrong_side = (0, 1) if lo_ok else (1, 0)
+        good = s[right]
+        good_is_finite = not math.isinf(good.x)
+        score = p.weight("bounds") if good_is_finite and good.closed == e[right].closed else 0.0
+        mine, theirs = s[wrong_side], e[wrong_side]
+        side_key = "upper" if wrong_side == 1 else "lower"
+        if math.isinf(mine.x) and not math.isinf(theirs.x):
+            key = f"missing-{side_key}-bound"
+            if not good_is_finite:  # "R" for (7.5, oo): no bound of it is right
+                return wrong(key, f"{key}-only")
+            return wrong(key, key, score)
+        if not math.isinf(mine.x) and math.isinf(theirs.x):
+            return wrong("extra-bound", "extra-bound", score, value=("value", mine.expr))
+        if good_is_finite:
+            return wrong("wrong-endpoint", "wrong-endpoint", score,
+                         side=("text", "side-lower" if right == 0 else "side-upper"),
+                         other=("text", f"side-{side_key}"))
+        return wrong("wrong-endpoint", "wrong")
+
+    def show(self, value, p, lang):
+        return human(value.raw, lang, variable=p.variable)
+
+    def numbers(self, spec):
+        realset = P.parse_set(str(spec.get("expected")), variable=spec.get("variable", "K"),
+                              names=None)
+        return [end for span in realset for end in (span.lo, span.hi) if end.is_finite]
+
+    def python_text(self, value, lang):
+        value = pyvalues.scalar(value)
+        if isinstance(value, (set, frozenset)):  # a Python set is a set of points here
+            items = sorted(value, key=repr)[:1000]
+            return "{" + separator(lang).join(pyvalues.text_of(x, lang) for x in items) + "}"
+        return pyvalues.text_of(value, lang)
+
+    # --- Moodle: the bounds of each interval, one field each ---------------------------------
+
+    def moodle(self, spec, lang):
+        expected = spec.get("expected")
+        if not isinstance(expected, str):
+            return asking.as_text(spec, lang)
+        spans = list(P.parse_set(expected, variable=spec.get("variable")))
+        if not spans:
+            return asking.Asked((asking.ShortAnswer(_EMPTY_FIELD),), False)
+        var = spec.get("variable") or "K"
+        parts: list = []
+        for span in spans:
+            if parts:
+                parts.append(f" {self.texts.text('or', lang)} ")
+            parts += [asking.Math(var), f" {self.texts.text('from', lang)} ",
+                      *self._bound(spec, span.lo), f" {self.texts.text('to', lang)} ",
+                      *self._bound(spec, span.hi)]
+        faithful = all(not span.lo_closed and not span.hi_closed for span in spans)
+        return asking.Asked(tuple(parts), faithful)
+
+    @staticmethod
+    def _bound(spec, value) -> tuple:
+        if value in (sp.oo, -sp.oo):
+            sign = "-" if value == -sp.oo else ""
+            words = [sign + w for w in INFINITY_WORDS] + \
+                ([f"+{w}" for w in INFINITY_WORDS] if not sign else [])
+            return (asking.ShortAnswer(tuple(words)),)
+        return asking.numerical(spec, value)
+
+    def from_fields(self, spec, responses, lang):
+        """The bounds typed in the fields as open intervals: ``(lo, hi) U (lo, hi)``."""
+        if len(responses) == 1:  # the empty set's one field
+            return responses[0]
+        bounds = [_infinity(r) for r in responses]
+        sep = separator(lang)
+        return " U ".join(f"({lo}{sep}{hi})" for lo, hi in zip(bounds[::2], bounds[1::2]))
+
+
+def _infinity(response: str) -> str:
+    """An infinite bound as the grader writes it (``+inf``, ``∞`` -> ``oo``)."""
+    text = response.strip()
+    sign = text[0] if text[:1] in ("+", "-") else ""
+    if text[len(sign):].strip().lower() in INFINITY_WORDS:
+        return "-oo" if sign == "-" else "oo"
+    return text

@@ -1,0 +1,8 @@
+# Texts of the choice answer type: `example` (the comment of a notebook answer cell)
+# and the feedback of its notes.
+example:
+  en: '"{options}"'
+  pt: '"{options}"'
+choice-unknown:
+  en: answer with one of the options {options}.
+  pt: responda com uma das opções {options}.

@@ -1,0 +1,52 @@
+# Texts every answer type shares: the frame of a verdict, and notes several types give.
+understood:
+  en: 'Understood: {value}'
+  pt: 'Entendi: {value}'
+correct:
+  en: Correct.
+  pt: Correto.
+correct-exact:
+  en: 'Correct. Exact value: {exact}.'
+  pt: 'Correto. Valor exato: {exact}.'
+approximate:
+  en: 'Correct (within the tolerance). Exact value: {exact}.'
+  pt: 'Correto (dentro da tolerância). Valor exato: {exact}.'
+wrong:
+  en: Not correct.
+  pt: Incorreto.
+unparsable:
+  en: 'Could not read the answer: {detail}'
+  pt: 'Não foi possível ler a resposta: {detail}'
+timeout:
+  en: Could not grade — try a simpler form.
+  pt: Não foi possível corrigir — tente uma forma mais simples.
+worker-error:
+  en: Could not grade — try a simpler form.
+  pt: Não foi possível corrigir — tente uma forma mais simples.
+mistake:
+  en: 'Not correct: this is a known mistake.'
+  pt: 'Incorreto: este é um erro conhecido.'
+not-exact:
+  en: Close, but an exact value is asked for (a fraction, a root…), not a decimal approximation.
+  pt: Perto, mas é pedido o valor exato (uma fração, uma raiz…), não uma aproximação decimal.
+not-number:
+  en: a number was expected.
+  pt: era esperado um número.
+wrong-sign:
+  en: 'Not correct: the sign is wrong.'
+  pt: 'Incorreto: o sinal está errado.'
+constant-factor:
+  en: 'Not correct: off by a constant factor.'
+  pt: 'Incorreto: difere por um fator constante.'
+'yes':
+  en: 'yes'
+  pt: sim
+'no':
+  en: 'no'
+  pt: não
+too-long:
+  en: the answer is too long.
+  pt: a resposta é longa demais.
+empty:
+  en: the answer is empty.
+  pt: a resposta está vazia.

@@ -1,0 +1,8 @@
+# Texts of the yesno answer type: `example` (the comment of a notebook answer cell)
+# and the feedback of its notes.
+example:
+  en: True or False
+  pt: True ou False
+yesno-unknown:
+  en: answer yes or no.
+  pt: responda sim ou não.
