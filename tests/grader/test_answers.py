@@ -6,14 +6,15 @@ mistaken in a known way (``mistake:<id>``), or malformed (``unparsable``).
 
 from __future__ import annotations
 
+import ast
 import math
 import pathlib
 
 import pytest
 import yaml
 
-from grader import evaluate
-from grader.answers import TYPES
+from grader import SpecError, evaluate, validate_spec
+from grader.answers import TYPES, Preview, asking, preview
 from repo_paths import DATA as _DATA
 
 DATA = _DATA / "labelled"
@@ -178,3 +179,134 @@ def test_right_answer_wins_over_an_equal_mistake():
     spec = {"type": "number", "expected": "2",
             "mistakes": [{"expected": "2", "note": "mistake:same"}]}
     assert evaluate(spec, "2").note == "correct"
+
+
+# --- what a type declares, and how it is asked ----------------------------------------------
+
+
+def test_every_type_declares_the_notes_it_gives():
+    for stem, doc in LABELLED.items():
+        kind = TYPES[doc["type"]]
+        for case in (c for g in doc["groups"] for c in g["cases"]):
+            note = case["note"]
+            assert note in ("correct", "wrong", "unparsable") or note.startswith("mistake:") \
+                or note in kind.notes, (stem, note)
+
+
+def test_every_type_has_an_example_in_each_language():
+    for name, kind in TYPES.items():
+        assert kind.name == name
+        for lang in ("en", "pt"):
+            assert kind.example(lang, ("a", "b")).strip(), (name, lang)
+    assert TYPES["choice"].example("en", ("a", "b")) == '"a" | "b"'
+
+
+CHOICE = {"type": "choice", "expected": "b",
+          "options": [{"id": "a", "label": {"en": "stable", "pt": "estável"}},
+                      {"id": "b", "label": {"en": "unstable", "pt": "instável"}}]}
+ASKED = [
+    {"type": "number", "expected": "15/2"},
+    {"type": "number", "expected": "oo"},
+    {"type": "integer", "expected": "2"},
+    {"type": "set", "expected": "(0, 1) U (1, oo)", "variable": "K"},
+    {"type": "set", "expected": "(-oo, 3)", "variable": "K"},
+    {"type": "assignments", "expected": {"K_P": "9", "K_D": "5/2"}},
+    {"type": "yesno", "expected": "no"},
+    CHOICE,
+    {"type": "tf", "expected": "1/(s + 1)"},
+    {"type": "list", "expected": "-1, -2"},
+]
+
+
+def _right_responses(asked, lang):
+    """What a student who is right types in each Moodle field."""
+    out = []
+    for f in asked.fields:
+        if isinstance(f, asking.Numerical):
+            text = repr(f.value)
+            out.append(text.replace(".", ",") if lang == "pt" else text)
+        elif isinstance(f, asking.ShortAnswer):
+            out.append(f.right[0])
+        else:
+            out.append(next(text for text, right, _ in f.options if right))
+    return out
+
+
+@pytest.mark.parametrize("lang", ["en", "pt"])
+@pytest.mark.parametrize("spec", ASKED, ids=lambda s: f"{s['type']}-{s['expected']}")
+def test_moodle_fields_come_back_as_one_right_answer(spec, lang):
+    kind = TYPES[spec["type"]]
+    asked = kind.moodle(spec, lang)
+    text = kind.from_fields(spec, _right_responses(asked, lang), lang)
+    assert evaluate(spec, text, lang).correct, text
+
+
+def test_several_fields_for_one_answer():
+    asked = TYPES["set"].moodle({"type": "set", "expected": "(0, 1) U (1, oo)"}, "en")
+    assert [type(f).__name__ for f in asked.fields] == ["Numerical"] * 3 + ["ShortAnswer"]
+    assert asked.faithful
+    gains = {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"}}
+    asked = TYPES["assignments"].moodle(gains, "en")
+    assert [f.value for f in asked.fields] == [2.0, 9.0]  # in the order of the names
+    assert TYPES["assignments"].from_fields(gains, ["2", "9"], "pt") == "K_D = 2; K_P = 9"
+
+
+def test_a_stated_precision_sets_the_tolerance():
+    spec = {"type": "number", "expected": "sqrt(2)", "precision": 3}  # 1.41421...: ± 0.005
+    assert evaluate(spec, "1.41").correct and evaluate(spec, "1.414").correct
+    assert not evaluate(spec, "1.40").correct
+    assert not evaluate({"type": "number", "expected": "sqrt(2)"}, "1.41").correct  # rtol 1e-3
+    assert evaluate(dict(spec, precision=True), "1.41").correct  # true: 3 figures
+    (field,) = TYPES["number"].moodle(spec, "en").fields
+    assert field.tolerance == pytest.approx(0.005)
+    spec_1234 = {"type": "number", "expected": "1234", "precision": 2}  # ± 50
+    (field,) = TYPES["number"].moodle(spec_1234, "en").fields
+    assert field.tolerance == pytest.approx(50)
+    spec = {"type": "set", "expected": "(sqrt(2), oo)", "variable": "K", "precision": 3}
+    assert evaluate(spec, "K > 1.41").correct
+
+
+def test_a_unit_is_written_after_the_field_and_may_be_typed():
+    spec = {"type": "number", "expected": "5/2", "unit": "rad/s"}
+    assert evaluate(spec, "2.5 rad/s").correct and evaluate(spec, "2.5").correct
+    assert TYPES["number"].moodle(spec, "en").parts[-1] == " rad/s"
+
+
+@pytest.mark.parametrize("spec,fragment", [
+    ({"type": "number", "expected": "1", "precision": 0}, "'precision' must be"),
+    ({"type": "number", "expected": "1", "unit": ""}, "'unit' must be"),
+    ({"type": "tf", "expected": "1/s", "unit": "s"}, "does not apply"),
+])
+def test_precision_and_unit_are_checked(spec, fragment):
+    with pytest.raises(SpecError, match=fragment):
+        validate_spec(spec)
+
+
+LITERALS = [
+    ({"type": "integer", "expected": "16"}, "en", "16"),
+    ({"type": "number", "expected": "16"}, "en", "16"),
+    ({"type": "number", "expected": "55/4"}, "en", '"55/4"'),
+    ({"type": "set", "expected": "K > 55/4", "variable": "K"}, "en", '"K > 55/4"'),
+    ({"type": "yesno", "expected": "sim"}, "pt", "True"),
+    ({"type": "list", "expected": "-1, -5/2"}, "pt", '"-1; -5/2"'),
+    (CHOICE, "en", '"b"'),
+]
+
+
+@pytest.mark.parametrize("spec,lang,literal", LITERALS)
+def test_the_literal_of_a_notebook_answer_cell_is_graded_right(spec, lang, literal):
+    from grader.notebook import answer_text
+
+    assert TYPES[spec["type"]].literal(spec, lang) == literal
+    value = ast.literal_eval(literal)
+    assert evaluate(spec, answer_text(value, lang, kind=spec["type"]), lang).correct
+
+
+def test_preview_echoes_what_was_understood_without_grading():
+    spec = {"type": "set", "expected": "(15/2, oo)", "variable": "K"}
+    wrong = preview(spec, "K > 0")
+    assert wrong == Preview(True, "Understood: K ∈ (0, ∞)", "")
+    bad = preview(spec, "K > ((")
+    assert not bad.readable and bad.understood == ""
+    assert bad.message == evaluate(spec, "K > ((").feedback
+    assert preview(spec, "K > 7,5", "pt").understood == "Entendi: K ∈ (7,5; ∞)"
