@@ -13,6 +13,7 @@ from grader.answers.expression import Expression
 from grader.answers.integer import Integer
 from grader.answers.list import List
 from grader.answers.number import Number
+from grader.answers.pair import Pair
 from grader.answers.polynomial import Polynomial
 from grader.answers.set import Set
 from grader.answers.table import Table
@@ -34,6 +35,7 @@ TYPES: dict[str, AnswerType] = {t.name: t for t in (
     Choice(),
     YesNo(),
     Table(),
+    Pair(),
 )}
 
 SCHEMAS = {name: t.schema for name, t in TYPES.items()}
