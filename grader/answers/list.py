@@ -8,8 +8,8 @@ text field.
 from __future__ import annotations
 
 from grader import parse as P
-from grader.answers.base import AnswerType, SpecValue, Unreadable, ok, wrong
-from grader.answers.number import Num, num_equal, num_exact, to_num
+from grader.answers.base import ok, wrong
+from grader.answers.number import Num, NumbersOnly, num_equal, num_exact, to_num
 from grader.answers.reading import exact_number, human, semicolon_list, words
 from grader.spec import NUMERIC_KEYS, Schema
 
@@ -39,27 +39,19 @@ def _max_matching(left: list, right: list, same) -> list[tuple[int, int]]:
     return sorted((i, j) for j, i in enumerate(owner) if i != -1)
 
 
-class List(AnswerType):
+class List(NumbersOnly):
     name = "list"
     schema = Schema(keys=NUMERIC_KEYS, partial={"items": 0.5, "approximate": 0.0})
     notes = ("missing-items", "extra-items", "missing-conjugate", "wrong-sign", "wrong-items",
              "not-exact")
     spread = True
+    what = "a list of numbers"
 
-    def _read_list(self, text, names, aliases, lang):
+    def numbers_in(self, text, names, aliases, lang):
         if words(text) in _EMPTY_WORDS:
             return []
         items = P.parse_list(text, names=names, aliases=aliases, lang=lang, imaginary=True)
         return [to_num(e) for e in items]
-
-    def expected_value(self, raw, p):
-        try:
-            return self._read_list(str(raw), None, None, "en")
-        except Unreadable:
-            raise SpecValue("not a list of numbers") from None
-
-    def read(self, text, p, lang):
-        return self._read_list(text, set(), p.aliases, lang)
 
     def judge(self, value, target, p):
         same = lambda a, b: num_equal(a, b, p)  # noqa: E731

@@ -22,7 +22,7 @@ from grader.answers.numeric import NotFinite, value_at
 from grader.answers.reading import exact_number, human, parse_trusted, split_lhs
 from grader.spec import NUMERIC_KEYS, TEXT_OR_NUMBER, Schema
 
-__all__ = ["Number", "Num", "to_num", "num_equal", "num_exact"]
+__all__ = ["Number", "Num", "to_num", "num_equal", "num_exact", "NumbersOnly"]
 
 
 @dataclass(frozen=True)
@@ -62,6 +62,26 @@ def num_exact(a: Num, b: Num) -> bool:
     if a.inf or b.inf:
         return a.inf == b.inf
     return a.expr == b.expr or exact_zero(a.expr - b.expr)
+
+
+class NumbersOnly(AnswerType):
+    """A type whose value is made of numbers only, read the same way from the key's text (any
+    name, in English: a name is an error) and from the student's (no name, the spec's aliases,
+    in the student's language)."""
+
+    what = ""  # what a key's value that cannot be read is not: "a list of numbers"
+
+    def numbers_in(self, text: str, names, aliases, lang: str):
+        raise NotImplementedError
+
+    def expected_value(self, raw, p):
+        try:
+            return self.numbers_in(str(raw), None, None, "en")
+        except Unreadable:
+            raise SpecValue(f"not {self.what}") from None
+
+    def read(self, text, p, lang):
+        return self.numbers_in(text, set(), p.aliases, lang)
 
 
 _PLAIN_NUMBER = re.compile(r"-?\d+(\.\d+)?")

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from grader import parse as P
 from grader.answers import asking
-from grader.answers.base import AnswerType, SpecValue, Unreadable, ok, wrong
-from grader.answers.number import num_equal, num_exact, to_num
+from grader.answers.base import Unreadable, ok, wrong
+from grader.answers.number import NumbersOnly, num_equal, num_exact, to_num
 from grader.answers.reading import human
 from grader.pyvalues import separator
 from grader.spec import NUMERIC_KEYS, Schema
@@ -20,26 +20,18 @@ from grader.spec import NUMERIC_KEYS, Schema
 __all__ = ["Pair"]
 
 
-class Pair(AnswerType):
+class Pair(NumbersOnly):
     name = "pair"
     schema = Schema(keys=NUMERIC_KEYS, partial={"one": 0.5, "approximate": 0.0})
     notes = ("swapped", "one-right", "not-exact")
     spread = True
+    what = "a pair of numbers"
 
-    def _pair(self, text, names, aliases, lang):
+    def numbers_in(self, text, names, aliases, lang):
         items = P.parse_list(text, names=names, aliases=aliases, lang=lang, imaginary=False)
         if len(items) != 2:
             raise Unreadable("not-a-pair", count=len(items))
         return tuple(to_num(e) for e in items)
-
-    def expected_value(self, raw, p):
-        try:
-            return self._pair(str(raw), None, None, "en")
-        except Unreadable:
-            raise SpecValue("not a pair of numbers") from None
-
-    def read(self, text, p, lang):
-        return self._pair(text, set(), p.aliases, lang)
 
     def judge(self, value, target, p):
         first, second = (num_equal(v, t, p) for v, t in zip(value, target))
