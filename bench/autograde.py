@@ -198,9 +198,9 @@ def main() -> int:
 
 
 def write_readme(text: str) -> None:
-    from readme_section import replace_section
+    from readme_section import replace_figures
 
-    section = f"""## autograde
+    section = """## autograde
 
 `python bench/autograde.py` makes one nbgrader course with two assignments: the default weekly
 set from `exgen nbgrader`, and the same notebook with every cell's code replaced by the cheapest
@@ -212,14 +212,8 @@ student's variants, and grading each answer in a bounded worker. The kernel-side
 that cost down in a fresh interpreter.
 
 Target (issue 5): overhead ratio under 1.5x.
-
-Figures of the last run (`python bench/autograde.py --readme` rewrites this section):
-
-```
-{text}
-```
 """
-    replace_section("autograde", section)
+    replace_figures("autograde", section, text)
 
 
 if __name__ == "__main__":

@@ -453,7 +453,7 @@ def main(argv=None) -> int:
 
 
 def write_readme(text: str, args) -> None:
-    from readme_section import replace_section
+    from readme_section import replace_figures
 
     section = f"""## grade
 
@@ -486,14 +486,8 @@ How to read the figures:
   figures, and a loaded machine inflates every wall-clock latency (p99 most).
 
 Targets (issue 4): p99 under 20 ms per symbolic answer; at least 5x the naive throughput.
-
-Figures of the last run (`python bench/grade.py --readme` rewrites this section):
-
-```
-{text}
-```
 """
-    replace_section("grade", section)
+    replace_figures("grade", section, text)
 
 
 if __name__ == "__main__":

@@ -31,3 +31,16 @@ def replace_section(name: str, body: str, path: Path = README) -> None:
         fh.write(new)
     os.chmod(tmp, 0o644)
     os.replace(tmp, path)
+
+
+def replace_figures(name: str, explanation: str, figures: str) -> None:
+    """Section `name`: the explanation, then the figures of this run in a code block, saying
+    which command rewrites them (`python bench/NAME.py --readme`)."""
+    replace_section(name, f"""{explanation.rstrip()}
+
+Figures of the last run (`python bench/{name}.py --readme` rewrites this section):
+
+```
+{figures}
+```
+""")
