@@ -20,6 +20,7 @@ import random
 import re
 from dataclasses import dataclass, field
 
+from .answer import QuestionAnswer as Choice
 from . import php
 from .numerical import graded_state_for_fraction
 
@@ -31,13 +32,6 @@ def html_to_text(text: str) -> str:
     text = re.sub(r"<br\s*/?>", "\n", text, flags=re.I)
     text = php.html_entity_decode(php.strip_tags(text))
     return re.sub(r"[ \t\r\n]+", " ", text).strip()
-
-
-@dataclass
-class Choice:
-    answer: str  # HTML
-    fraction: float
-    feedback: str = ""
 
 
 @dataclass

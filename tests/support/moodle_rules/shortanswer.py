@@ -28,6 +28,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
+from .answer import QuestionAnswer as ShortAnswer
 from . import php
 from .numerical import GRADEDWRONG, graded_state_for_fraction
 
@@ -49,13 +50,6 @@ def clean_response(answer: str) -> str:
     """The right answer as shown to people: unescaped, each ``*`` replaced by a space."""
     bits = re.split(r"(?<!\\)\*", answer)
     return php.trim(" ".join(bit.replace("\\*", "*") for bit in bits))
-
-
-@dataclass
-class ShortAnswer:
-    answer: str
-    fraction: float
-    feedback: str = ""
 
 
 @dataclass
