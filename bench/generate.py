@@ -40,7 +40,11 @@ BASELINES = {
 
 def _child(args) -> None:
     """One measured run (in its own process)."""
-    from exgen.commands.generate import generate
+    try:  # a --baseline commit from before issue 10's move (tried first: the editable install
+        # would otherwise complete an old tree's exgen package with today's exgen.commands)
+        from exgen.generate import generate
+    except ImportError:
+        from exgen.commands.generate import generate
 
     t0 = time.perf_counter()
     summary = generate(
