@@ -31,13 +31,13 @@ import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(ROOT, "tests"))
+sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
 sys.path.insert(0, ROOT)
 
 import sympy  # noqa: E402
 from sympy import Interval, Poly, S, Symbol, Union  # noqa: E402
 
-from _gen_stability import random_family  # noqa: E402
+from gen_stability import random_family  # noqa: E402
 
 s = Symbol("s")
 K = Symbol("K")
