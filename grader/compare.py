@@ -16,6 +16,10 @@ student's text. The order of grading is always the same:
 4. otherwise the type says what is wrong (``endpoint-closed``, ``missing-lower-bound``…) and
    gives partial credit where the spec's ``partial`` allows it.
 
+Student text never raises: any exception while grading an answer (after the spec was read)
+becomes a verdict with ``note="internal-error"`` and one clear line (``evaluate``, the one
+place that catches it).
+
 The structure of a spec (``validate_spec``) is checked in the caller, so that a bad spec is
 a SpecError here and not in a worker; the answer types declare it (``grader.spec`` holds the
 vocabulary, ``grader.answers`` the types). This module imports no SymPy at import time: the
@@ -27,7 +31,8 @@ from __future__ import annotations
 from grader import messages as M
 from grader.spec import SpecError, Verdict, timeout_verdict
 
-__all__ = ["Verdict", "SpecError", "evaluate", "check", "validate_spec", "timeout_verdict"]
+__all__ = ["Verdict", "SpecError", "evaluate", "check", "validate_spec", "timeout_verdict",
+           "internal_error_verdict"]
 
 
 def validate_spec(spec) -> None:
@@ -54,7 +59,19 @@ def evaluate(spec: dict, answer: str, lang: str = "en") -> Verdict:
         raise TypeError(f"answer must be a string, not {type(answer).__name__}")
     from grader.answers import grading  # SymPy is imported here, not with grader
 
-    return grading.grade(spec, answer, lang)
+    grading.prepare(spec)  # a bad spec is the instructor's SpecError, raised as such
+    try:
+        return grading.grade(spec, answer, lang)
+    except Exception:  # noqa: BLE001 - student text must never raise: the one place
+        return internal_error_verdict(lang)
+
+
+def internal_error_verdict(lang: str = "en") -> Verdict:
+    """The verdict on an answer whose grading raised: not correct, score 0, note
+    ``internal-error``, one line saying so (never counted as wrong by the reports' sense:
+    it could not be graded)."""
+    lang = M.norm_lang(lang)
+    return Verdict(False, 0.0, M.text("internal-error", lang), "internal-error", "")
 
 
 def _evaluate_in_worker(spec, answer, lang):

@@ -6,6 +6,7 @@ not wrong. Asked in Moodle as a MULTICHOICE field.
 from __future__ import annotations
 
 import re
+import unicodedata
 
 from grader import messages as M
 from grader.answers import asking
@@ -47,6 +48,65 @@ def _check_options(spec) -> None:
             fail(spec, f"{label} {value!r} is not an option id ({', '.join(sorted(ids))})")
 
 
+_HEDGES = frozenset({"talvez", "depende", "depends", "depend", "maybe", "perhaps", "acho",
+                     "provavelmente", "probably", "possivelmente", "possibly", "sei", "know",
+                     "idea", "ideia", "sure", "certeza", "unsure", "guess"})
+_NEGATIONS = frozenset({"nao", "not", "isnt", "nem", "nunca", "never", "neither", "nor"})
+_OR = frozenset({"ou", "or"})
+_AND = frozenset({"e", "and"})
+#: words that carry nothing in an answer ("O sistema é marginalmente estável")
+_FILLERS = frozenset({"o", "a", "os", "as", "the", "is", "it", "its", "é", "sistema", "system",
+                      "malha", "fechada", "closed", "loop", "resposta", "answer", "um", "uma",
+                      "an", "ele", "ela", "this", "este", "esta", "isso", "that", "sao", "are",
+                      "final", "logo", "portanto", "so", "hence", "therefore"})
+_NONE_WORDS = frozenset({"nenhum", "nenhuma", "none", "no", "sem", "nothing", "nada"})
+#: spelled-out names of the controllers
+_PHRASES = (
+    (("proporcional", "integral", "derivativo"), "pid"),
+    (("proportional", "integral", "derivative"), "pid"),
+    (("proporcional", "derivativo"), "pd"), (("proportional", "derivative"), "pd"),
+    (("proporcional", "integral"), "pi"), (("proportional", "integral"), "pi"),
+)
+_ROMAN = {"1": "i", "2": "ii", "3": "iii", "4": "iv"}
+_ID_PREFIX = re.compile(r"(?:(?:opcao|option|alternativa|alternative|letra|letter|item|"
+                        r"resposta|answer)\s*)?[(\[]?\s*([^\s()\[\]]+?)\s*[)\].:]?")
+
+
+def _strip_latex(text: str) -> str:
+    """``\\text{caso II}`` -> ``caso II`` (a label typed in a LaTeX field)."""
+    text = re.sub(r"\\(?:text|mathrm|textrm|textbf|mbox|operatorname)\s*\{([^{}]*)\}", r"\1", text)
+    return text.replace("\\,", " ").replace("\\ ", " ")
+
+
+def _tokens(text: str) -> list[str]:
+    """The words of an answer: case-folded, accents off except on "é" (a verb, not "e", and),
+    underscores off (``d_u`` is ``du``), Roman numerals after caso/case (``caso 2`` is
+    ``caso ii``), controllers spelled out as their letters."""
+    text = unicodedata.normalize("NFKC", text).casefold()
+    text = text.replace("é", "\x01")
+    text = "".join(c for c in unicodedata.normalize("NFD", text) if not unicodedata.combining(c))
+    text = text.replace("\x01", "é").replace("_", "").replace("'", "")
+    toks = re.findall(r"[a-z0-9é]+|/", text)
+    out: list[str] = []
+    for t in toks:
+        if t.isdigit() and t in _ROMAN and out and out[-1] in ("caso", "case", "especial",
+                                                               "special"):
+            t = _ROMAN[t]
+        out.append(t)
+    for words_, letters in _PHRASES:
+        n = len(words_)
+        k = 0
+        while k + n <= len(out):
+            if tuple(out[k:k + n]) == words_:
+                out[k:k + n] = [letters]
+            k += 1
+    return out
+
+
+def _content(toks) -> frozenset:
+    return frozenset(t for t in toks if t not in _FILLERS and t != "/")
+
+
 class Choice(AnswerType):
     name = "choice"
     schema = Schema(keys={"options": None}, check=_check_options)
@@ -57,41 +117,133 @@ class Choice(AnswerType):
             [(o["id"], o.get("label")) for o in options]
         p.opts["options"] = [(oid, label) for oid, label in items]
         table: dict[str, set] = {}
+        forms: dict[str, list] = {}
         for oid, label in items:
-            forms = {oid}
+            texts = {oid}
             labels = [label] if isinstance(label, str) else list((label or {}).values())
-            forms |= set(labels)
-            for form in forms:
+            texts |= set(labels)
+            for form in texts:
                 w = words(form)
                 if w:
                     table.setdefault(w, set()).add(oid)
+                toks = _tokens(form)
+                if toks:
+                    table.setdefault(" ".join(toks), set()).add(oid)
+                    if form != oid:  # an id is named alone or first ("(b) …"), never inside
+                        forms.setdefault(oid, []).append(_content(toks))
+                    # "caso especial II (linha de zeros)": its parts are forms too
+                    for part in re.split(r"[()]", form) if form != oid else ():
+                        pt = _content(_tokens(part))
+                        if pt and pt not in forms[oid]:
+                            forms[oid].append(pt)
         p.opts["table"] = table
+        p.opts["forms"] = forms
+        p.opts["ids"] = {oid.casefold(): oid for oid, _ in items}
 
     def expected_value(self, raw, p):
         return raw
 
+    def _exact(self, text, p):
+        """The options an answer names as a whole (an id, a label, ``(b)``, ``opção b``)."""
+        table = p.opts["table"]
+        w = words(text)
+        found = table.get(w)
+        if found is None:
+            toks = _tokens(text)
+            found = table.get(" ".join(toks)) if toks else None
+        if found is None:
+            m = _ID_PREFIX.fullmatch(w)
+            if m:
+                found = table.get(m.group(1))
+        return found
+
+    def _fragment(self, toks, p):
+        """Options whose label holds every word of the answer (``caso II``, ``linha de
+        zeros``), or whose label the answer holds whole (``O sistema é marginalmente
+        estável``), the longest such label winning."""
+        content = _content(toks)
+        if not content:
+            return set()
+        forms = p.opts["forms"]
+        inside = {oid for oid, fs in forms.items()
+                  if any(content <= f for f in fs)}
+        if inside:
+            return inside
+        best, size = set(), 0
+        for oid, fs in forms.items():
+            for f in fs:
+                if f and f <= content:
+                    if len(f) > size:
+                        best, size = {oid}, len(f)
+                    elif len(f) == size:
+                        best.add(oid)
+        # a label held whole must not be a part of a longer one held too ("estável" in
+        # "marginalmente estável" is the marginal option)
+        return best
+
     def read(self, text, p, lang):
         if len(text) > MAX_WORDS:
             raise Unreadable("too-long")
+        text = _strip_latex(text)
         w = words(text)
         if not w:
             raise Unreadable("empty")
-        found = p.opts["table"].get(w)
-        if found is None:
-            m = re.fullmatch(r"(?:(?:opcao|option|alternativa|letra|item|resposta|answer)\s*)?"
-                             r"[(\[]?\s*([^\s()\[\]]+?)\s*[)\].:]?", w)
-            if m:
-                found = p.opts["table"].get(m.group(1))
-        if found is None:  # "(b) unstable", "b - unstable": an id and its label, agreeing
-            m = re.fullmatch(r"[(\[]?\s*([^\s()\[\]]+?)\s*[)\].:\-–]\s*(.+)", w)
-            if m:
-                ids, labels = p.opts["table"].get(m.group(1)), p.opts["table"].get(m.group(2))
-                if ids and labels:
-                    found = ids & labels
-        if not found or len(found) != 1:
-            ids = [oid for oid, _ in p.opts["options"]]
-            raise Unreadable("choice-unknown", options=ids)
-        return next(iter(found))
+        options = self._options_text(p, lang)
+        if "?" in text:
+            raise Unreadable("choice-ambiguous", options=options)
+        found = self._exact(text, p)
+        if found is not None and len(found) == 1:
+            return next(iter(found))
+        toks = _tokens(text)
+        if any(t in _HEDGES for t in toks):
+            raise Unreadable("choice-ambiguous", options=options)
+        # two options joined by "ou", "e", "/", ","
+        parts = [[]]
+        for t in toks:
+            if t in _OR or t in _AND or t == "/":
+                parts.append([])
+            else:
+                parts[-1].append(t)
+        if len(parts) > 1:
+            named = []
+            for part in parts:
+                hit = self._exact(" ".join(part), p) or self._fragment(part, p)
+                if hit and len(hit) == 1:
+                    named.append(next(iter(hit)))
+            if len(set(named)) > 1 or (any(t in _OR for t in toks) and named):
+                raise Unreadable("choice-ambiguous", options=options)
+        if any(t in _NEGATIONS for t in toks) and not found:
+            raise Unreadable("choice-ambiguous", options=options)
+        # "(b) unstable", "b - unstable", "c) caso especial II: ...": an id, then words
+        m = re.match(r"\s*[(\[]?\s*([A-Za-z0-9_]+)\s*[)\]:.\-–]\s*(.+)", text, re.S)
+        if m and m.group(1).casefold() in p.opts["ids"]:
+            oid = p.opts["ids"][m.group(1).casefold()]
+            rest = self._exact(m.group(2), p) or self._fragment(_tokens(m.group(2)), p) \
+                or self._fragment(_tokens(re.split(r"[(:;,]", m.group(2))[0]), p)
+            if rest and oid not in rest:
+                raise Unreadable("choice-ambiguous", options=options)
+            return oid
+        hit = self._fragment(toks, p)
+        if len(hit) != 1:
+            first = text.split("(")[0]  # "Case II (row of zeros at s^1)"
+            hit = self._exact(first, p) or self._fragment(_tokens(first), p)
+        if (not hit or len(hit) != 1) and toks and toks[0] in _NONE_WORDS:
+            nones = {oid for oid, fs in p.opts["forms"].items()
+                     if any(f and f <= _NONE_WORDS for f in fs)}
+            if len(nones) == 1:
+                hit = nones
+        if not hit or len(hit) != 1:
+            raise Unreadable("choice-unknown", options=options)
+        return next(iter(hit))
+
+    def _options_text(self, p, lang) -> str:
+        """The options as the student was shown them, in their language: ``a (estável), b
+        (marginalmente estável) …``."""
+        shown = []
+        for oid, label in p.opts["options"]:
+            text = M.pick(label, lang) if label else None
+            shown.append(f"{oid} ({text})" if text and words(text) != words(oid) else oid)
+        return "; ".join(shown)
 
     def judge(self, value, target, p):
         return ok() if value == target else wrong()

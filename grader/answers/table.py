@@ -8,6 +8,7 @@ a table (one row per line).
 
 from __future__ import annotations
 
+import cmath
 import math
 from dataclasses import dataclass
 
@@ -15,11 +16,12 @@ import sympy as sp
 
 from grader import parse as P
 from grader import pyvalues
+from grader.answers import asking
 from grader.answers.base import AnswerType, SpecValue, Unreadable, ok, wrong
 from grader.answers.functions import POINTS, TRIES
 from grader.answers.numeric import NotFinite, close, value_at
 from grader.answers.reading import exact_number, human, spec_names, symbols_of
-from grader.spec import TEXT_OR_ROWS, Schema, one_of
+from grader.spec import DEFAULT_PRECISION, TEXT_OR_ROWS, Schema, one_of
 
 __all__ = ["Table"]
 
@@ -27,6 +29,48 @@ __all__ = ["Table"]
 @dataclass(frozen=True)
 class TableValue:
     rows: tuple  # tuple of tuples of SymPy expressions
+
+
+_EXACT = 1e-9  # relative: a scaled row is exact (rounding noise of the sample values only)
+_NOT_A_SCALING = 0.05  # a factor this close to 1 (not 1) is a rounded value, not a scaling
+
+
+def _decimal_digits(r):
+    """(significant figures, exponent of the last digit) of a rational typed as a decimal
+    (a terminating fraction that is not an integer), or None for an integer or a fraction
+    that does not terminate (an exact form)."""
+    q = int(r.q)
+    if q == 1:
+        return None
+    twos = fives = 0
+    while q % 2 == 0:
+        q //= 2
+        twos += 1
+    while q % 5 == 0:
+        q //= 5
+        fives += 1
+    if q != 1:
+        return None
+    places = max(twos, fives)
+    digits = str(abs(int(r.p) * 10 ** places // int(r.q))).lstrip("0")
+    return len(digits), -places
+
+
+def _monomial_in_eps(pairs) -> bool:
+    """Whether the factors c at the values of ε seen so far are a·ε^k for one integer k and
+    one a > 0 (a row multiplied by ε, or divided by it)."""
+    if len(pairs) < 2:
+        return True
+    (e1, c1), (e2, c2) = pairs[0], pairs[1]
+    try:
+        k = cmath.log(c1 / c2).real / cmath.log(e1 / e2).real
+    except (ValueError, ZeroDivisionError):
+        return False
+    if abs(k - round(k)) > 1e-6:
+        return False
+    k = round(k)
+    a0 = c1 / e1 ** k
+    return all(abs(c / e ** k - a0) <= 1e-7 * abs(a0) for e, c in pairs)
 
 
 def _strip_zeros(row):
@@ -121,7 +165,8 @@ class Table(AnswerType):
             return ok() if got == want else wrong("wrong-signs", "wrong-signs")
         if len(value.rows) != n:
             return wrong("wrong-row-count", "wrong-row-count", count=len(value.rows), total=n)
-        right = [i for i in range(n) if self._row_same(value.rows[i], target.rows[i], p)]
+        right = [i for i in range(n) if self._row_same(value.rows[i], target.rows[i], p)
+                 and (i < n - 1 or n < 3 or self._last_row(value.rows, target.rows[i], p))]
         if len(right) == n:
             return ok()
         wrong_rows = [i + 1 for i in range(n) if i not in right]
@@ -129,15 +174,76 @@ class Table(AnswerType):
                      rows=wrong_rows, total=n)
 
     def _row_same(self, u, v, p) -> bool:
-        """u equals c*v for a positive c (c may depend on epsilon and the parameters)."""
+        """u is v entry by entry (a decimal rounded to the precision asked, see ``_entry_same``),
+        or u equals c*v exactly for a positive c that is a scaling, not a rounding (c may depend
+        on epsilon where the expected row does)."""
         u, v = _strip_zeros(u), _strip_zeros(v)
         if len(u) != len(v):
             return False
         if all(a == b for a, b in zip(u, v)):
             return True
+        if all(self._entry_same(a, b, p) for a, b in zip(u, v)):
+            return True
+        return self._scaled(u, v, p)
+
+    def _last_row(self, rows, expected, p) -> bool:
+        """The last row (s^0) is never scaled on its own (nothing is computed from it): it is
+        the expected row, or the row the student's two rows above give (which carries their
+        scalings: 1 for 2 after the s^2 row was halved)."""
+        last = _strip_zeros(rows[-1])
+        if len(last) == len(_strip_zeros(expected)) and all(
+                self._entry_same(a, b, p) for a, b in zip(last, _strip_zeros(expected))):
+            return True
+        a, b = list(rows[-3]), list(rows[-2])
+        if not b or b[0] == 0 or len(last) != 1:
+            return False
+        computed = (b[0] * (a[1] if len(a) > 1 else 0) - a[0] * (b[1] if len(b) > 1 else 0)) / b[0]
+        return self._entry_same(last[0], sp.cancel(computed), p)
+
+    def _entry_same(self, a, b, p) -> bool:
+        """One entry against the expected one, without scaling: a number typed as a decimal
+        (a terminating fraction that is not an integer) is right when it shows the precision
+        asked (3 significant figures by default) and lies within half a unit of its last digit
+        or the relative tolerance; an integer or a fraction is compared exactly; an expression
+        at sample points within the tolerance."""
+        if a == b:
+            return True
+        if a.is_Rational and b.is_number:
+            digits = _decimal_digits(a)
+            if digits is None:
+                return False  # an exact form (integer, fraction) that is not the value
+            try:
+                target = complex(b.evalf(30))
+            except (TypeError, ValueError):
+                return False
+            if abs(target.imag) > 1e-12 * max(1.0, abs(target)):
+                return False
+            wanted = p.precision or DEFAULT_PRECISION
+            if digits[0] < wanted:
+                return False
+            x = float(a)
+            half = 0.5 * 10.0 ** digits[1]
+            return abs(x - target.real) <= max(half, p.rtol * abs(target.real)) + p.atol
+        syms = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+        good = 0
+        for i in range(TRIES):
+            env = {s: p.point(s, i, "eps" if s.name == "epsilon" else "real") for s in syms}
+            try:
+                x, y = value_at(a, env), value_at(b, env)
+            except NotFinite:
+                continue
+            if not close(x, y, p.rtol, p.atol):
+                return False
+            good += 1
+            if good == POINTS or not syms:
+                break
+        return good > 0
+
+    def _scaled(self, u, v, p) -> bool:
+        """u = c*v (to rounding noise) for a positive c other than a rounding of 1."""
         syms = sorted(set().union(*(e.free_symbols for e in u + v)), key=lambda s: s.name)
         eps = sp.Symbol("epsilon")
-        # the factor may depend on epsilon only where the expected row does (-3 - 2/ε may be
+        # the factor may depend on epsilon only where the expected row has it (-3 - 2/ε may be
         # written -3ε - 2); elsewhere it is a positive constant (so ε is not a multiple of 4)
         constant_factor = not any(e.has(eps) for e in v)
         if constant_factor and any(e.has(eps) for e in u):
@@ -159,11 +265,23 @@ class Table(AnswerType):
                 c = U[j] / V[j]
                 if not (c.real > 0 and abs(c.imag) <= 1e-9 * abs(c)):
                     return False
-                if not all(abs(x - c * y) <= p.atol + 2 * p.rtol * max(abs(c * y), abs(x))
+                if not all(abs(x - c * y) <= p.atol + _EXACT * max(abs(c * y), abs(x))
                            for x, y in zip(U, V)):
                     return False
-                if constant_factor and factors and not close(c, factors[0], 2 * p.rtol, 0.0):
-                    return False
+                e_val = next((env[x] for x in env if x.name == "epsilon"), None)
+                if not constant_factor and e_val is not None:
+                    factors.append((e_val, c))
+                    if not _monomial_in_eps(factors):
+                        return False  # 2/(3ε + 2) is not a scaling: only c·ε^k is
+                    good += 1
+                    if good == POINTS:
+                        break
+                    continue
+                if constant_factor:
+                    if factors and not close(c, factors[0], _EXACT, 0.0):
+                        return False
+                    if abs(c - 1) < _NOT_A_SCALING:  # 113 for 338/3 is a rounding, not a scaling
+                        return False
                 factors.append(c)
             good += 1
             if good == POINTS or not syms:
@@ -171,8 +289,11 @@ class Table(AnswerType):
         return good > 0
 
     def show(self, value, p, lang):
-        sep = "; " if lang == "pt" else ", "
-        return " | ".join(sep.join(human(e, lang) for e in row) for row in value.rows)
+        """Rows separated by ``; ``, entries by ``, `` (by `` | `` when a shown entry has a
+        decimal comma): the table syntax of both languages, read back with one reading."""
+        rows = [[human(e, lang) for e in row] for row in value.rows]
+        sep = " | " if any("," in cell for row in rows for cell in row) else ", "
+        return "; ".join(sep.join(row) for row in rows)
 
     def numbers(self, spec):
         expected = spec.get("expected")
@@ -180,5 +301,27 @@ class Table(AnswerType):
             return [exact_number(x) for row in expected for x in row]
         return []
 
+    def moodle(self, spec, lang):
+        """One text field whose right answer is the expected table in the table syntax, on one
+        line (``1, K - 6; 5, K; …``); Moodle compares strings, so this is not faithful."""
+        text = self.typed_text(spec, lang).replace("\n", "; ")
+        return asking.Asked((asking.text_field((text,), asking.mistake_texts(spec, lang)),),
+                            False)
+
     def python_text(self, value, lang):
+        """Every sequence a table, one row per line, entries separated by ``, `` (by `` | ``
+        when an entry's text has a comma): the same text in both languages."""
+        value = pyvalues.scalar(value)
+        if hasattr(value, "tolist") and not isinstance(value, str):
+            value = value.tolist()
+        if isinstance(value, (list, tuple)):
+            rows = []
+            for row in list(value)[:1000]:
+                row = pyvalues.scalar(row)
+                if hasattr(row, "tolist") and not isinstance(row, str):
+                    row = row.tolist()
+                cells = list(row)[:1000] if isinstance(row, (list, tuple)) else [row]
+                rows.append([pyvalues.text_of(x, "en") for x in cells])
+            sep = " | " if any("," in c for r in rows for c in r) else ", "
+            return "\n".join(sep.join(r) for r in rows)[: pyvalues.MAX_TEXT + 1]
         return pyvalues.text_of(value, lang, rows=True)

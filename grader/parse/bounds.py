@@ -7,6 +7,7 @@ with no eval at all can still cost hours: ``9^9^9^9``, ``(s+1)^100000``, ``2^(10
 
 from __future__ import annotations
 
+import cmath
 import math
 from fractions import Fraction
 
@@ -138,7 +139,9 @@ class _Measure:
                 # the height of the argument bounds its numerator and denominator, not its size
                 # (13*pi/407 is small): use its magnitude, from a float walk of our own tree
                 x = _float_value(args[0])
-                if x is not None:
+                if x is None:  # exp(j*2.0344): the size of a complex argument
+                    x = _complex_value(args[0])
+                if x is not None and math.isfinite(abs(x)):
                     h = math.log10(abs(x)) if abs(x) > 1.0 else 0.0
             return self.power((1.0, 0.0, False, None), (h, d, s, v), pos)
         if name == "log":
@@ -221,5 +224,46 @@ def _float_value(node) -> float | None:
     except OverflowError:
         return math.inf
     except (ValueError, ZeroDivisionError, TypeError):
+        return None
+    return None
+
+
+_CFUNC = {"sqrt": cmath.sqrt, "exp": cmath.exp, "log": cmath.log, "ln": cmath.log,
+          "sin": cmath.sin, "cos": cmath.cos, "tan": cmath.tan, "atan": cmath.atan, "abs": abs,
+          "Abs": abs}
+
+
+def _complex_value(node) -> complex | None:
+    """As ``_float_value``, in complex arithmetic (``j`` allowed); None when it cannot be
+    computed. Only used to bound sizes."""
+    try:
+        kind = node[0]
+        if kind == "n":
+            return complex(node[1])
+        if kind == "c":
+            return 1j if node[1] == "I" else _CONST_F.get(node[1])
+        if kind in ("neg", "pm"):
+            x = _complex_value(node[1])
+            return None if x is None else -x
+        if kind in ("+", "*"):
+            acc = 0j if kind == "+" else 1 + 0j
+            for term in node[1]:
+                x = _complex_value(term)
+                if x is None:
+                    return None
+                acc = acc + x if kind == "+" else acc * x
+            return acc
+        if kind == "/":
+            a, b = _complex_value(node[1]), _complex_value(node[2])
+            return None if a is None or not b else a / b
+        if kind == "^":
+            a, b = _complex_value(node[1]), _complex_value(node[2])
+            if a is None or b is None or (a == 0 and b.real <= 0) or abs(b) > 1e6:
+                return None
+            return a ** b
+        if kind == "f" and node[1] in _CFUNC and len(node[2]) == 1:
+            x = _complex_value(node[2][0])
+            return None if x is None else complex(_CFUNC[node[1]](x))
+    except (OverflowError, ValueError, ZeroDivisionError, TypeError):
         return None
     return None

@@ -201,3 +201,6 @@ not_assignable:
 missing_item:
   en: "missing item before '{tok}'"
   pt: "falta um item antes de '{tok}'"
+table_comma:
+  en: "'{text}' has two readings in a table (a decimal comma, or two entries): write a decimal with a point ({point}), or two entries with a space after the comma ({two})"
+  pt: "'{text}' tem duas leituras numa tabela (vírgula decimal, ou duas entradas): escreva o decimal com ponto ({point}), ou duas entradas com um espaço depois da vírgula ({two})"

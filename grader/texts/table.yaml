@@ -1,8 +1,9 @@
 # Texts of the table answer type: `example` (the comment of a notebook answer cell)
-# and the feedback of its notes.
+# and the feedback of its notes. The table syntax is the same in both languages: rows
+# separated by ";" or line breaks, entries by "," (or " | ", or tabs).
 example:
-  en: '"1, 3\n2, K" (one row per line)'
-  pt: '"1; 3\n2; K" (uma linha por linha)'
+  en: '"1, 3; 2, K" (rows separated by ; or line breaks, entries by , or |)'
+  pt: '"1, 3; 2, K" (linhas separadas por ; ou quebras de linha, entradas por , ou |)'
 wrong-rows:
   en: 'Not correct: wrong rows: {rows} (of {total}).'
   pt: 'Incorreto: linhas erradas: {rows} (de {total}).'

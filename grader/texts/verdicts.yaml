@@ -50,3 +50,6 @@ too-long:
 empty:
   en: the answer is empty.
   pt: a resposta está vazia.
+internal-error:
+  en: "Could not grade this answer: the grader met an internal error. It is not counted as wrong; please tell your instructor."
+  pt: "Não foi possível corrigir esta resposta: o corretor encontrou um erro interno. Ela não conta como errada; avise o professor."

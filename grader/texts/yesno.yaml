@@ -6,3 +6,6 @@ example:
 yesno-unknown:
   en: answer yes or no.
   pt: responda sim ou não.
+yesno-ambiguous:
+  en: 'the answer is not a clear yes or no: answer either yes or no.'
+  pt: 'a resposta não é um sim ou um não claro: responda sim ou não.'

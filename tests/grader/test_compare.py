@@ -255,3 +255,44 @@ def test_any_text_gives_a_verdict(spec, text, lang):
     assert 0.0 <= v.score <= 1.0 and isinstance(v.correct, bool)
     assert v.feedback and isinstance(v.note, str) and v.note
     assert (v.note == "unparsable") == (v.understood == "")
+
+
+# --- student text never raises (issue 11) ---------------------------------------------------
+
+RAISED_BEFORE = [
+    ({"type": "tf", "expected": "1/(s + 1)"}, "CRootOf(s^2+s+1, 0)"),
+    ({"type": "polynomial", "expected": "s + 1"}, "j - oo"),
+    ({"type": "set", "expected": "(15/2, oo)"}, "K < sin(oo)"),
+    ({"type": "set", "expected": "(15/2, oo)"}, "K < sin(oo) U (0, 1)"),
+    ({"type": "tf", "expected": "1/(s + 1)"}, "log(2j)^(-oo)"),
+]
+
+
+@pytest.mark.parametrize("spec,answer", RAISED_BEFORE)
+@pytest.mark.parametrize("lang", ["en", "pt"])
+def test_hostile_answers_get_a_verdict(spec, answer, lang):
+    v = evaluate(spec, answer, lang=lang)
+    assert not v.correct and v.score == 0
+    assert v.feedback.strip() and "\n" not in v.feedback
+
+
+def test_an_exception_while_grading_is_an_internal_error_verdict(monkeypatch):
+    from grader.answers.registry import TYPES
+
+    def boom(*args, **kwargs):
+        raise ZeroDivisionError("a bug")
+
+    monkeypatch.setattr(TYPES["number"], "judge", boom)
+    for lang, word in (("en", "internal error"), ("pt", "erro interno")):
+        v = evaluate({"type": "number", "expected": "3"}, "3", lang=lang)
+        assert (v.correct, v.score, v.note) == (False, 0.0, "internal-error")
+        assert word in v.feedback and "\n" not in v.feedback and "a bug" not in v.feedback
+    with pytest.raises(SpecError):  # a bad spec is still the instructor's error
+        evaluate({"type": "number"}, "3")
+
+
+def test_polar_form_is_not_a_huge_power():
+    """exp(j*2.0344): the size of a complex argument, not its digits (grader/parse/bounds)."""
+    for text in ("sqrt(5)*exp(j*2.0344)", "sqrt(5)*exp(2.0344j)"):
+        v = evaluate({"type": "complex", "expected": "-1 + 2*I"}, text)
+        assert v.correct, v

@@ -198,3 +198,23 @@ def test_grade_is_wired_to_batch(monkeypatch, tmp_path):
     monkeypatch.setattr(grader.batch, "grade_command", fake)
     assert main(["grade", "k.json", "r.csv", "--out", str(tmp_path), "--lang", "pt"]) == 0
     assert seen == {"key": "k.json", "responses": "r.csv", "out": str(tmp_path), "lang": "pt"}
+
+
+def test_table_in_portuguese_has_the_same_syntax(capsys):
+    """issue 11: rows are separated by ';' in both languages, for --expected as for the
+    answer."""
+    args = ["check", "--type", "table", "--lang", "pt", "--expected",
+            "1, K-20; 8, 4*K; (K-40)/2; 4*K", "1, K-20; 8, 4K; (K-40)/2; 4K", "--json"]
+    assert main(args) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert (data["note"], data["correct"]) == ("correct", True), data
+    assert main(["check", "--type", "table", "--lang", "pt", "--expected", "1, 1; 2, 2; 4; 2",
+                 "1,1;2,2;4;2", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["note"] == "unparsable" and "duas leituras" in data["feedback"], data
+
+
+def test_an_internal_error_is_a_clear_line_not_a_traceback(capsys):
+    assert main(["check", "--type", "set", "--expected", "K > 0", "K < sin(oo)"]) == 0
+    out = capsys.readouterr()
+    assert "Traceback" not in out.out + out.err

@@ -563,9 +563,16 @@ EPS = {"names": {"epsilon"}}
 TABLES = [
     ("spaces and line breaks", "1 3\n2 4", {}, [[1, 3], [2, 4]]),
     ("English , and ;", "1, 3; 2, 4", {}, [[1, 3], [2, 4]]),
-    ("English |", "1, 3 | 2, 4", {}, [[1, 3], [2, 4]]),
-    ("pt ; and |", "1; 3 | 2,5; 4", PT, [[1, 3], [R(5, 2), 4]]),
-    ("pt line breaks", "1; 3\n2,5; 4", PT, [[1, 3], [R(5, 2), 4]]),
+    ("| between entries", "1 | 3; 2 | 4", {}, [[1, 3], [2, 4]]),
+    ("pt: the same syntax", "1, 3; 2, 4", PT, [[1, 3], [2, 4]]),
+    ("pt | and a decimal comma", "1 | 3; 2,5 | 4", PT, [[1, 3], [R(5, 2), 4]]),
+    ("pt line breaks, decimal point", "1, 3\n2.5, 4", PT, [[1, 3], [R(5, 2), 4]]),
+    ("pt tabs and a decimal comma", "1\t3\n2,5\t4", PT, [[1, 3], [R(5, 2), 4]]),
+    ("en: a comma between digits separates", "1,5; 2", {}, [[1, 5], [2]]),
+    ("bare labels before |", "s3 | 1 | -3\ns2 | 2 | 4", {}, [[1, -3], [2, 4]]),
+    ("a zero row and its replacement", "s^3: 1 1\ns^2: 2 2\ns^1: 0\ns^1: 4\ns^0: 2", {},
+     [[1, 1], [2, 2], [4], [2]]),
+    ("matrix brackets", "[1, 2; 3, 4]", {}, [[1, 2], [3, 4]]),
     ("row labels", "s^3: 1 -3\ns^2: 2 4\ns^1: -5\ns^0: 4", {"names": {"s"}},
      [[1, -3], [2, 4], [-5], [4]]),
     ("signs without commas", "1 -3 2", {}, [[1, -3, 2]]),
@@ -588,6 +595,17 @@ def test_tables(label, text, kw, expected):
 def test_table_errors(text):
     with pytest.raises(ParseError):
         parse_table(text, names={"s"})
+
+
+@pytest.mark.parametrize("text", ["1,5, 2; 3", "1,1;2,2;4;2", "1, (0,5); 2", "1 5 4; 3,5 4",
+                                  "0,8K - 6; 1"])
+def test_table_decimal_comma_is_ambiguous_in_pt(text):
+    """A comma between two digits in a Portuguese table whose entries are not separated by
+    '|' or tabs has two readings: refused with a hint, never guessed."""
+    with pytest.raises(ParseError) as info:
+        parse_table(text, names={"K"}, lang="pt")
+    assert "two readings" in info.value.message
+    assert "duas leituras" in info.value.message_in("pt")
 
 
 # --------------------------------------------------------------------------------------------

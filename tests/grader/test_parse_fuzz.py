@@ -250,3 +250,84 @@ def mutate(rng) -> str:
 def test_fuzz_mutated_valid_inputs(seed, parser, kw):
     text = mutate(random.Random(seed))
     check_type(parser, check(parser, text, kw))
+
+
+# --------------------------------------------------------------------------------------------
+# grading never raises on student text (issue 11): every answer type, through grader.evaluate
+# --------------------------------------------------------------------------------------------
+
+import pytest  # noqa: E402
+
+from grader import evaluate  # noqa: E402
+
+EVAL_SPECS = [
+    {"type": "number", "expected": "15/2"},
+    {"type": "integer", "expected": "2"},
+    {"type": "complex", "expected": "-1 + 2*I"},
+    {"type": "list", "expected": "-1, -2 + 3*I, -2 - 3*I"},
+    {"type": "expression", "expected": "K*(s + 1)/(s^2 + 2*s + K)", "names": ["K", "s"]},
+    {"type": "tf", "expected": "1/(s^2 + 2*s + 1)"},
+    {"type": "polynomial", "expected": "s^3 + 5*s^2 + (K - 6)*s + K", "names": ["K", "s"]},
+    {"type": "set", "expected": "(15/2, oo)"},
+    {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"}},
+    {"type": "choice", "expected": "b",
+     "options": [{"id": "a", "label": {"pt": "estável", "en": "stable"}},
+                 {"id": "b", "label": {"pt": "marginalmente estável", "en": "marginally stable"}},
+                 {"id": "c", "label": {"pt": "instável", "en": "unstable"}}]},
+    {"type": "yesno", "expected": True},
+    {"type": "table", "expected": [["1", "K - 6"], ["5", "K"], ["(4*K - 30)/5"], ["K"]],
+     "names": ["K"]},
+    {"type": "table", "expected": [["1", "-3"], ["epsilon", "2"], ["-3 - 2/epsilon"], ["2"]],
+     "compare": "signs"},
+    {"type": "pair", "expected": "55/4, sqrt(5)"},
+]
+SEEDS_OF_TEXT = ["CRootOf(s^2+s+1, 0)", "j - oo", "K < sin(oo)", "K < sin(oo) U (0, 1)",
+                 "log(2j)^(-oo)", "sqrt(5)*exp(j*2.0344)", "1, K-6; 5, K; (4K-30)/5; K",
+                 "s^3: 1, -3; s^2: ε, 2", "K_P = 9, K_D = 2", "]7,5; +∞[", "(0,5)",
+                 "sim e não", "caso II", "marginalmente estável", "-1 ± j2", "0/0", "oo - oo",
+                 "zoo", "nan", "1/(s - s)", "exp(10^10*t)", "CRootOf(x^5 - x - 1, 4)",
+                 "Abs(j)^oo", "atan(oo*j)", "log(0)", "sin(oo)*0", "(-1)^(1/3)", "s^s"]
+
+
+def _eval_text(rng: random.Random) -> str:
+    r = rng.random()
+    if r < 0.3:
+        return gen_expr(rng)
+    if r < 0.5:
+        return "".join(rng.choice(ALPHABET) for _ in range(rng.randrange(0, 40)))
+    base = rng.choice(SEEDS_OF_TEXT)
+    for _ in range(rng.randrange(0, 4)):  # a few mutations
+        k = rng.randrange(len(base) + 1)
+        op = rng.random()
+        if op < 0.4:
+            base = base[:k] + rng.choice(ALPHABET) + base[k:]
+        elif op < 0.7:
+            base = base[:k] + base[k + 1:]
+        else:
+            base = base[:k] + rng.choice(SEEDS_OF_TEXT) + base[k:]
+    return base
+
+
+def _fuzz_grading(n: int, seed: int) -> None:
+    rng = random.Random(seed)
+    for i in range(n):
+        spec = EVAL_SPECS[i % len(EVAL_SPECS)]
+        text = _eval_text(rng)
+        lang = "pt" if rng.random() < 0.5 else "en"
+        t0 = time.process_time()
+        v = evaluate(spec, text, lang=lang)  # must never raise
+        elapsed = time.process_time() - t0
+        assert elapsed < 4 * BOUND, f"{spec['type']} took {elapsed:.2f} s on {text!r}"
+        assert 0.0 <= v.score <= 1.0 and v.feedback.strip(), (spec, text, v)
+        assert "\n" not in v.feedback, (spec, text, v)
+
+
+def test_fuzz_grading_never_raises():
+    """3,000 inputs over every answer type: grader.evaluate returns a verdict for each."""
+    _fuzz_grading(3000, 11)
+
+
+@pytest.mark.slow
+def test_fuzz_grading_never_raises_50000():
+    """The 50,000-input run of the same fuzz (issue 11)."""
+    _fuzz_grading(50000, 1111)

@@ -37,3 +37,25 @@ groups:
       - {a: "no", correct: false, note: wrong}
       - {a: "não", lang: pt, correct: false, note: wrong}
       - {a: "n", correct: false, note: wrong}
+  # issue 11: yes/no must be unambiguous
+  - name: unambiguous
+    spec: {type: yesno, expected: true}
+    cases:
+      - {a: "Sim, rejeita", lang: pt, correct: true, note: correct}
+      - {a: "Yes, the integrator rejects it.", correct: true, note: correct}
+      - {a: "sim e não", lang: pt, correct: false, note: unparsable, feedback_has: "sim ou não"}
+      - {a: "yes and no", correct: false, note: unparsable, feedback_has: "yes or no"}
+      - {a: "não sei", lang: pt, correct: false, note: unparsable}
+      - {a: "no idea", correct: false, note: unparsable}
+      - {a: "talvez", lang: pt, correct: false, note: unparsable}
+      - {a: "depende dos ganhos", lang: pt, correct: false, note: unparsable}
+      - {a: "I don't know", correct: false, note: unparsable}
+      - {a: "maybe", correct: false, note: unparsable}
+  - name: stability-question
+    spec: {type: yesno, expected: false}
+    cases:
+      - {a: "instável", lang: pt, correct: true, note: correct}
+      - {a: "Não, é instável (40 > 30)", lang: pt, correct: true, note: correct}
+      - {a: "It is not stable.", correct: true, note: correct}
+      - {a: "não sei", lang: pt, correct: false, note: unparsable, why: "starts with não but says nothing"}
+      - {a: "é estável", lang: pt, correct: false, note: wrong}
