@@ -73,6 +73,10 @@ def _monomial_in_eps(pairs) -> bool:
     return all(abs(c / e ** k - a0) <= 1e-7 * abs(a0) for e, c in pairs)
 
 
+def _count_key(count: int) -> str:
+    return "wrong-row-count-one" if count == 1 else "wrong-row-count"
+
+
 def _strip_zeros(row):
     row = list(row)
     while len(row) > 1 and row[-1] == 0:
@@ -161,10 +165,11 @@ class Table(AnswerType):
                 return wrong("wrong-signs", "wrong-signs")
             want = self._signs(target, p)
             if len(got) != len(want):
-                return wrong("wrong-row-count", "wrong-row-count", count=len(got), total=n)
+                return wrong("wrong-row-count", _count_key(len(got)), count=len(got), total=n)
             return ok() if got == want else wrong("wrong-signs", "wrong-signs")
         if len(value.rows) != n:
-            return wrong("wrong-row-count", "wrong-row-count", count=len(value.rows), total=n)
+            return wrong("wrong-row-count", _count_key(len(value.rows)), count=len(value.rows),
+                         total=n)
         right = [i for i in range(n) if self._row_same(value.rows[i], target.rows[i], p)
                  and (i < n - 1 or n < 3 or self._last_row(value.rows, target.rows[i], p))]
         if len(right) == n:

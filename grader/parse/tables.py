@@ -51,7 +51,7 @@ def parse_table(text: str, *, names: Iterable[str] | None = None,
         raise TypeError(f"the text to parse must be a str, not {type(text).__name__}")
     if len(text) > ctx.limits.max_length:
         raise error("too_long", None, n=len(text), max=ctx.limits.max_length)
-    ctx.text, ctx.pmap = normalize(text)
+    ctx.text, ctx.pmap = normalize(_latex_array(text))
     # commas are always tokens here: whether one is a decimal comma is decided below
     toks = refuse_empty(tokenize(ctx.text, "en", ctx.limits, ctx.pos))
     body = _tabs_as_bars(toks[:-1], ctx)
@@ -98,6 +98,22 @@ def parse_table(text: str, *, names: Iterable[str] | None = None,
     if not table:
         raise error("empty_answer")
     return table
+
+
+_ARRAY_OPEN = re.compile(r"\\begin\s*\{(?:array|tabular|matrix|bmatrix|pmatrix)\}(?:\s*\{[^{}]*\})?")
+_ARRAY_CLOSE = re.compile(r"\\end\s*\{(?:array|tabular|matrix|bmatrix|pmatrix)\}|\\hline")
+
+
+def _latex_array(text: str) -> str:
+    """A LaTeX array (``\\begin{array}{cc} 1 & K \\\\ 5 & 2 \\end{array}``) in the table
+    syntax, character for character (``&`` -> ``|``, ``\\\\`` -> ``;``), so that positions stay
+    those of the text typed. The entries are read as any other (LaTeX in them is the parser's
+    business)."""
+    if "\\begin" not in text and "&" not in text:
+        return text
+    text = _ARRAY_OPEN.sub(lambda m: " " * len(m.group()), text)
+    text = _ARRAY_CLOSE.sub(lambda m: " " * len(m.group()), text)
+    return text.replace("\\\\", "; ").replace("&", "|")
 
 
 def _tabs_as_bars(toks, ctx: Context) -> list[Token]:

@@ -13,3 +13,6 @@ wrong-row-count:
 wrong-signs:
   en: 'Not correct: the signs of the first column are not right.'
   pt: 'Incorreto: os sinais da primeira coluna não estão certos.'
+wrong-row-count-one:
+  en: 'Not correct: the table has 1 row; {total} were expected.'
+  pt: 'Incorreto: a tabela tem 1 linha; eram esperadas {total}.'

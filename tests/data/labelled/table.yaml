@@ -77,6 +77,8 @@ groups:
       - {a: "1, K-20; 8, 4K; 0,5K - 20; 4K", lang: pt, correct: false, note: unparsable, feedback_has: "duas leituras", why: "0,5 is 0.5 or two entries: asked, never guessed"}
       - {a: "1, K-20; 8, 4K; 0,5K - 20; 4K", correct: false, score: 0.375, note: wrong-rows, why: "English: the comma separates entries"}
       - {a: "1, K-20; 8, 4K; (K-40)/2; 2K", correct: false, score: 0.375, note: wrong-rows, why: "the last row is never scaled on its own"}
+      - {a: "\\begin{array}{c|cc} s^3 & 1 & K-20 \\\\ s^2 & 8 & 4K \\\\ s^1 & (K-40)/2 & \\\\ s^0 & 4K & \\end{array}", lang: pt, correct: true, note: correct, why: "a LaTeX array: & between entries, \\\\ between rows"}
+      - {a: "1, K-20, 8, 4K", lang: pt, correct: false, note: wrong-row-count, feedback_has: "tem 1 linha;"}
   - name: rounded-entries
     spec:
       type: table
