@@ -162,6 +162,15 @@ class _HumanPrinter(StrPrinter):
         text = _decimal(expr, self._lang)
         return text if text is not None else super()._print_Rational(expr)
 
+    def _print_Mul(self, expr):
+        # a decimal times j as typed: -0.866j, not -433j/500
+        coeff, rest = expr.as_coeff_Mul()
+        if rest is S.ImaginaryUnit and coeff.is_Rational and coeff.q != 1:
+            text = _decimal(coeff, self._lang)
+            if text is not None:
+                return text + "j"
+        return super()._print_Mul(expr)
+
     _print_Infinity = _printed_as("∞")
     _print_NegativeInfinity = _printed_as("-∞")
     _print_ImaginaryUnit = _printed_as("j")

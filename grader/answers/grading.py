@@ -20,6 +20,7 @@ from grader import parse as P
 from grader.answers.base import Mistake, Prepared, SpecValue, Unreadable
 from grader.answers.reading import human
 from grader.answers.registry import SCHEMAS, TYPES
+from grader.parse.student import prepare as student_text
 from grader.spec import SpecError, Verdict, validate
 
 __all__ = ["validate_spec", "prepare", "grade", "classify", "preview", "Preview"]
@@ -92,6 +93,7 @@ def _render(message: list, lang: str, p: Prepared) -> str:
 def _read(p: Prepared, text: str, lang: str):
     """(value, None), or (None, the ParseError or Unreadable of a text that cannot be read)."""
     try:
+        text, _remarks = student_text(text, lang, p.kind.name, p.variable)
         return p.kind.read(text, p, lang), None
     except (P.ParseError, Unreadable) as exc:
         return None, exc
@@ -123,8 +125,8 @@ def grade(spec: dict, text: str, lang: str) -> Verdict:
     p = prepare(spec)
     error, value, outcome, mistake = _decide(p, text, lang)
     if error is not None:
-        return Verdict(False, 0.0, _unreadable(p, error, lang), "unparsable", "")
-    understood = M.text("understood", lang, value=p.kind.show(value, p, lang))
+        return Verdict(False, 0.0, _unreadable(p, error, lang), _error_note(error), "")
+    understood = _understood(p, value, text, lang)
     if mistake is not None:
         feedback = M.pick(mistake.feedback, lang) or M.text("mistake", lang)
         return Verdict(False, _clip(mistake.score), feedback, mistake.note, understood)
@@ -137,7 +139,7 @@ def classify(spec: dict, text: str, lang: str = "en") -> tuple[bool, str]:
     (for a caller that only sorts answers: which known mistakes the grader tells apart)."""
     error, _value, outcome, mistake = _decide(prepare(spec), text, lang)
     if error is not None:
-        return False, "unparsable"
+        return False, _error_note(error)
     if mistake is not None:
         return False, mistake.note
     return bool(outcome.correct), outcome.note
@@ -162,7 +164,25 @@ def preview(spec: dict, text: str, lang: str = "en") -> Preview:
     value, error = _read(p, text, lang)
     if error is not None:
         return Preview(False, "", _unreadable(p, error, lang))
-    return Preview(True, M.text("understood", lang, value=p.kind.show(value, p, lang)), "")
+    return Preview(True, _understood(p, value, text, lang), "")
+
+
+def _error_note(error) -> str:
+    """``ambiguous`` for a text with two readings (the student is asked for one), else
+    ``unparsable``."""
+    return "ambiguous" if getattr(error, "note", None) == "ambiguous" else "unparsable"
+
+
+def _understood(p: Prepared, value, text: str, lang: str) -> str:
+    """The echo of what was read; a remark dropped from the answer is shown as ignored."""
+    understood = M.text("understood", lang, value=p.kind.show(value, p, lang))
+    try:
+        _text, remarks = student_text(text, lang, p.kind.name, p.variable)
+    except P.ParseError:
+        remarks = []
+    if remarks:
+        understood += " " + M.text("ignored", lang, text="; ".join(remarks)[:80])
+    return understood
 
 
 def _clip(score: float) -> float:

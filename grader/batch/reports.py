@@ -28,7 +28,7 @@ __all__ = ["build"]
 
 # notes that mean "the answer could not be read" (grader.parse's ParseError notes)
 PARSE_NOTES = frozenset({"unparsable", "too-long", "too-deep", "too-large", "exponent-too-large",
-                         "literal-too-large", "unknown-name", "unknown-function", "empty"})
+                         "literal-too-large", "unknown-name", "unknown-function", "empty", "ambiguous"})
 COULD_NOT_GRADE = frozenset({"timeout", "worker-error", "error"})
 
 

@@ -47,6 +47,8 @@ _NOTES = {
     "unknown-name": ("unknown_name", "forbidden_name", "ambiguous_name", "two_variables",
                      "wrong_variable"),
     "unknown-function": ("unknown_function",),
+    "ambiguous": ("ambiguous_denominator", "ambiguous_exponent", "latex_ambiguous",
+                  "ambiguous_chain"),
 }
 _NOTE_OF = {key: note for note, keys in _NOTES.items() for key in keys}
 

@@ -12,8 +12,10 @@ binding last)::
     postfix  := atom '%'*
     atom     := number | name | function '(' args ')' | '(' sum ')' | '[' sum ']' | '√' atom | '∞'
 
-Juxtaposition binds tighter than ``*`` and ``/``, as in handwriting: ``1/2s`` is ``1/(2s)`` and
-``K/s(s+1)`` is ``K/(s(s+1))``. A number cannot be the right factor of a juxtaposition
+Juxtaposition binds tighter than ``*`` and ``/``, as in handwriting; but a denominator that is
+a juxtaposition outside brackets (``1/2s``, ``K/s(s+1)``) and an exponent without brackets
+followed by a factor (``e^-2t``) have two readings: they raise ``ambiguous_denominator`` /
+``ambiguous_exponent`` (note ``ambiguous``), never guessed. A number cannot be the right factor of a juxtaposition
 (``2 3``, ``s 2`` and ``(s+1)2`` are refused rather than guessed).
 
 The tree::
@@ -141,9 +143,36 @@ class Grammar:
                     node = self.mk("*", [node, rhs])
             elif self.is_op(tok, "/"):
                 self.advance()
-                node = self.mk("/", node, self.unary(), tok.start)
+                start = self.i
+                rhs = self.unary()
+                if self.juxtaposed_since(start):
+                    raise self.err("ambiguous_denominator", tok,
+                                   text=show(self.ctx.text[self.toks[start].start:
+                                                           self.toks[self.i - 1].end]))
+                node = self.mk("/", node, rhs, tok.start)
             else:
                 return node
+
+    def juxtaposed_since(self, start: int) -> bool:
+        """Whether the tokens from ``start`` to the current one hold a juxtaposition outside
+        brackets (``2s``, ``s(s+1)``): a denominator written so is ambiguous (``1/2s``)."""
+        depth = 0
+        prev = None
+        for t in self.toks[start:self.i]:
+            if t.kind == "op" and t.value in OPEN_CLOSE:
+                if depth == 0 and prev is not None and _ends_factor(prev) and \
+                        not (prev.kind == "name" and prev.value in FUNCTIONS):
+                    return True
+                depth += 1
+            elif t.kind == "op" and t.value in (")", "]", "}"):
+                depth -= 1
+            elif depth == 0 and prev is not None and _ends_factor(prev) and \
+                    (t.kind in ("name", "num") or (t.kind == "op" and t.value in ("√", "oo"))):
+                return True
+            prev = t if depth == 0 else None
+            if depth > 0:
+                prev = None
+        return False
 
     def signed(self, operand):
         """``('+' | '-') signed | operand()``: the unary signs before a term or an exponent."""
@@ -193,8 +222,15 @@ class Grammar:
         if self.is_op(tok, "^"):
             self.advance()
             self.enter(tok)
+            first = self.peek()
             e = self.signed(self.power)
             self.leave()
+            nxt = self.peek()
+            if not self.is_op(first, "(") and self.starts_factor(nxt) and \
+                    not self.is_op(nxt, "(", "[") and \
+                    (not nxt.spaced or self.is_op(first, "-", "+")):
+                raise self.err("ambiguous_exponent", tok,
+                               text=show(self.ctx.text[tok.start:nxt.end]))
             return self.mk("^", base, e, tok.start)
         return base
 
@@ -281,6 +317,9 @@ class Grammar:
     def assign_separator(self, k: int) -> bool:
         """``e``/``and`` followed by ``name =``: a separator between assignments."""
         t0, t1, t2 = self.peek(k), self.peek(k + 1), self.peek(k + 2)
+        if t0.kind == "name" and t1.kind == "op" and t1.value == "=" and k == 0 and \
+                self.i > 0 and t0.spaced:
+            return True  # Kp = 16 Kd = 3: the next name = starts the next assignment
         return (t0.kind == "name" and t0.value in AND_WORDS and t1.kind == "name"
                 and t2.kind == "op" and t2.value == "=")
 
@@ -338,6 +377,11 @@ class Grammar:
         if word == "pi":
             return self.mk("c", "pi")
         return self.mk("c", "I")
+
+
+def _ends_factor(t: Token) -> bool:
+    """A token after which a name, a number or a bracket is a juxtaposition."""
+    return t.kind in ("name", "num") or (t.kind == "op" and t.value in (")", "]", "}", "oo"))
 
 
 def _readings(name: str, pieces: tuple[str, ...]) -> list[list[str]]:

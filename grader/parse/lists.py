@@ -76,7 +76,8 @@ def _next_item(p: Grammar, assignments: bool):
     """Past the separator after an item (``e``/``and`` too between assignments)."""
     sep = p.peek()
     if p.is_op(sep, ",", ";") or sep.kind == "nl" or (assignments and p.assign_separator(0)):
-        p.advance()
+        if not (sep.kind == "name" and p.is_op(p.peek(1), "=")):
+            p.advance()
         _skip_newlines(p)
     elif sep.kind != "end":
         raise p.unexpected(sep)

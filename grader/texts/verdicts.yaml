@@ -50,3 +50,6 @@ too-long:
 empty:
   en: the answer is empty.
   pt: a resposta está vazia.
+ignored:
+  en: "(ignored: “{text}”)"
+  pt: "(ignorado: “{text}”)"

@@ -254,4 +254,4 @@ def test_any_text_gives_a_verdict(spec, text, lang):
     assert isinstance(v, Verdict)
     assert 0.0 <= v.score <= 1.0 and isinstance(v.correct, bool)
     assert v.feedback and isinstance(v.note, str) and v.note
-    assert (v.note == "unparsable") == (v.understood == "")
+    assert (v.note in ("unparsable", "ambiguous")) == (v.understood == "")

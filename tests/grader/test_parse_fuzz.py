@@ -53,7 +53,7 @@ def check(parser: str, text: str, kw: dict):
         value = err
         assert err.note in {"unparsable", "too-long", "too-deep", "too-large",
                             "exponent-too-large", "literal-too-large", "unknown-name",
-                            "unknown-function", "empty"}
+                            "unknown-function", "empty", "ambiguous"}
         assert "\n" not in err.message and "\n" not in err.message_in("pt")
     elapsed = time.process_time() - t0
     assert elapsed < BOUND, f"{parser} took {elapsed:.2f} s on {text!r}"

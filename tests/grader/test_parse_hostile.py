@@ -223,7 +223,7 @@ def test_hostile_input_is_refused(label, text, kw, no_code_runs):
         assert elapsed < BOUND, f"{name}: {elapsed:.2f} s for {label}"
         assert err.note in {"unparsable", "too-long", "too-deep", "too-large",
                             "exponent-too-large", "literal-too-large", "unknown-name",
-                            "unknown-function", "empty"}
+                            "unknown-function", "empty", "ambiguous"}
         for lang in ("en", "pt"):
             msg = err.message_in(lang)
             assert msg and "\n" not in msg and len(msg) <= 200, msg

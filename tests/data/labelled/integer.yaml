@@ -25,7 +25,7 @@ groups:
       - {a: "oo", correct: false, note: not-integer}
       - {a: "0", correct: false, note: "mistake:positive-coefficients", feedback_has: "sign changes"}
       - {a: "0", lang: pt, correct: false, note: "mistake:positive-coefficients", feedback_has: "trocas de sinal"}
-      - {a: "two", correct: false, note: unparsable}
+      - {a: "two", correct: true, note: correct}
       - {a: "", correct: false, note: unparsable}
       - {a: "2 2", correct: false, note: unparsable}
   - name: zero
