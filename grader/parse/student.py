@@ -23,6 +23,7 @@ import re
 import unicodedata
 
 from grader.parse.errors import error, show
+from grader.parse.limits import DEFAULT_LIMITS
 from grader.parse.vocabulary import CONSTANTS, FUNCTIONS, GREEK
 
 __all__ = ["prepare", "latex"]
@@ -74,7 +75,7 @@ def latex(text: str) -> str:
     return out
 
 
-def _group(t: str, i: int) -> tuple[str, int]:
+def _group(t: str, i: int, depth: int = 0) -> tuple[str, int]:
     """The argument at ``t[i:]``: a braced group (converted) or one token; and the index
     after it."""
     n = len(t)
@@ -83,7 +84,7 @@ def _group(t: str, i: int) -> tuple[str, int]:
     if i >= n:
         raise error("incomplete", None)
     if t[i] == "{":
-        inner, j = _tex(t, i + 1, "}")
+        inner, j = _tex(t, i + 1, "}", depth + 1)
         return inner, j
     if t[i] == "\\":
         m = re.compile(r"\\([a-zA-Z]+)").match(t, i)
@@ -104,7 +105,9 @@ def _command(word: str) -> str | None:
     return None
 
 
-def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
+def _tex(t: str, i: int, close: str | None, depth: int = 0) -> tuple[str, int]:
+    if depth > DEFAULT_LIMITS.max_depth:
+        raise error("too_deep", None, max=DEFAULT_LIMITS.max_depth)
     out: list[str] = []
     n = len(t)
     while i < n:
@@ -112,7 +115,7 @@ def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
         if close is not None and c == close:
             return "".join(out), i + 1
         if c == "{":
-            inner, i = _tex(t, i + 1, "}")
+            inner, i = _tex(t, i + 1, "}", depth + 1)
             out.append("(" + inner + ")")
             continue
         if c in "^_" and i + 1 < n:
@@ -120,7 +123,7 @@ def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
             while j < n and t[j] == " ":
                 j += 1
             if j < n and t[j] == "{":
-                inner, i = _tex(t, j + 1, "}")
+                inner, i = _tex(t, j + 1, "}", depth + 1)
                 if c == "^":
                     out.append("^(" + inner + ")")
                 else:
@@ -152,8 +155,8 @@ def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
             word = m.group(1)
             i = m.end()
             if word in _FRAC:
-                a, i = _group(t, i)
-                b, i = _group(t, i)
+                a, i = _group(t, i, depth + 1)
+                b, i = _group(t, i, depth + 1)
                 out.append("((" + a + ")/(" + b + "))")
             elif word == "sqrt":
                 j = i
@@ -164,7 +167,7 @@ def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
                     k = t.find("]", j)
                     if k < 0:
                         raise error("incomplete", None)
-                    index, _ = _tex(t[j + 1:k], 0, None)
+                    index, _ = _tex(t[j + 1:k], 0, None, depth + 1)
                     j = k + 1
                     while j < n and t[j] == " ":
                         j += 1
@@ -174,21 +177,21 @@ def _tex(t: str, i: int, close: str | None) -> tuple[str, int]:
                     while end < n and t[end].isalnum():
                         end += 1
                     raise error("latex_ambiguous", None, text=show(t[i - 5:end]))
-                arg, i = _group(t, j)
+                arg, i = _group(t, j, depth + 1)
                 if index is None:
                     out.append("sqrt(" + arg + ")")
                 else:
                     out.append("(" + arg + ")^(1/(" + index + "))")
             elif word in _TEXT_COMMANDS:
-                arg, i = _group(t, i)
+                arg, i = _group(t, i, depth + 1)
                 out.append(" " + arg + " ")
             elif word == "mathbb":
-                arg, i = _group(t, i)
+                arg, i = _group(t, i, depth + 1)
                 out.append(" reals " if arg.strip() == "R" else " " + arg + " ")
             elif word in ("begin", "end"):
-                _, i = _group(t, i)
+                _, i = _group(t, i, depth + 1)
                 if word == "begin" and i < n and t[i] == "{":  # array column spec
-                    _, i = _group(t, i)
+                    _, i = _group(t, i, depth + 1)
                 out.append("\n" if word == "end" else "")
             elif word in ("hline",):
                 continue
@@ -302,16 +305,14 @@ def _strip_names(parts: list[str]) -> list[str]:
 def prepare(text: str, lang: str, kind: str, variable: str | None = None
             ) -> tuple[str, list[str]]:
     """``text`` as the answer type ``kind`` reads it, and the remarks dropped from it."""
-    if not isinstance(text, str) or len(text) > 20000:
-        return text, []
+    if not isinstance(text, str) or len(text) > DEFAULT_LIMITS.max_length:
+        return text, []  # the parser refuses it as too long
     t, remarks = _prepare(text, lang, kind, variable)
     return (t.strip() if t.strip() else text if t == text else t), remarks
 
 
 def _prepare(text: str, lang: str, kind: str, variable: str | None
              ) -> tuple[str, list[str]]:
-    if not isinstance(text, str) or len(text) > 20000:
-        return text, []
     remarks: list[str] = []
     t = latex(text)
     # Python's complex(a, b)
@@ -349,6 +350,11 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
             if inf:
                 return inf, remarks
             t = _number_words(t)
+        t = re.sub(r"^\s*(?:aproximadamente|aprox\.?|approximately|approx\.?|cerca\s+de|about|"
+                   r"around|roughly|~)\s*", "", t, flags=re.I)
+        t = re.sub(r"^(\s*[^\W\d]\w*\*?\s+)(?:vale|é|e igual a|é igual a|is|equals|is equal to)\s+",
+                   r"\1= ", t, flags=re.I)
+        t = re.sub(r"^\s*(?:é|vale|is|equals)\s+", "", t, flags=re.I)
         t = _engineering_j(t)
         t = _chain(t, lang, kind)
         return t, remarks
@@ -365,6 +371,7 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
         return t, remarks
     if kind == "polynomial":
         t = re.sub(r"=\s*0\s*\Z", "", t)
+        t = re.sub(r"^\s*0\s*=", "", t)
         t = _engineering_j(t)
         return t, remarks
     if kind in ("tf", "expression"):
@@ -424,13 +431,19 @@ def _integer_words(t: str, plain: str) -> str:
     if _NONE_PHRASES.match(plain) or re.match(r"nao (?:ha|tem|existe|existem)\b", plain) or \
             re.match(r"(?:there are|there is) no\b", plain):
         return "0"
+    if re.search(r"\b(?:ou|or|nem|nor|talvez|maybe|perhaps|sei|know|ate|to|a)\b", plain) and \
+            len(re.findall(r"[0-9]+|\b(?:" + "|".join(_NUM_WORDS) + r")\b", plain)) > 1:
+        return t  # "2 ou 3", "de 1 a 2": more than one count
+    if re.search(r"\b(?:ou|or|talvez|maybe|perhaps|sei|know)\b", plain):
+        return t
     words = plain.split(" ")
     drop = {"tipo", "type", "sistema", "system", "do", "de", "of", "a", "o", "um", "uma",
             "order", "ordem", "is", "e", "it", "its", "são", "sao", "ha", "há"}
     # a leading number (in digits or words) followed by words
     m = re.match(r"\s*([+-]?[0-9]+(?:[.,]0+)?)\s*(?:ª|º|a|o|st|nd|rd|th)?(?:\s+[^\W\d].*|\s*:.*)?\Z",
                  plain)
-    if m and not re.fullmatch(r"\s*[+-]?[0-9]+(?:[.,][0-9]+)?\s*", plain):
+    if m and not re.fullmatch(r"\s*[+-]?[0-9]+(?:[.,][0-9]+)?\s*", plain) and \
+            len(re.findall(r"[0-9]+", plain)) == 1:
         return m.group(1)
     first = re.split(r"[\s:]", plain, 1)[0]
     if first in _NUM_WORDS and len(words) > 1 and first not in ("no", "one", "um", "uma"):
@@ -439,6 +452,18 @@ def _integer_words(t: str, plain: str) -> str:
         return str(_NUM_WORDS[first])
     if first in _ORDINALS:
         return str(_ORDINALS[first])
+    # one count among words: "há duas raízes no SPD", "são 2", "one root", "uma raiz"
+    if not re.search(r"\b(?:nao|not|nem|nor|ou|or)\b", plain):
+        tokens = re.findall(r"[0-9]+(?:[.,][0-9]+)?|[^\W\d_]+", plain)
+        found = [tok for tok in tokens if tok[0].isdigit() or
+                 (tok in _NUM_WORDS and tok not in ("no", "none", "um", "uma", "one"))
+                 or tok in _ORDINALS]
+        if not found:
+            found = [tok for tok in tokens if tok in ("um", "uma", "one")][:1]
+        vals = {str(_NUM_WORDS.get(tok, _ORDINALS.get(tok, tok))) for tok in found}
+        digits = [tok for tok in found if tok[0].isdigit()]
+        if len(vals) == 1 and len(digits) <= 1 and not re.search(r"[-+*/^=<>√()]", plain):
+            return vals.pop()
     # "tipo 1", "type two", "sistema do tipo um"
     rest = [w for w in words if w not in drop or w in ("um", "uma")]
     kw = {"tipo", "type", "ordem", "order"}
@@ -474,6 +499,8 @@ def _chain(t: str, lang: str, kind: str) -> str:
 def _agree(parts: list[str], lang: str) -> str:
     """The first of values that agree (exact ones exactly, decimals to their digits); else
     the ``ambiguous_chain`` error."""
+    if len(parts) > 6:
+        raise error("ambiguous_chain", None, text=show(" = ".join(p.strip() for p in parts), 40))
     from grader.parse.expressions import parse_expr  # the safe parser; no eval
     import sympy
     values = []
@@ -493,6 +520,11 @@ def _agree(parts: list[str], lang: str) -> str:
         if sig > tol and sig > 1e-3 * abs(first):
             raise error("ambiguous_chain", None, text=show(" = ".join(p.strip() for p in parts), 40))
     return values[0][0]
+
+
+_SET_FILLER = {"estavel", "stable", "para", "for", "when", "quando", "se", "if", "o", "sistema",
+               "e", "the", "system", "is", "it", "malha", "fechada", "closed", "loop",
+               "closed-loop", "em", "in", "com", "with", "only", "somente", "apenas", "so", "so:"}
 
 
 def _set_words(t: str, plain: str, lang: str, variable: str | None) -> str:
@@ -517,6 +549,12 @@ def _set_words(t: str, plain: str, lang: str, variable: str | None) -> str:
                     plain):
         return "reals"
     t = re.sub(r"^\s*(?:entre|between)\b", var + " entre", t, flags=re.I)
+    # words before the condition: "estável para K > 7,5", "K deve ser maior que 7,5"
+    k = re.search(r"(?<![\w])" + re.escape(var) + r"(?![\w])", t)
+    if k and k.start() > 0 and set(_plain(t[:k.start()]).replace(",", " ").split()) <= _SET_FILLER:
+        t = t[k.start():]
+    t = re.sub(r"^(\s*" + re.escape(var) + r"\s+)(?:deve\s+ser|tem\s+que\s+ser|precisa\s+ser|"
+               r"must\s+be|should\s+be|has\s+to\s+be|é|is)\s+", r"\1", t, flags=re.I)
     t = _compare_words(t)
     t = re.sub(r"\b(?:positivo|positiva|positive)\b", "> 0", t, flags=re.I)
     t = re.sub(r"\b(?:negativo|negativa|negative)\b", "< 0", t, flags=re.I)

@@ -78,6 +78,11 @@ ACCEPTED = [
     (PD, "K_P = 16 K_D = 3", "en"), (PD, "K_P = 16 K_D = 3", "pt"), (PD, "K_P: 16, K_D: 3", "en"),
     (PD, "K_P: 16; K_D: 3", "pt"), (PD, "K_P = 16 e K_D = 3", "pt"), (PD, "K_P = 16 and K_D = 3", "en"),
     (PD, "{'K_P': 16, 'K_D': 3}", "en"),
+    (TWO, "há duas raízes no SPD", "pt"), (ONE, "uma raiz", "pt"), (ONE, "one root", "en"),
+    (ABOVE, "o sistema é estável para K > 7,5", "pt"), (ABOVE, "stable for K > 7.5", "en"),
+    (ABOVE, "K deve ser maior que 7,5", "pt"), (ABOVE, "K must be greater than 7.5", "en"),
+    (KCR, "aproximadamente 7,5", "pt"), (KCR, "approx. 7.5", "en"), (KCR, "K vale 7,5", "pt"),
+    (KCR, "K* is 7.5", "en"), (POLY, "0 = s^3 + 5s^2 + (K-6)s + K", "pt"),
 ]
 
 
@@ -91,7 +96,9 @@ REFUSED = [
     (KCR, r"\frac{2}{15}", "pt"), (W, r"\sqrt{11/2}", "pt"), (TWO, "três", "pt"), (TWO, "one", "en"),
     (ABOVE, "K menor que 7,5", "pt"), (ABOVE, "K less than 7.5", "en"), (INF, "menos infinito", "pt"),
     (INF, "minus infinity", "en"), (ALL, "K positivo", "pt"), (NONE, "-1", "en"),
-    (PD, "K_P = 4^2 = 17; K_D = 3", "pt"),
+    (PD, "K_P = 4^2 = 17; K_D = 3", "pt"), (TWO, "2 ou 3", "pt"), (TWO, "2 or 3", "en"),
+    (TWO, "não sei, 2?", "pt"), (ABOVE, "instável para K > 7,5", "pt"),
+    (ABOVE, "unstable for K > 7.5", "en"), (KCR, "15/2 = 7.6", "en"),
 ]
 
 
