@@ -201,7 +201,7 @@ def _friendly(verdict, lang: str) -> str:
     lines = []
     if verdict.understood:
         lines.append(verdict.understood)
-    if verdict.note in ("unparsable", "timeout", "worker-error"):
+    if verdict.note in ("unparsable", "ambiguous", "timeout", "worker-error"):
         lines.append(_TEXTS.text("cli-result-ungraded", lang))
     else:
         key = "cli-result-correct" if verdict.correct else "cli-result-wrong"

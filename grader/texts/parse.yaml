@@ -202,14 +202,14 @@ missing_item:
   en: "missing item before '{tok}'"
   pt: "falta um item antes de '{tok}'"
 ambiguous_denominator:
-  en: "ambiguous denominator '{text}': it may be read in two ways; put the whole denominator in parentheses, e.g. 1/(2s) or (1/2)s"
-  pt: "denominador ambíguo '{text}': pode ser lido de duas formas; ponha o denominador inteiro entre parênteses, por exemplo 1/(2s) ou (1/2)s"
+  en: "ambiguous denominator '{text}': it may be read in two ways; use parentheses to show what divides, as a/(b c) or (a/b) c"
+  pt: "denominador ambíguo '{text}': pode ser lido de duas formas; use parênteses para mostrar o que divide, como a/(b c) ou (a/b) c"
 ambiguous_exponent:
-  en: "ambiguous exponent in '{text}': put the whole exponent in parentheses, e.g. e^(-2t) or e^(-2)t"
-  pt: "expoente ambíguo em '{text}': ponha o expoente inteiro entre parênteses, por exemplo e^(-2t) ou e^(-2)t"
+  en: "ambiguous exponent in '{text}': put the whole exponent in parentheses, as x^(a b) or x^(a) b"
+  pt: "expoente ambíguo em '{text}': ponha o expoente inteiro entre parênteses, como x^(a b) ou x^(a) b"
 latex_ambiguous:
-  en: "ambiguous LaTeX '{text}': write the argument in braces, e.g. \\sqrt{{11}}"
-  pt: "LaTeX ambíguo '{text}': escreva o argumento entre chaves, por exemplo \\sqrt{{11}}"
+  en: "ambiguous LaTeX '{text}': write the whole argument in braces, as \\sqrt{{ab}} or \\sqrt{{a}}b"
+  pt: "LaTeX ambíguo '{text}': escreva o argumento inteiro entre chaves, como \\sqrt{{ab}} ou \\sqrt{{a}}b"
 ambiguous_chain:
   en: "the values in '{text}' are not equal: give one value"
   pt: "os valores em '{text}' não são iguais: dê um só valor"
