@@ -49,7 +49,7 @@ _LATEX_WORDS = {
 }
 _TEXT_COMMANDS = {"text", "mathrm", "textrm", "mathit", "textit", "mathbf", "textbf", "operatorname",
                   "mbox", "rm", "mathsf", "boldsymbol", "bm"}
-_LATEX_SIGNS = re.compile(r"\\[a-zA-Z,;:! {}]|\$|\\\(|\\\[|[\^_]\{|\{,\}")
+_LATEX_SIGNS = re.compile(r"\\[a-zA-Z,;:! {}]|\$|\\\(|\\\[|[\^_]\{|\{[,.]\}")
 _FRAC = {"frac", "dfrac", "tfrac", "cfrac"}
 
 

@@ -31,7 +31,7 @@ ACCEPTED = [
     # 2. LaTeX
     (KCR, r"\frac{15}{2}", "pt"), (KCR, r"$K_{cr} = \dfrac{15}{2}$", "pt"),
     (KCR, r"\tfrac{15}{2}", "en"), (KCR, r"\(K^* = 7.5\)", "en"), (KCR, r"\frac{15}2", "en"),
-    (KCR, r"\frac{15}{2} = 7{,}5", "pt"),
+    (KCR, r"\frac{15}{2} = 7{,}5", "pt"), (KCR, "7{.}5", "en"),
     (W, r"\frac{\sqrt{11}}{2}", "en"), (W, r"\sqrt{\frac{11}{4}}", "pt"),
     (W, r"\frac{1}{2}\sqrt{11}", "en"), (W, r"\sqrt[2]{11} \cdot 0.5", "en"),
     (W, r"0.5 \times \sqrt{11}", "pt"),
