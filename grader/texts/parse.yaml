@@ -204,3 +204,15 @@ missing_item:
 table_comma:
   en: "'{text}' has two readings in a table (a decimal comma, or two entries): write a decimal with a point ({point}), or two entries with a space after the comma ({two})"
   pt: "'{text}' tem duas leituras numa tabela (vírgula decimal, ou duas entradas): escreva o decimal com ponto ({point}), ou duas entradas com um espaço depois da vírgula ({two})"
+ambiguous_denominator:
+  en: "ambiguous denominator '{text}': it may be read in two ways; use parentheses to show what divides, as a/(b c) or (a/b) c"
+  pt: "denominador ambíguo '{text}': pode ser lido de duas formas; use parênteses para mostrar o que divide, como a/(b c) ou (a/b) c"
+ambiguous_exponent:
+  en: "ambiguous exponent in '{text}': put the whole exponent in parentheses, as x^(a b) or x^(a) b"
+  pt: "expoente ambíguo em '{text}': ponha o expoente inteiro entre parênteses, como x^(a b) ou x^(a) b"
+latex_ambiguous:
+  en: "ambiguous LaTeX '{text}': write the whole argument in braces, as \\sqrt{{ab}} or \\sqrt{{a}}b"
+  pt: "LaTeX ambíguo '{text}': escreva o argumento inteiro entre chaves, como \\sqrt{{ab}} ou \\sqrt{{a}}b"
+ambiguous_chain:
+  en: "the values in '{text}' are not equal: give one value"
+  pt: "os valores em '{text}' não são iguais: dê um só valor"

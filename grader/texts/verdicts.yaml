@@ -53,3 +53,6 @@ empty:
 internal-error:
   en: "Could not grade this answer: the grader met an internal error. It is not counted as wrong; please tell your instructor."
   pt: "Não foi possível corrigir esta resposta: o corretor encontrou um erro interno. Ela não conta como errada; avise o professor."
+ignored:
+  en: "(ignored: “{text}”)"
+  pt: "(ignorado: “{text}”)"
