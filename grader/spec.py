@@ -174,7 +174,7 @@ class Schema:
 # keys every spec may have
 COMMON_KEYS = frozenset({"id", "type", "expected", "mistakes", "partial", "points", "title",
                          "exercise", "aliases", "names", "rtol", "atol", "exact", "variable",
-                         "solution", "display"})
+                         "solution", "display", "case_sensitive"})
 _MISTAKE_KEYS = ("expected", "note", "id", "feedback", "score")
 
 
@@ -216,6 +216,8 @@ def validate(spec, schemas: Mapping[str, Schema]) -> None:
             fail(spec, f"{key!r} must be a number >= 0, not {spec[key]!r}")
     if "points" in spec and (not is_number(spec["points"]) or spec["points"] < 0):
         fail(spec, f"'points' must be a number >= 0, not {spec['points']!r}")
+    if "case_sensitive" in spec and not isinstance(spec["case_sensitive"], bool):
+        fail(spec, "'case_sensitive' must be true or false")
     if "exact" in spec and not isinstance(spec["exact"], bool):
         fail(spec, "'exact' must be true or false")
     if "variable" in spec and (not isinstance(spec["variable"], str) or not spec["variable"]):

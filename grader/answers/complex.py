@@ -10,7 +10,7 @@ import sympy as sp
 
 from grader.answers import asking
 from grader.answers.base import wrong
-from grader.answers.number import Number
+from grader.answers.number import Num, Number, num_match
 from grader.answers.reading import exact_number, semicolon_list
 
 __all__ = ["Complex"]
@@ -30,9 +30,10 @@ class Complex(Number):
         if outcome.correct or outcome.note != "wrong":
             return outcome
         if value.z is not None and target.z is not None and \
-                abs(target.z.imag) > p.tolerance(target.z) and \
-                p.close(value.z.conjugate(), target.z):
-            return wrong("conjugate", "conjugate")
+                abs(target.z.imag) > p.tolerance(target.z):
+            conj = Num(sp.conjugate(value.expr), value.z.conjugate(), 0, None, value.digits)
+            if num_match(conj, target, p) is not None:
+                return wrong("conjugate", "conjugate")
         return outcome
 
     def numbers(self, spec):

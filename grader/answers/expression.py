@@ -15,6 +15,7 @@ import sympy as sp
 from grader import parse as P
 from grader.answers.base import AnswerType, Outcome, ok, wrong
 from grader.answers.functions import compare_functions, ratio_outcome
+from grader.answers.rounding import typed_exactly
 from grader.answers.reading import (allow_names_from_values, human, parse_trusted, spec_names,
                                    split_lhs)
 from grader.spec import Schema
@@ -59,6 +60,8 @@ class Expression(AnswerType):
     def _accept(self, value, target, p, cmp) -> Outcome:
         if cmp.exact:
             return ok()
+        if typed_exactly(value.expr) and typed_exactly(target.expr):
+            return wrong()  # an exact form is compared exactly: 1297 is a wrong 1296
         if p.exact:
             return wrong("not-exact", "not-exact", p.weight("approximate"))
         return ok("approximate", exact="{exact}")

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from grader import messages as M
 from grader import parse as P
 from grader.answers.base import Mistake, Prepared, SpecValue, Unreadable
-from grader.answers.reading import human
+from grader.answers.reading import human, usual_aliases
 from grader.answers.registry import SCHEMAS, TYPES
 from grader.spec import SpecError, Verdict, validate
 
@@ -54,6 +54,9 @@ def _prepare_cached(key: str) -> Prepared:
         value = _instructor(kind, m["expected"], p, f"mistakes[{i}].expected")
         p.mistakes.append(Mistake(value, note, float(m.get("score", 0.0)), m.get("feedback")))
     kind.finish(p)
+    if p.names:  # the usual spellings of the names (issue 11), the spec's aliases first
+        p.aliases = {**usual_aliases(p.names, p.aliases, bool(spec.get("case_sensitive"))),
+                     **p.aliases}
     return p
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from grader.answers.base import SpecValue, ok, wrong
 from grader.answers.number import Number
-from grader.answers.numeric import close
+from grader.answers.functions import exact_zero
 from grader.spec import NUMERIC_KEYS, TEXT_OR_INTEGER, Schema
 
 __all__ = ["Integer"]
@@ -28,8 +28,8 @@ class Integer(Number):
 
     def judge(self, value, target, p):
         if value.inf or not value.expr.is_Integer:
-            if value.z is not None and target.z is not None and close(value.z, target.z, 1e-12, 0.0):
-                return ok()  # an integer written another way (sqrt(9))
+            if not value.inf and exact_zero(value.expr - target.expr):
+                return ok()  # an integer written another way, exactly (sqrt(9), 4/2)
             return wrong("not-integer", "not-integer")
         if value.expr == target.expr:
             return ok()

@@ -7,9 +7,12 @@ text field.
 
 from __future__ import annotations
 
+import sympy as sp
+
 from grader import parse as P
 from grader.answers.base import ok, wrong
-from grader.answers.number import Num, NumbersOnly, num_equal, num_exact, to_num
+import grader.answers.rounding as R
+from grader.answers.number import Num, NumbersOnly, num_equal, num_exact, num_match, to_num
 from grader.answers.reading import exact_number, human, semicolon_list, words
 from grader.spec import NUMERIC_KEYS, Schema
 
@@ -43,7 +46,7 @@ class List(NumbersOnly):
     name = "list"
     schema = Schema(keys=NUMERIC_KEYS, partial={"items": 0.5, "approximate": 0.0})
     notes = ("missing-items", "extra-items", "missing-conjugate", "wrong-sign", "wrong-items",
-             "not-exact")
+             "not-exact", "too-few-digits")
     spread = True
     what = "a list of numbers"
 
@@ -51,7 +54,14 @@ class List(NumbersOnly):
         if words(text) in _EMPTY_WORDS:
             return []
         items = P.parse_list(text, names=names, aliases=aliases, lang=lang, imaginary=True)
-        return [to_num(e) for e in items]
+        shown = R.shown_digits(text, lang)
+        out = []
+        for e in items:
+            d = R.digits_of_value(e)
+            if d is not None and shown is not None:
+                d = max(d, shown)  # "-1.50": 3 figures, as typed
+            out.append(to_num(e, digits=d))
+        return out
 
     def judge(self, value, target, p):
         same = lambda a, b: num_equal(a, b, p)  # noqa: E731
@@ -65,6 +75,9 @@ class List(NumbersOnly):
             return ok("correct-exact", exact="{exact}")
         if k == 0:
             return wrong()
+        if k == n and len(_max_matching(value, target,
+                                        lambda a, b: num_match(a, b, p) is not None)) == n:
+            return wrong("too-few-digits", "too-few-digits", digits=R.precision_of(p))
         weight = p.weight("items")
         score = weight * m / max(k, n) if max(k, n) else 0.0
         if m == n and k > n:
@@ -75,7 +88,8 @@ class List(NumbersOnly):
         if self._pairs_closed(target, p) and not self._pairs_closed(value, p):
             return wrong("missing-conjugate", "missing-conjugate", score)
         if k == n and n and len(_max_matching(
-                [Num(-v.expr, -v.z if v.z is not None else None, -v.inf) for v in value],
+                [Num(-v.expr, -v.z if v.z is not None else None, -v.inf, None, v.digits)
+                 for v in value],
                 target, same)) == n:
             return wrong("wrong-sign", "wrong-sign")
         if m == 0:
@@ -84,7 +98,8 @@ class List(NumbersOnly):
 
     def _pairs_closed(self, items, p) -> bool:
         def conj(v):
-            return Num(v.expr, v.z.conjugate() if v.z is not None else None, v.inf)
+            return Num(sp.conjugate(v.expr), v.z.conjugate() if v.z is not None else None,
+                       v.inf, None, v.digits)
         same = lambda a, b: num_equal(a, b, p)  # noqa: E731
         return len(_max_matching([conj(v) for v in items], items, same)) == len(items)
 

@@ -16,13 +16,18 @@ import sympy as sp
 
 from grader import parse as P
 from grader.answers import asking
+import grader.answers.rounding as R
 from grader.answers.base import AnswerType, Prepared, SpecValue, Unreadable, ok, wrong
 from grader.answers.functions import exact_zero
 from grader.answers.numeric import NotFinite, value_at
+from grader.answers.units import strip_unit
 from grader.answers.reading import exact_number, human, parse_trusted, split_lhs
 from grader.spec import NUMERIC_KEYS, TEXT_OR_NUMBER, Schema
 
-__all__ = ["Number", "Num", "to_num", "num_equal", "num_exact", "NumbersOnly"]
+__all__ = ["Number", "Num", "to_num", "num_equal", "num_match", "num_exact", "NumbersOnly"]
+
+
+_NO_DIGITS = -1  # Num.digits of a value whose digits are not known: read from the value
 
 
 @dataclass(frozen=True)
@@ -31,31 +36,46 @@ class Num:
     z: complex | None  # None for an infinity
     inf: int = 0  # +1 for oo, -1 for -oo
     lhs: str | None = None  # "K" in "K = 7.5"
+    # significant figures shown: None for an exact form (no decimal typed: 1296, 15/2,
+    # sqrt(11)/2), _NO_DIGITS when not known (then read from the value, grader.answers.rounding)
+    digits: int | None = _NO_DIGITS
+    bad_unit: str | None = None  # a unit of another quantity typed after it (``1.658 s``)
 
 
-def to_num(expr, lhs=None) -> Num:
+def to_num(expr, lhs=None, digits=_NO_DIGITS) -> Num:
     """An exact SymPy number as a Num; Unreadable("not-number") if it is not one."""
     if expr.free_symbols:
         raise Unreadable("not-number")
     if expr is sp.S.Infinity:
-        return Num(expr, None, 1, lhs)
+        return Num(expr, None, 1, lhs, digits)
     if expr is sp.S.NegativeInfinity:
-        return Num(expr, None, -1, lhs)
+        return Num(expr, None, -1, lhs, digits)
     try:
         z = value_at(expr, {})
     except NotFinite:
         value = expr.evalf(30)
         if value is sp.S.Infinity or value is sp.S.NegativeInfinity:
-            return Num(expr, None, 1 if value is sp.S.Infinity else -1, lhs)
+            return Num(expr, None, 1 if value is sp.S.Infinity else -1, lhs, digits)
         raise Unreadable("not-number") from None
-    return Num(expr, z, 0, lhs)
+    return Num(expr, z, 0, lhs, digits)
+
+
+def num_match(a: Num, b: Num, p: Prepared) -> str | None:
+    """How the student's ``a`` matches the expected ``b`` (grader.answers.rounding): "exact",
+    "close" (right to the precision asked), "few" (right to the digits shown, fewer than the
+    precision asked) or None."""
+    if a.inf or b.inf:
+        return "exact" if a.inf == b.inf else None
+    return R.match(a.expr, a.z, _digits(a), b.expr, b.z, _digits(b), p)
+
+
+def _digits(a: Num):
+    return R.digits_of_value(a.expr) if a.digits == _NO_DIGITS else a.digits
 
 
 def num_equal(a: Num, b: Num, p: Prepared) -> bool:
-    """``a`` is ``b`` within the spec's tolerance (infinities exactly)."""
-    if a.inf or b.inf:
-        return a.inf == b.inf
-    return p.close(a.z, b.z)
+    """``a`` is ``b`` to the precision asked (infinities exactly)."""
+    return num_match(a, b, p) in ("exact", "close")
 
 
 def num_exact(a: Num, b: Num) -> bool:
@@ -90,7 +110,7 @@ _PLAIN_NUMBER = re.compile(r"-?\d+(\.\d+)?")
 class Number(AnswerType):
     name = "number"
     schema = Schema(expected=TEXT_OR_NUMBER, keys=NUMERIC_KEYS, partial={"approximate": 0.0})
-    notes = ("wrong-sign", "not-exact")
+    notes = ("wrong-sign", "not-exact", "too-few-digits", "wrong-unit", "ambiguous")
     spread = True
     imaginary = False  # "2j" is read (a complex answer)
     integral = False  # compared exactly, and a Moodle field with no tolerance
@@ -99,8 +119,9 @@ class Number(AnswerType):
         expr = parse_trusted(str(raw), None, None, self.imaginary)
         if expr.free_symbols:
             raise SpecValue(f"not a number (names {sorted(s.name for s in expr.free_symbols)})")
+        digits = R.shown_digits(repr(raw) if isinstance(raw, float) else str(raw))
         try:
-            value = to_num(expr)
+            value = to_num(expr, None, digits)
         except Unreadable:
             raise SpecValue("not a number") from None
         try:
@@ -114,21 +135,40 @@ class Number(AnswerType):
         return value
 
     def read(self, text, p, lang):
-        lhs, rest = split_lhs(_without_unit(text, p.unit))
+        lhs, rest = split_lhs(text)
+        rest, factor, bad_unit = strip_unit(rest, p.unit, lang)
         expr = P.parse_expr(rest, names=set(), aliases=p.aliases, lang=lang,
                             imaginary=self.imaginary)
-        return to_num(expr, lhs)
+        digits = R.shown_digits(rest, lang)
+        if factor != 1:
+            expr = expr * sp.Rational(factor.numerator, factor.denominator)
+            if digits is None and expr.is_Rational and not expr.is_Integer:
+                digits = len(rest.strip().lstrip("-+").lstrip("0")) or 1  # 907 ms: 3 figures
+        num = to_num(expr, lhs, digits)
+        if bad_unit is not None:
+            num = Num(num.expr, num.z, num.inf, num.lhs, num.digits, bad_unit)
+        return num
 
     def judge(self, value, target, p):
-        if num_equal(value, target, p):
-            if num_exact(value, target):
-                return ok()
+        if value.bad_unit is not None:
+            return wrong("wrong-unit", "wrong-unit", unit=value.bad_unit, asked=p.unit)
+        how = num_match(value, target, p)
+        if how is None and p.unit == "%" and value.z is not None and target.z is not None:
+            as_percent = Num(value.expr / 100, value.z / 100, 0, None, value.digits)
+            if num_match(as_percent, target, p) is not None:
+                return wrong("ambiguous", "percent-sign")
+        if how == "exact":
+            return ok()
+        if how == "close":
             if p.exact:
                 return wrong("not-exact", "not-exact", p.weight("approximate"))
             return ok("correct-exact", exact="{exact}")
-        if value.z is not None and target.z is not None and abs(target.z) > p.atol and \
-                p.close(-value.z, target.z):
-            return wrong("wrong-sign", "wrong-sign")
+        if how == "few":
+            return wrong("too-few-digits", "too-few-digits", digits=R.precision_of(p))
+        if value.z is not None and target.z is not None and abs(target.z) > p.atol:
+            negated = Num(-value.expr, -value.z, 0, None, value.digits)
+            if num_match(negated, target, p) is not None:
+                return wrong("wrong-sign", "wrong-sign")
         return wrong()
 
     def show(self, value, p, lang):
@@ -159,12 +199,3 @@ class Number(AnswerType):
     def literal(self, spec, lang):
         text = self.typed_text(spec, lang)
         return text if _PLAIN_NUMBER.fullmatch(text) else super().literal(spec, lang)
-
-
-def _without_unit(text: str, unit: str | None) -> str:
-    """The answer without the spec's unit after it (``7.5 rad/s`` -> ``7.5``)."""
-    if unit:
-        stripped = text.rstrip()
-        if stripped.endswith(unit) and stripped[:-len(unit)].strip():
-            return stripped[:-len(unit)]
-    return text

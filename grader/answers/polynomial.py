@@ -14,6 +14,7 @@ import sympy as sp
 from grader.answers.base import SpecValue, ok, wrong
 from grader.answers.expression import Expr, Expression
 from grader.answers.functions import Compared, compare_functions, exact_zero, vectors_close
+from grader.answers.number import num_equal, to_num
 from grader.answers.numeric import close, value_at
 from grader.spec import Schema, boolean
 
@@ -67,7 +68,8 @@ class Polynomial(Expression):
         numeric = not any(c.free_symbols for c in ca + cb)
         if numeric:
             va, vb = [value_at(c, {}) for c in ca], [value_at(c, {}) for c in cb]
-            equal = vectors_close(va, vb, p)
+            equal = vectors_close(va, vb, p) or all(
+                num_equal(to_num(x), to_num(y), p) for x, y in zip(ca, cb))
             exact = equal and all(exact_zero(x - y) for x, y in zip(ca, cb))
             ratio = va[0] / vb[0]
             proportional = vectors_close(va, [ratio * y for y in vb], p)

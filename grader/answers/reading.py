@@ -16,7 +16,7 @@ from grader import text as T
 from grader.answers.base import Prepared
 
 __all__ = ["parse_trusted", "exact_number", "spec_names", "symbols_of", "allow_names_from_values",
-           "split_lhs", "words", "semicolon_list", "human"]
+           "split_lhs", "words", "semicolon_list", "human", "usual_aliases"]
 
 
 @functools.lru_cache(maxsize=4096)
@@ -102,3 +102,57 @@ def semicolon_list(spec: dict, lang: str) -> str | None:
 def human(value, lang: str, **kw) -> str:
     """A value as a person reads it, in ``lang`` (grader.text)."""
     return T.format_human(value, lang=lang, **kw)
+
+
+# --- the usual spellings of the course's symbols (issue 11) ---------------------------------
+
+#: Other spellings of a name's first part: ``w`` for ``omega`` (``wn``), ``xi`` for ``zeta``
+#: (Brazilian books write ζ as ξ).
+_BASE_SPELLINGS = {"omega": ("w", "W", "Omega"), "zeta": ("xi", "Xi", "csi"),
+                   "epsilon": ("eps",)}
+_SYSTEM_WORDS = None
+
+
+def _system_words() -> frozenset:
+    global _SYSTEM_WORDS
+    if _SYSTEM_WORDS is None:
+        from grader.parse import vocabulary as V
+        _SYSTEM_WORDS = frozenset(V.RESERVED_NAMES | V.FUNCTION_WORDS | V.SET_WORDS)
+    return _SYSTEM_WORDS
+
+
+def _spellings(name: str) -> set[str]:
+    """The usual ways a student writes ``name``: ``K_P`` -> ``Kp``, ``kp``, ``K_p``, ``KP``,
+    ``k_p``...; ``omega_n`` -> ``wn``, ``w_n``, ``omegan``; ``K`` -> ``k``."""
+    base, sep, sub = name.partition("_")
+    bases = {base, base.lower(), base.upper(), base[:1].upper() + base[1:]}
+    for b in list(bases):
+        bases |= set(_BASE_SPELLINGS.get(b, ()))
+    if not sep:
+        return bases - {name}
+    subs = {sub, sub.lower(), sub.upper()}
+    out = {b + j + s for b in bases for s in subs for j in ("_", "")}
+    return out - {name}
+
+
+def usual_aliases(names, declared_aliases: dict, case_sensitive: bool) -> dict:
+    """Aliases for the usual spellings of ``names`` (the names a student may use), unless the
+    spec is ``case_sensitive``: none for a name another name of the spec differs from only in
+    case, none that is a name, a declared alias, a word of the syntax or the spelling of two
+    names."""
+    if case_sensitive or not names:
+        return {}
+    names = set(names)
+    folded: dict[str, int] = {}
+    for n in names:
+        folded[n.casefold()] = folded.get(n.casefold(), 0) + 1
+    taken = names | set(declared_aliases) | _system_words()
+    found: dict[str, set] = {}
+    for n in names:
+        if folded[n.casefold()] > 1 or not n:
+            continue
+        for alias in _spellings(n):
+            if alias and alias not in taken and alias.casefold() not in \
+                    {m.casefold() for m in names if m != n}:
+                found.setdefault(alias, set()).add(n)
+    return {a: next(iter(c)) for a, c in found.items() if len(c) == 1}

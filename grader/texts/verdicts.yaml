@@ -50,3 +50,13 @@ too-long:
 empty:
   en: the answer is empty.
   pt: a resposta está vazia.
+# rounding and units (issue 11)
+too-few-digits:
+  en: 'Close, but give {digits} significant figures.'
+  pt: 'Perto, mas dê {digits} algarismos significativos.'
+wrong-unit:
+  en: 'Not correct: {unit} is not a unit of this quantity (the question asks for {asked}).'
+  pt: 'Incorreto: {unit} não é uma unidade desta grandeza (a questão pede {asked}).'
+percent-sign:
+  en: 'Write the percentage with its % sign, or the fraction itself.'
+  pt: 'Escreva a porcentagem com o sinal %, ou a própria fração.'

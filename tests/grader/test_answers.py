@@ -140,9 +140,9 @@ def test_unparsable_feedback_says_what_and_where():
 
 
 def test_unknown_name_is_unparsable_not_wrong():
-    v = evaluate({"type": "set", "expected": "(0, oo)", "variable": "K"}, "k > 0")
+    v = evaluate({"type": "set", "expected": "(0, oo)", "variable": "K"}, "x > 0")
     assert v.note == "unparsable"
-    assert "k" in v.feedback
+    assert "x" in v.feedback
 
 
 def test_tf_cancellation_policy():
@@ -255,7 +255,8 @@ def test_a_stated_precision_sets_the_tolerance():
     spec = {"type": "number", "expected": "sqrt(2)", "precision": 3}  # 1.41421...: ± 0.005
     assert evaluate(spec, "1.41").correct and evaluate(spec, "1.414").correct
     assert not evaluate(spec, "1.40").correct
-    assert not evaluate({"type": "number", "expected": "sqrt(2)"}, "1.41").correct  # rtol 1e-3
+    # issue 11: 3 significant figures by default (half a unit of the last digit shown)
+    assert evaluate({"type": "number", "expected": "sqrt(2)"}, "1.41").correct
     assert evaluate(dict(spec, precision=True), "1.41").correct  # true: 3 figures
     (field,) = TYPES["number"].moodle(spec, "en").fields
     assert field.tolerance == pytest.approx(0.005)

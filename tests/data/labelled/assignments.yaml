@@ -27,7 +27,7 @@ groups:
       - {a: "K_P = 9", correct: false, score: 0.5, note: missing-value, feedback_has: "Missing: K_D"}
       - {a: "K_P = 9, K_D = 3", correct: false, note: "mistake:forgot-plant-damping", feedback_has: "already has damping"}
       - {a: "Kp = 9; Kd = 3", lang: pt, correct: false, note: "mistake:forgot-plant-damping", feedback_has: "já tem amortecimento"}
-      - {a: "k_p = 9, k_d = 2", correct: false, note: unparsable}
+      - {a: "k_p = 9, k_d = 2", correct: true, note: correct}  # issue 11: usual spellings
       - {a: "K_P = , K_D = 2", correct: false, note: unparsable}
       - {a: "9, 2", correct: false, note: unparsable}
       - {a: "", correct: false, note: unparsable}

@@ -15,7 +15,7 @@ groups:
       - {a: "-K/(1+K)", correct: false, note: wrong-sign}
       - {a: "K/(2+K)", correct: false, note: wrong}
       - {a: "K", correct: false, note: wrong}
-      - {a: "k/(1+k)", correct: false, note: unparsable, why: "no case folding, no alias"}
+      - {a: "k/(1+k)", correct: true, note: correct, why: "issue 11: k is the usual spelling of K"}
       - {a: "K/(1+K", correct: false, note: unparsable}
       - {a: "x/(1+x)", correct: false, note: unparsable}
       - {a: "", correct: false, note: unparsable}
@@ -43,7 +43,7 @@ groups:
       - {a: "sqrt(KP)", correct: true, note: correct}
       - {a: "K_p^(1/2)", correct: true, note: correct}
       - {a: "K_P/2", correct: false, note: wrong}
-      - {a: "sqrt(kp)", correct: false, note: unparsable}
+      - {a: "sqrt(kp)", correct: true, note: correct, why: "issue 11: usual spelling of K_P"}
   - name: known-mistake
     spec:
       type: expression

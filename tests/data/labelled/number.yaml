@@ -54,7 +54,7 @@ groups:
       - {a: "(3+sqrt(5))/2", correct: true, note: correct}
       - {a: "(1+sqrt(5))/2 + 1", correct: true, note: correct}
       - {a: "2,618", lang: pt, correct: true, note: correct}
-      - {a: "2.6", correct: false, note: wrong}
+      - {a: "2.6", correct: false, note: too-few-digits, why: "issue 11: 2 significant figures, close"}
       - {a: "sqrt(5)/2", correct: false, note: wrong}
   - name: exact-only
     spec: {type: number, expected: "sqrt(2)", exact: true}

@@ -51,4 +51,4 @@ groups:
       - {a: "K/(s(s+2))", lang: pt, correct: false, note: "mistake:open-loop", feedback_has: "malha aberta"}
       - {a: "1/(s^2+2s+K)", correct: false, note: wrong}
       - {a: "K/(s^2+2s+1)", correct: false, note: wrong}
-      - {a: "k/(s^2+2s+k)", correct: false, note: unparsable}
+      - {a: "k/(s^2+2s+k)", correct: true, note: correct, why: "issue 11: usual spelling"}
