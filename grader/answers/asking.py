@@ -24,7 +24,8 @@ from grader import messages as M
 from grader.spec import DEFAULT_PRECISION, precision_tolerance
 
 __all__ = ["Asked", "Math", "Numerical", "ShortAnswer", "MultiChoice", "tolerance",
-           "as_text", "numerical", "text_field", "mistake_texts", "stated_precision"]
+           "as_text", "numerical", "text_field", "mistake_texts", "stated_precision",
+           "precision_hint"]
 
 
 @dataclass(frozen=True)
@@ -79,20 +80,24 @@ def tolerance(spec: dict, x: float, integer: bool = False) -> float:
     if integer:
         return 0.0
     atol = float(spec.get("atol", 1e-9))
+    rtol = float(spec.get("rtol", 1e-3))
     digits = stated_precision(spec)
+    if digits is None and "rtol" not in spec:
+        digits = DEFAULT_PRECISION  # every numeric answer has a precision (issue 11)
     if digits is not None:
-        return precision_tolerance(x, digits, atol)
-    return max(float(spec.get("rtol", 1e-3)) * abs(x), atol)
+        return max(precision_tolerance(x, digits, atol), rtol * abs(x) if "rtol" in spec else 0)
+    return max(rtol * abs(x), atol)
 
 
 def _float(x) -> float:
     return float(sympy.N(x, 17))
 
 
-def numerical(spec: dict, value, integer: bool = False, mistakes=()) -> tuple:
+def numerical(spec: dict, value, integer: bool = False, mistakes=(), lang: str | None = None) -> tuple:
     """The parts of one numeric field for the exact ``value`` (and its unit, if the spec has
     one). ``mistakes``: (exact value, feedback); those Moodle could not tell from the right
-    answer (within twice its tolerance) are left out."""
+    answer (within twice its tolerance) are left out. With ``lang``, the precision wanted is
+    written after the field ("(3 significant figures)") unless the spec sets its own rtol."""
     x = _float(value)
     tol = tolerance(spec, x, integer)
     wrong = []
@@ -102,7 +107,16 @@ def numerical(spec: dict, value, integer: bool = False, mistakes=()) -> tuple:
             wrong.append((w, tolerance(spec, w, integer), feedback))
     field = Numerical(x, tol, tuple(wrong))
     unit = spec.get("unit")
-    return (field, f" {unit}") if unit else (field,)
+    parts = (field, f" {unit}") if unit else (field,)
+    if lang is not None and not integer and "rtol" not in spec:  # the prompt says it
+        parts += (" " + precision_hint(spec, lang),)
+    return parts
+
+
+def precision_hint(spec: dict, lang: str) -> str:
+    """How a numeric prompt states the precision it wants: "(3 significant figures)"."""
+    digits = stated_precision(spec) or DEFAULT_PRECISION
+    return M.catalogue(M.SHARED).text("precision-hint", lang, digits=digits)
 
 
 def mistake_texts(spec: dict, lang: str) -> list[tuple[str, str]]:

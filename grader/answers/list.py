@@ -12,7 +12,7 @@ import sympy as sp
 from grader import parse as P
 from grader.answers.base import ok, wrong
 import grader.answers.rounding as R
-from grader.answers.number import Num, NumbersOnly, num_equal, num_exact, num_match, to_num
+from grader.answers.number import Num, NumbersOnly, number_text, num_equal, num_exact, num_match, to_num
 from grader.answers.reading import exact_number, human, semicolon_list, words
 from grader.spec import NUMERIC_KEYS, Schema
 
@@ -40,6 +40,11 @@ def _max_matching(left: list, right: list, same) -> list[tuple[int, int]]:
     for i in range(len(left)):
         augment(i, set())
     return sorted((i, j) for j, i in enumerate(owner) if i != -1)
+
+
+def _one(key: str, count: int) -> str:
+    """The text of ``key`` for ``count``: its singular (``<key>-one``) for 1."""
+    return f"{key}-one" if count == 1 else key
 
 
 class List(NumbersOnly):
@@ -81,9 +86,9 @@ class List(NumbersOnly):
         weight = p.weight("items")
         score = weight * m / max(k, n) if max(k, n) else 0.0
         if m == n and k > n:
-            return wrong("extra-items", "extra-items", score, count=k - n)
+            return wrong("extra-items", _one("extra-items", k - n), score, count=k - n)
         if m == k and k < n:
-            return wrong("missing-items", "missing-items", score, count=n - k)
+            return wrong("missing-items", _one("missing-items", n - k), score, count=n - k)
         # a complex value without its conjugate, when the expected values come in pairs
         if self._pairs_closed(target, p) and not self._pairs_closed(value, p):
             return wrong("missing-conjugate", "missing-conjugate", score)
@@ -94,7 +99,7 @@ class List(NumbersOnly):
             return wrong("wrong-sign", "wrong-sign")
         if m == 0:
             return wrong("wrong-items", "wrong-items-none")
-        return wrong("wrong-items", "wrong-items", score, right=m, total=n)
+        return wrong("wrong-items", _one("wrong-items", m), score, right=m, total=n)
 
     def _pairs_closed(self, items, p) -> bool:
         def conj(v):
@@ -107,7 +112,7 @@ class List(NumbersOnly):
         if not value:
             return "∅"
         sep = "; " if lang == "pt" else ", "
-        return sep.join(human(v.expr, lang) for v in value)
+        return sep.join(number_text(v.expr, lang) for v in value)
 
     def numbers(self, spec):
         expected = spec.get("expected")

@@ -40,6 +40,7 @@ class Num:
     # sqrt(11)/2), _NO_DIGITS when not known (then read from the value, grader.answers.rounding)
     digits: int | None = _NO_DIGITS
     bad_unit: str | None = None  # a unit of another quantity typed after it (``1.658 s``)
+    thousands: str | None = None  # "1,296" in English, read as 1296: the text typed
 
 
 def to_num(expr, lhs=None, digits=_NO_DIGITS) -> Num:
@@ -84,6 +85,22 @@ def num_exact(a: Num, b: Num) -> bool:
     return a.expr == b.expr or exact_zero(a.expr - b.expr)
 
 
+def number_text(expr, lang: str, percent: bool = False) -> str:
+    """A number as the student typed it: decimals as decimals in each part of a complex number
+    (``-0.5 - 0.866j``, not ``-0.5 - 433j/500``), ``37,5 %`` for a fraction asked in %."""
+    if percent and expr.is_Rational:
+        return f"{human(expr * 100, lang)} %"
+    if expr.is_number and not expr.is_real and expr.free_symbols == set():
+        re_, im_ = expr.as_real_imag()
+        if re_.is_Rational and im_.is_Rational and im_ != 0:
+            imag = human(abs(im_), lang)
+            imag = "j" if imag == "1" else f"{imag}j"
+            if re_ == 0:
+                return f"-{imag}" if im_ < 0 else imag
+            return f"{human(re_, lang)} {'-' if im_ < 0 else '+'} {imag}"
+    return human(expr, lang)
+
+
 class NumbersOnly(AnswerType):
     """A type whose value is made of numbers only, read the same way from the key's text (any
     name, in English: a name is an error) and from the student's (no name, the spec's aliases,
@@ -105,12 +122,15 @@ class NumbersOnly(AnswerType):
 
 
 _PLAIN_NUMBER = re.compile(r"-?\d+(\.\d+)?")
+_COMMA_DIGITS = re.compile(r"\d,\d")
+_THOUSANDS = re.compile(r"\s*[-+]?\d{1,3}(,\d{3})+\s*")
 
 
 class Number(AnswerType):
     name = "number"
     schema = Schema(expected=TEXT_OR_NUMBER, keys=NUMERIC_KEYS, partial={"approximate": 0.0})
-    notes = ("wrong-sign", "not-exact", "too-few-digits", "wrong-unit", "ambiguous")
+    notes = ("wrong-sign", "not-exact", "too-few-digits", "wrong-unit", "ambiguous",
+             "decimal-comma")
     spread = True
     imaginary = False  # "2j" is read (a complex answer)
     integral = False  # compared exactly, and a Moodle field with no tolerance
@@ -137,6 +157,12 @@ class Number(AnswerType):
     def read(self, text, p, lang):
         lhs, rest = split_lhs(text)
         rest, factor, bad_unit = strip_unit(rest, p.unit, lang)
+        thousands = None
+        if lang != "pt" and _COMMA_DIGITS.search(rest):
+            if not _THOUSANDS.fullmatch(rest):
+                raise Unreadable("decimal-comma")
+            thousands = rest.strip()
+            rest = rest.replace(",", "")
         expr = P.parse_expr(rest, names=set(), aliases=p.aliases, lang=lang,
                             imaginary=self.imaginary)
         digits = R.shown_digits(rest, lang)
@@ -145,8 +171,8 @@ class Number(AnswerType):
             if digits is None and expr.is_Rational and not expr.is_Integer:
                 digits = len(rest.strip().lstrip("-+").lstrip("0")) or 1  # 907 ms: 3 figures
         num = to_num(expr, lhs, digits)
-        if bad_unit is not None:
-            num = Num(num.expr, num.z, num.inf, num.lhs, num.digits, bad_unit)
+        if bad_unit is not None or thousands is not None:
+            num = Num(num.expr, num.z, num.inf, num.lhs, num.digits, bad_unit, thousands)
         return num
 
     def judge(self, value, target, p):
@@ -157,6 +183,9 @@ class Number(AnswerType):
             as_percent = Num(value.expr / 100, value.z / 100, 0, None, value.digits)
             if num_match(as_percent, target, p) is not None:
                 return wrong("ambiguous", "percent-sign")
+        if how is None and value.thousands is not None:
+            return wrong("decimal-comma", "decimal-comma-read", typed=value.thousands,
+                         read=("value", value.expr))
         if how == "exact":
             return ok()
         if how == "close":
@@ -172,7 +201,7 @@ class Number(AnswerType):
         return wrong()
 
     def show(self, value, p, lang):
-        text = human(value.expr, lang or "en")
+        text = number_text(value.expr, lang or "en", percent=p.unit == "%")
         return f"{value.lhs} = {text}" if value.lhs else text
 
     def numbers(self, spec):
@@ -194,7 +223,7 @@ class Number(AnswerType):
                 continue
             if w.is_real and w not in (sp.oo, -sp.oo):
                 numeric.append((w, feedback))
-        return asking.Asked(asking.numerical(spec, value, self.integral, numeric), True)
+        return asking.Asked(asking.numerical(spec, value, self.integral, numeric, lang), True)
 
     def literal(self, spec, lang):
         text = self.typed_text(spec, lang)

@@ -122,8 +122,11 @@ def match(a_expr, a_z, a_digits, b_expr, b_z, b_digits, p) -> str | None:
     for x, y in ((a_z.real, b_z.real), (a_z.imag, b_z.imag)):
         if x == y or abs(x - y) <= rel:
             continue
-        if not abs(x - y) < half_unit(x, a_digits) * (1 - 1e-9):  # a tie is not rounding
+        half = half_unit(x, a_digits)
+        if abs(x - y) > half * (1 + 1e-9):
             return None
+        if abs(x - y) >= half * (1 - 1e-9) and not abs(x) > abs(y):
+            return None  # a tie is rounded away from zero (13.75 -> 13.8, 0.25 -> 0.3)
     return "few" if a_digits < precision_of(p) else "close"
 
 

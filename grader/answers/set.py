@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+import grader.answers.rounding as R
 from grader import parse as P
 from grader.answers import asking
 from grader.answers.base import AnswerType, Outcome, ok, wrong
@@ -85,7 +86,10 @@ class Set(AnswerType):
     def _same_x(self, a: End, b: End, p) -> bool:
         if math.isinf(a.x) or math.isinf(b.x):
             return a.x == b.x
-        return p.close(a.x, b.x)
+        # issue 11: the rule of every number (grader.answers.rounding); an endpoint's digits
+        # are read from its exact value
+        return R.match(a.expr, complex(a.x), R.digits_of_value(a.expr), b.expr, complex(b.x),
+                       R.digits_of_value(b.expr), p) in ("exact", "close")
 
     def _same_end(self, a: End, b: End, p) -> bool:
         return self._same_x(a, b, p) and a.closed == b.closed

@@ -60,3 +60,12 @@ wrong-unit:
 percent-sign:
   en: 'Write the percentage with its % sign, or the fraction itself.'
   pt: 'Escreva a porcentagem com o sinal %, ou a própria fração.'
+precision-hint:
+  en: '(give {digits} significant figures)'
+  pt: '(dê {digits} algarismos significativos)'
+decimal-comma:
+  en: 'in English the decimal separator is a point, not a comma (or answer in Portuguese).'
+  pt: 'em inglês o separador decimal é o ponto, não a vírgula (ou responda em português).'
+decimal-comma-read:
+  en: 'Not correct as read: in English a comma separates thousands ({typed} is {read}); the decimal separator is a point.'
+  pt: 'Incorreto como lido: em inglês a vírgula separa milhares ({typed} é {read}); o separador decimal é o ponto.'

@@ -63,7 +63,8 @@ def test_asked_in_a_moodle_question_as_two_numerical_fields(tmp_path):
     assert list(check_moodle_xml(xml.encode("utf-8")).values()) == [1]  # one question
     fields = CLOZE_FIELD.findall(xml)
     assert [kind for _, kind, _ in fields] == ["NUMERICAL", "NUMERICAL"]
-    assert "%100%13.75:0.01375" in xml and "Algumas respostas" not in xml  # graded by Moodle
+    # issue 11: 3 significant figures by default, half a unit of the third (was rtol 1e-3)
+    assert "%100%13.75:0.05" in xml and "Algumas respostas" not in xml  # graded by Moodle
     text, faithful = moodle.answer_fields(SPEC, 2, "en")
     assert faithful and check_cloze_text(text) == 2
     # the two responses come back as one answer for a regrade

@@ -270,7 +270,8 @@ def test_a_stated_precision_sets_the_tolerance():
 def test_a_unit_is_written_after_the_field_and_may_be_typed():
     spec = {"type": "number", "expected": "5/2", "unit": "rad/s"}
     assert evaluate(spec, "2.5 rad/s").correct and evaluate(spec, "2.5").correct
-    assert TYPES["number"].moodle(spec, "en").parts[-1] == " rad/s"
+    # issue 11: the precision wanted follows the unit ("(give 3 significant figures)")
+    assert TYPES["number"].moodle(spec, "en").parts[1] == " rad/s"
 
 
 @pytest.mark.parametrize("spec,fragment", [
@@ -311,3 +312,176 @@ def test_preview_echoes_what_was_understood_without_grading():
     assert not bad.readable and bad.understood == ""
     assert bad.message == evaluate(spec, "K > ((").feedback
     assert preview(spec, "K > 7,5", "pt").understood == "Entendi: K ∈ (7,5; ∞)"
+
+
+# --- issue 11: rounding, units, names ---------------------------------------------------------
+
+OMEGA = {"type": "number", "expected": "sqrt(11)/2", "unit": "rad/s"}  # 1.65831...
+
+
+@pytest.mark.parametrize("spec,answer,lang,correct,note", [
+    (OMEGA, "1.66", "en", True, "correct"),  # 3 figures, within half a unit of the last
+    (OMEGA, "1,66", "pt", True, "correct"),
+    (OMEGA, "1.658", "en", True, "correct"),
+    (OMEGA, "1.6583123951777", "en", True, "correct"),
+    (OMEGA, "1,66·10^0", "pt", True, "correct"),
+    (OMEGA, "√11/2", "pt", True, "correct"),
+    (OMEGA, "1.65", "en", False, "wrong"),  # truncated
+    (OMEGA, "1,65", "pt", False, "wrong"),
+    (OMEGA, "1.7", "en", False, "too-few-digits"),
+    (OMEGA, "1,7", "pt", False, "too-few-digits"),
+    ({"type": "number", "expected": "15/2"}, "7.503", "en", True, "correct"),  # rtol
+    ({"type": "number", "expected": "15/2"}, "7.52", "en", False, "wrong"),
+    ({"type": "number", "expected": "15/2"}, "7.5", "en", True, "correct"),  # exact
+    ({"type": "number", "expected": "1/4"}, "0,25", "pt", True, "correct"),  # exact, 2 figures
+    ({"type": "number", "expected": "1/11"}, "0.091", "en", False, "too-few-digits"),
+    ({"type": "number", "expected": "1/11"}, "0,0909", "pt", True, "correct"),
+    ({"type": "number", "expected": "1296"}, "1297", "en", False, "wrong"),  # exact form
+    ({"type": "number", "expected": "1296"}, "1297", "pt", False, "wrong"),
+    ({"type": "number", "expected": "1296"}, "1.30e3", "en", True, "correct"),
+    ({"type": "number", "expected": "1296"}, "1300", "en", False, "wrong"),
+    ({"type": "number", "expected": "1296"}, "1,296", "en", True, "correct"),  # thousands
+    ({"type": "integer", "expected": "2"}, "2.0", "pt", True, "correct"),
+    ({"type": "integer", "expected": "2"}, "2.0000000000000000001", "en", False, "not-integer"),
+    ({"type": "polynomial", "expected": "s^2 + 1296"}, "s^2 + 1297", "en", False, "wrong"),
+    ({"type": "polynomial", "expected": "s^2 + 1296"}, "s^2 + 1297", "pt", False, "wrong"),
+    ({"type": "tf", "expected": "1/(s^2 + 1296)"}, "1/(s^2 + 1297)", "en", False, "wrong"),
+    ({"type": "polynomial", "expected": "s^2 + 4*s*sqrt(21)/ 4 + 15.1715"},
+     "s^2 + 4,58s + 15,2", "pt", True, "correct"),
+    ({"type": "list", "expected": "-1297"}, "-1296", "en", False, "wrong-items"),
+    ({"type": "list", "expected": "-1/2 + sqrt(11)/2*j, -1/2 - sqrt(11)/2*j"},
+     "-0,5 ± 1,66j", "pt", True, "correct"),
+    ({"type": "list", "expected": "-1/2 + sqrt(11)/2*j, -1/2 - sqrt(11)/2*j"},
+     "-0.5 ± 1.7j", "en", False, "too-few-digits"),
+    ({"type": "complex", "expected": "-1/2 + sqrt(11)/2*j"}, "-0.5 + 1.66j", "en", True,
+     "correct"),
+    ({"type": "complex", "expected": "-1/2 + sqrt(11)/2*j"}, "-0,5 - 1,66j", "pt", False,
+     "conjugate"),
+    ({"type": "assignments", "expected": {"K_P": "pi^2 + log(10)^2", "K_D": "2*log(10) - 1"}},
+     "K_P = 15,2; K_D = 3,61", "pt", True, "correct"),
+])
+def test_rounding_to_three_significant_figures(spec, answer, lang, correct, note):
+    v = evaluate(spec, answer, lang)
+    assert (v.correct, v.note) == (correct, note), v
+
+
+def test_too_few_digits_says_how_many_in_each_language():
+    assert "3 significant figures" in evaluate(OMEGA, "1.7", "en").feedback
+    assert "3 algarismos significativos" in evaluate(OMEGA, "1,7", "pt").feedback
+    four = dict(OMEGA, precision=4)
+    assert evaluate(four, "1.658", "en").correct
+    v = evaluate(four, "1,66", "pt")
+    assert v.note == "too-few-digits" and "4 algarismos" in v.feedback
+
+
+@pytest.mark.parametrize("spec,answer,lang,correct,note", [
+    (OMEGA, "1.658 rad/s", "en", True, "correct"),
+    (OMEGA, "1,658rad/s", "pt", True, "correct"),
+    (OMEGA, "1.6583 rad/sec", "en", True, "correct"),
+    (OMEGA, "1,6583 rad/seg", "pt", True, "correct"),
+    (OMEGA, "1.658 s", "en", False, "wrong-unit"),
+    (OMEGA, "1,658 Hz", "pt", False, "wrong-unit"),
+    (OMEGA, "1,658 rad/s²", "pt", False, "wrong-unit"),
+    ({"type": "number", "expected": "1/4", "unit": "s"}, "250 ms", "en", True, "correct"),
+    ({"type": "number", "expected": "1/4", "unit": "s"}, "250 ms", "pt", True, "correct"),
+    ({"type": "number", "expected": "1/4", "unit": "s"}, "0.25 ms", "en", False, "wrong"),
+    ({"type": "number", "expected": "1/4", "unit": "s"}, "250", "pt", False, "wrong"),
+    ({"type": "number", "expected": "2", "unit": "s"}, "ts = 2 seg", "pt", True, "correct"),
+    ({"type": "number", "expected": "pi/(2*sqrt(3))", "unit": "s"}, "907 ms", "pt", True,
+     "correct"),
+    ({"type": "number", "expected": "50", "unit": "rad"}, "50 mA", "en", False, "wrong-unit"),
+    ({"type": "number", "expected": "exp(-pi/sqrt(3))", "unit": "%"}, "16,3 %", "pt", True,
+     "correct"),
+    ({"type": "number", "expected": "exp(-pi/sqrt(3))", "unit": "%"}, "16.3%", "en", True,
+     "correct"),
+    ({"type": "number", "expected": "exp(-pi/sqrt(3))", "unit": "%"}, "0.163", "en", True,
+     "correct"),
+    ({"type": "number", "expected": "exp(-pi/sqrt(3))", "unit": "%"}, "0,163 %", "pt", False,
+     "wrong"),
+    ({"type": "number", "expected": "exp(-pi/sqrt(3))", "unit": "%"}, "16.3", "en", False,
+     "ambiguous"),
+])
+def test_units(spec, answer, lang, correct, note):
+    v = evaluate(spec, answer, lang)
+    assert (v.correct, v.note) == (correct, note), v
+
+
+def test_a_wrong_unit_has_its_own_feedback():
+    v = evaluate(OMEGA, "1.658 s", "en")
+    assert "rad/s" in v.feedback and "unknown name" not in v.feedback
+    v = evaluate(OMEGA, "1,658 Hz", "pt")
+    assert "Hz" in v.feedback and "unidade" in v.feedback
+
+
+@pytest.mark.parametrize("spec,answer,lang", [
+    ({"type": "set", "expected": "(15/2, oo)", "variable": "K"}, "k > 7,5", "pt"),
+    ({"type": "set", "expected": "(15/2, oo)", "variable": "K"}, "k > 7.5", "en"),
+    ({"type": "assignments", "expected": {"K_P": "16", "K_D": "3"}}, "Kp = 16; kd = 3", "pt"),
+    ({"type": "assignments", "expected": {"K_P": "16", "K_D": "3"}}, "KP = 16, K_d = 3", "en"),
+    ({"type": "expression", "expected": "omega_n^2/K_I", "names": ["omega_n", "K_I"]},
+     "wn^2/Ki", "en"),
+    ({"type": "expression", "expected": "omega_n^2/K_I", "names": ["omega_n", "K_I"]},
+     "ωn²/Ki", "pt"),
+    ({"type": "expression", "expected": "2*zeta*omega_n - 1", "names": ["zeta", "omega_n"]},
+     "2ξwn - 1", "pt"),
+    ({"type": "polynomial", "expected": "s^3 + 5*s^2 + (K - 6)*s + K"},
+     "s^3 + 5s^2 + (k - 6)s + k", "en"),
+])
+def test_usual_spellings_of_names(spec, answer, lang):
+    v = evaluate(spec, answer, lang)
+    assert v.correct, v
+
+
+def test_names_that_differ_only_in_case_and_case_sensitive_specs():
+    both = {"type": "expression", "expected": "K/k", "names": ["K", "k"]}
+    assert not evaluate(both, "k/K").correct  # K and k both exist: never folded
+    strict = {"type": "set", "expected": "(15/2, oo)", "variable": "K", "case_sensitive": True}
+    assert evaluate(strict, "k > 7.5").note == "unparsable"
+    assert evaluate(dict(strict, case_sensitive=False), "k > 7.5").correct
+    with pytest.raises(SpecError, match="case_sensitive"):
+        validate_spec(dict(strict, case_sensitive="yes"))
+
+
+@pytest.mark.parametrize("spec,answer,lang,must_not", [
+    ({"type": "number", "expected": "15/2"}, "-7.5", "en", ["7.5", "15/2"]),
+    ({"type": "number", "expected": "15/2"}, "-7,5", "pt", ["7,5", "15/2"]),
+    ({"type": "complex", "expected": "-1/2 + sqrt(11)/2*j"}, "-0.5 - 1.66j", "en",
+     ["1.66", "√", "sqrt"]),
+    ({"type": "complex", "expected": "-1/2 + sqrt(11)/2*j"}, "-0,5 - 1,66j", "pt",
+     ["1,66", "√", "sqrt"]),
+    ({"type": "list", "expected": "-1, -2"}, "1, 2", "en", ["-1", "-2"]),
+])
+def test_wrong_sign_and_conjugate_do_not_give_the_answer_away(spec, answer, lang, must_not):
+    v = evaluate(spec, answer, lang)
+    assert not v.correct and v.note in ("wrong-sign", "conjugate")
+    assert not any(s in v.feedback for s in must_not), v.feedback
+
+
+def test_decimal_comma_in_english_and_number_format_in_portuguese():
+    v = evaluate({"type": "number", "expected": "15/2"}, "7,5", "en")
+    assert v.note == "unparsable" and "decimal separator is a point" in v.feedback
+    assert "7.5" not in v.feedback
+    v = evaluate(OMEGA, "1,658 rad/s", "en")
+    assert not v.correct and v.note == "decimal-comma"
+    v = evaluate({"type": "number", "expected": "3/8", "unit": "%"}, "37,5 %", "pt")
+    assert v.correct and v.understood == "Entendi: 37,5 %"
+    v = evaluate({"type": "complex", "expected": "-1/2 + sqrt(3)/2*j"}, "-0,5 + 0,866j", "pt")
+    assert v.understood == "Entendi: -0,5 + 0,866j"
+
+
+def test_list_feedback_plurals():
+    spec = {"type": "list", "expected": "-1, -2, -3"}
+    assert "falta um" in evaluate(spec, "-1; -2", "pt").feedback
+    assert "faltam 2" in evaluate(spec, "-1", "pt").feedback
+    assert "one is missing" in evaluate(spec, "-1, -2", "en").feedback
+    assert "1 of the 3 values is right" in evaluate(spec, "-1, -5, -6", "en").feedback
+    assert "1 dos 3 valores está certo" in evaluate(spec, "-1; -5; -6", "pt").feedback
+
+
+def test_moodle_numerical_fields_state_the_precision():
+    spec = {"type": "number", "expected": "sqrt(11)/2", "unit": "rad/s"}
+    asked = TYPES["number"].moodle(spec, "pt")
+    assert asked.parts[-1] == " (dê 3 algarismos significativos)"
+    (field,) = asked.fields
+    assert field.tolerance == pytest.approx(0.005)  # every 3-figure rounding is accepted
+    assert "significant figures" in TYPES["number"].moodle(spec, "en").parts[-1]
