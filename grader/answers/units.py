@@ -1,6 +1,7 @@
 """The unit after a number (spec key ``unit``; issue 11, "units").
 
-A bare number is read in the unit asked; the unit asked, one of its spellings (``rad/sec``,
+A bare number is read in the unit asked (a question that names no unit ignores a unit typed
+after the number); the unit asked, one of its spellings (``rad/sec``,
 ``rad/seg``, ``seg``) or a prefix of it (``250 ms`` for seconds) is taken off, the value
 converted; a unit of another quantity (``1.658 s`` for rad/s, ``Hz``, ``rpm``) is the note
 ``wrong-unit``. ``%``: the expected value is a fraction, ``16.3 %`` is 0.163 and a bare number
@@ -58,9 +59,13 @@ def _with_prefix(word: str, unit: str):
 def strip_unit(text: str, unit: str | None, lang: str = "en"):
     """The number's text without its unit, the factor to the unit asked, and the wrong unit
     typed (None when it is the unit asked or there is none)."""
-    if not unit:
-        return text, 1, None
     m = _TAIL.search(text[:500])
+    if not unit:  # the question names no unit: a unit typed after the number is harmless
+        if m and text[:m.start()].strip() and (canonical(m.group(1)) is not None
+                                               or _with_prefix_any(m.group(1))) \
+                and m.group(1) != "%":
+            return text[:m.start()], 1, None
+        return text, 1, None
     if not m or not text[:m.start()].strip():
         return text, 1, None
     word = m.group(1)

@@ -75,7 +75,9 @@ class Context:
     def unknown_name(self, tok: Token):
         """The ``unknown_name`` error for a name token, listing the declared names (``names``
         was given)."""
-        allowed = sorted(self.names | set(self.aliases))
+        # the names themselves (their aliases, the usual spellings included, would only crowd
+        # the list: issue 11)
+        allowed = sorted(self.names) or sorted(self.aliases)
         shown = ", ".join(allowed[:8]) + (", …" if len(allowed) > 8 else "")
         return error("unknown_name", self.pos(tok), name=show(tok.value),
                      allowed=f" (allowed: {shown})" if allowed else "",

@@ -485,3 +485,17 @@ def test_moodle_numerical_fields_state_the_precision():
     (field,) = asked.fields
     assert field.tolerance == pytest.approx(0.005)  # every 3-figure rounding is accepted
     assert "significant figures" in TYPES["number"].moodle(spec, "en").parts[-1]
+
+
+def test_a_unit_where_the_question_names_none_is_harmless():
+    spec = {"type": "number", "expected": "sqrt(11)/2"}
+    assert evaluate(spec, "w = 1.658 rad/s", "en").correct
+    assert evaluate(spec, "1,658 rad/s", "pt").correct
+    assert evaluate({"type": "number", "expected": "2*pi"}, "2pi").correct  # not a unit
+
+
+def test_the_usual_spellings_do_not_crowd_the_unknown_name_message():
+    v = evaluate({"type": "assignments", "expected": {"K_P": "16", "K_D": "3"}}, "Kx = 16")
+    assert v.note == "unparsable" and "(allowed: K_D, K_P)" in v.feedback
+    v = evaluate({"type": "assignments", "expected": {"K_P": "16", "K_D": "3"}}, "Kx = 16", "pt")
+    assert "(permitidos: K_D, K_P)" in v.feedback
