@@ -56,3 +56,22 @@ internal-error:
 ignored:
   en: "(ignored: “{text}”)"
   pt: "(ignorado: “{text}”)"
+# rounding and units (issue 11)
+too-few-digits:
+  en: 'Close, but give {digits} significant figures.'
+  pt: 'Perto, mas dê {digits} algarismos significativos.'
+wrong-unit:
+  en: 'Not correct: {unit} is not a unit of this quantity (the question asks for {asked}).'
+  pt: 'Incorreto: {unit} não é uma unidade desta grandeza (a questão pede {asked}).'
+percent-sign:
+  en: 'Write the percentage with its % sign, or the fraction itself.'
+  pt: 'Escreva a porcentagem com o sinal %, ou a própria fração.'
+precision-hint:
+  en: '(give {digits} significant figures)'
+  pt: '(dê {digits} algarismos significativos)'
+decimal-comma:
+  en: 'in English the decimal separator is a point, not a comma (or answer in Portuguese).'
+  pt: 'em inglês o separador decimal é o ponto, não a vírgula (ou responda em português).'
+decimal-comma-read:
+  en: 'Not correct as read: in English a comma separates thousands ({typed} is {read}); the decimal separator is a point.'
+  pt: 'Incorreto como lido: em inglês a vírgula separa milhares ({typed} é {read}); o separador decimal é o ponto.'
