@@ -18,9 +18,9 @@ import sympy as sp
 import grader.answers.rounding as R
 from grader import parse as P
 from grader.answers import asking
-from grader.answers.base import AnswerType, Outcome, ok, wrong
+from grader.answers.base import AnswerType, Outcome, Unreadable, ok, wrong
 from grader.answers.functions import exact_zero
-from grader.answers.numeric import value_at
+from grader.answers.numeric import NotFinite, value_at
 from grader import pyvalues
 from grader.pyvalues import separator
 from grader.answers.reading import human, spec_names
@@ -80,8 +80,11 @@ class Set(AnswerType):
         p.names = frozenset(spec_names(p) or {p.variable})
 
     def read(self, text, p, lang):
-        return _to_set(P.parse_set(text, variable=p.variable, names=p.names,
-                                   aliases=p.aliases, lang=lang))
+        realset = P.parse_set(text, variable=p.variable, names=p.names, aliases=p.aliases, lang=lang)
+        try:
+            return _to_set(realset)
+        except (NotFinite, ValueError):  # an end such as sin(oo): not a real number
+            raise Unreadable("endpoint-not-real") from None
 
     def _same_x(self, a: End, b: End, p) -> bool:
         if math.isinf(a.x) or math.isinf(b.x):

@@ -244,7 +244,7 @@ class _SetGrammar(Grammar):
         return value
 
     def check_constant(self, value, tok: Token, finite: bool = False):
-        if value.free_symbols or value.is_extended_real is not True:
+        if value.free_symbols or not _is_real(value):
             raise self.err("not_real", tok)
         if finite and value.is_infinite:
             raise self.err("point_not_finite", tok)
@@ -369,6 +369,13 @@ class _SetGrammar(Grammar):
             positive = compare(k1, S.Zero) > 0
             c = -k0 / k1
             rel = op if positive else FLIP[op]
-        if c.has(S.NaN, S.ComplexInfinity) or c.is_extended_real is not True:
+        if not _is_real(c):
             raise self.err("not_real", tok)
         return relation_set(rel, c)
+
+
+def _is_real(value) -> bool:
+    """A real number or ±oo: not nan, zoo, or the bounds sin(oo) evaluates to (AccumBounds,
+    which SymPy calls real, yet no interval can end at)."""
+    return (value.is_extended_real is True and not value.has(S.NaN, S.ComplexInfinity)
+            and not value.has(sympy.AccumBounds))

@@ -61,3 +61,6 @@ to:
 or:
   en: or
   pt: ou
+endpoint-not-real:
+  en: "an end of the interval is not a finite real number"
+  pt: "um extremo do intervalo não é um número real finito"
