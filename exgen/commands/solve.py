@@ -203,8 +203,11 @@ def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
         "omegas": [format_value(w) for w in c.omegas],
         "kinds": list(c.kinds),
         "boundary": c.boundary,
+        "in_set": c.in_set,
         **({"note": c.note} if c.note else {}),
     } for c in res.critical]
+    drops = [{"K": format_value(d.K), "poly": format_value(sympy.expand(d.poly)), "degree": d.degree,
+              "stable": d.stable} for d in res.degree_drops]
     regions = _region_counts(res.poly, s, K, res)
     result = {
         "first_column": [format_value(sympy.factor(x)) for x in table.first_column],
@@ -216,6 +219,7 @@ def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
         "critical": critical,
         "regions": regions,
         "positive_coefficients": format_set(to_realset(res.positive_coefficients())),
+        "degree_drops": drops,
     }
     lines = [f"p({s}, {K}) = {sympy.sstr(sympy.collect(sympy.expand(res.poly), s))}", "",
              _w("table", lang) + f" ({K}):"]
@@ -230,6 +234,13 @@ def _solve_routh_param(expr, s, K, lang: str) -> tuple[dict, str]:
         for c in critical:
             ws = ", ".join(c["omegas"]) if c["omegas"] else "-"
             lines.append(f"  {K} = {c['K']}: ω = {ws}  [{', '.join(c['kinds'])}]")
+    if drops:
+        lines.append(f"{_w('drops', lang)}:")
+        for d in drops:
+            verdict = _w("drop_in" if d["stable"] else "drop_out", lang).format(K=K, value=d["K"])
+            what = _w("drop_constant" if d["degree"] == 0 else "drop_roots" if d["stable"] else "drop_not", lang)
+            lines.append(f"  {K} = {d['K']}: " + _w("drop", lang).format(n=d["degree"], poly=d["poly"], what=what)
+                         + f" {verdict}")
     shown = result["stable_range"] if result["stable_range"] != "EmptySet" else _w("empty", lang)
     lines += ["", f"{_w('range', lang)} {K} ∈ {shown}"]
     return result, "\n".join(lines)

@@ -86,3 +86,24 @@ none:
 assumed:
   en: stability conditions assumed
   pt: condições de estabilidade supostas
+drops:
+  en: Values where the leading coefficient vanishes (the degree drops)
+  pt: Valores em que o coeficiente dominante se anula (o grau cai)
+drop:
+  en: 'the degree drops to {n}: p(s) = {poly}, {what};'
+  pt: 'o grau cai para {n}: p(s) = {poly}, {what};'
+drop_roots:
+  en: every root in the open left half plane (Routh)
+  pt: todas as raízes no semiplano esquerdo aberto (Routh)
+drop_not:
+  en: not every root in the open left half plane (Routh)
+  pt: nem todas as raízes no semiplano esquerdo aberto (Routh)
+drop_constant:
+  en: a nonzero constant (no roots, none outside the open left half plane)
+  pt: uma constante não nula (sem raízes, nenhuma fora do semiplano esquerdo aberto)
+drop_in:
+  en: '{K} = {value} is in the set.'
+  pt: '{K} = {value} pertence ao conjunto.'
+drop_out:
+  en: '{K} = {value} is not in the set.'
+  pt: '{K} = {value} não pertence ao conjunto.'

@@ -12,13 +12,18 @@ open left half plane is found without solving inequalities:
   coefficients, and of their common factor) the polynomial is either Hurwitz for every K or for
   none: one exact test (regular Routh in Fractions) at one rational point per open interval
   decides;
-* the critical points themselves are never in the set: an(K*) = 0 puts a root at the origin,
-  Delta_{n-1}(K*) = 0 means two roots sum to zero (they cannot both be in the open LHP).
+* the critical points where the degree stays are never in the set: an(K*) = 0 puts a root at
+  the origin, Delta_{n-1}(K*) = 0 means two roots sum to zero (they cannot both be in the open
+  LHP);
+* a K* at which the leading coefficient a0 vanishes is decided on its own: the polynomial there
+  is p(s, K*) of a lower degree (a root went to infinity), and K* is in the set exactly when
+  every root of that polynomial is in the open LHP (Routh in Q(K*), signs exact), e.g. K = 0 for
+  K s^3 + s^2 + s + 1 (s^2 + s + 1): [0, 1). A nonzero constant has no roots: it counts as
+  stable (vacuously), as a closed loop without poles does.
 
-Policy for the other critical points, documented because it is a choice: a K at which the
-leading coefficient a0 vanishes (the degree drops, a root goes to infinity), at which a
-coefficient's denominator vanishes, or at which every coefficient vanishes is excluded from the
-set (the problem is ill-posed there).
+Policy for the remaining critical points, documented because it is a choice: a K at which a
+coefficient's denominator vanishes, or at which every coefficient vanishes, is excluded from
+the set (the problem is ill-posed there).
 
 Endpoints are exact: rationals, radicals for factors of degree 2, CRootOf otherwise. Crossing
 frequencies come from the common roots of R and I (p(jw) = R(w) + j I(w)) at K*, computed in
@@ -46,6 +51,7 @@ __all__ = [
     "RealSet",
     "Span",
     "CriticalPoint",
+    "DegreeDrop",
     "StabilityResult",
     "stability_range",
     "set_from_condition",
@@ -548,6 +554,55 @@ def _positive_sqrt_roots(H: list[Poly], r: _Root, Kstar) -> tuple[list, bool]:
     return [], False
 
 
+def _lowered(coeffs: list[Poly], r: _Root) -> list[Poly]:
+    """The coefficients of p(s, K*) (K* the root r), reduced modulo r.factor, leading zeros
+    dropped (a reduced coefficient is zero exactly when it vanishes at K*: r.factor is
+    irreducible)."""
+    F = _NumberField(r.factor)
+    red = [F.red(c) for c in coeffs]
+    while red and red[0].is_zero:
+        red.pop(0)
+    return red
+
+
+def _hurwitz_at(red: list[Poly], r: _Root) -> bool:
+    """Every root of the polynomial with coefficients `red` (elements of Q(K*) as reduced Polys
+    in K, leading one nonzero) in the open left half plane: regular Routh in Q(K*), each sign
+    exact (`_sign_at_root`). A zero coefficient or first-column entry, or a sign change, means
+    no; a nonzero constant has no roots: yes."""
+    n = len(red) - 1
+    if n < 1:
+        return True
+    signs = [_sign_at_root(c, r) for c in red]
+    if 0 in signs or len(set(signs)) > 1:  # necessary condition: all nonzero, one sign
+        return False
+    if n <= 2:
+        return True
+    F = _NumberField(r.factor)
+    zero = Poly(0, r.factor.gens[0], domain=QQ)
+    top, bot = red[0::2], red[1::2]
+    for _ in range(n - 1):
+        b0, t0 = bot[0], top[0]
+        inv = F.inv(b0)
+        new = [F.red((b0 * top[i] - t0 * (bot[i] if i < len(bot) else zero)) * inv)
+               for i in range(1, len(top))]
+        while len(new) > 1 and new[-1].is_zero:
+            new.pop()
+        # every row keeps the sign of the coefficients when all first entries have it
+        if not new or _sign_at_root(new[0], r) != signs[0]:
+            return False
+        top, bot = bot, new
+    return True
+
+
+def _degree_drop(coeffs: list[Poly], r: _Root, s: Symbol) -> DegreeDrop:
+    red = _lowered(coeffs, r)
+    Kstar = r.value()
+    m = len(red) - 1
+    poly = sympy.Add(*[_eval_in_field(c, Kstar) * s ** (m - i) for i, c in enumerate(red)])
+    return DegreeDrop(K=Kstar, poly=poly, degree=m, stable=_hurwitz_at(red, r))
+
+
 # --------------------------------------------------------------------------------------------
 # Results
 # --------------------------------------------------------------------------------------------
@@ -562,9 +617,11 @@ class CriticalPoint:
     "degree-drop" (leading coefficient zero), "undefined" (a denominator is zero),
     "vanishes" (every coefficient is zero). `omegas`: every w >= 0 with p(jw, K*) = 0, exact,
     ascending (0 for a root at the origin): the crossing frequencies when K* is a boundary (not
-    computed at "undefined" / "vanishes" points). `boundary`: K* is an endpoint of the stable
-    set. `exact` is False only when the frequencies could not be written in closed form (w^2 a
-    root of a polynomial of degree >= 3 over Q(K*) with K* of degree >= 2; see `note`)."""
+    computed at "undefined" / "vanishes" points). `boundary`: K* is a boundary point of the
+    stable set (an endpoint of a span, an isolated point of it included). `in_set`: K* itself
+    belongs to the set (only possible at a degree drop). `exact` is False only when the
+    frequencies could not be written in closed form (w^2 a root of a polynomial of degree >= 3
+    over Q(K*) with K* of degree >= 2; see `note`)."""
 
     K: Any
     omegas: tuple
@@ -572,6 +629,19 @@ class CriticalPoint:
     boundary: bool
     exact: bool = True
     note: str = ""
+    in_set: bool = False
+
+
+@dataclass(frozen=True)
+class DegreeDrop:
+    """A K* at which the leading coefficient vanishes: `poly` = p(s, K*) (an expression in s,
+    exact) has the lower degree `degree`; `stable`: every root of it is in the open left half
+    plane (a nonzero constant, degree 0, has none: stable), so that K* is in the stable set."""
+
+    K: Any
+    poly: Any
+    degree: int
+    stable: bool
 
 
 @dataclass(frozen=True)
@@ -579,13 +649,24 @@ class StabilityResult:
     poly: Any  # the characteristic polynomial (primitive in K), an Expr
     s: Symbol
     K: Symbol
-    set: RealSet  # every root in the open LHP (open spans)
+    set: RealSet  # every root in the open LHP (open spans, and the degree-drop points that qualify)
     critical: tuple  # of CriticalPoint
     table: RouthTable | None  # Routh table in K
     lead: Any  # a0(K)
     constant: Any  # an(K)
     hurwitz_det: Any  # Delta_{n-1}(K)
     coefficients: tuple  # a0(K), ..., an(K)
+    degree_drops: tuple = ()  # of DegreeDrop, ascending in K
+
+    @property
+    def generic_set(self) -> RealSet:
+        """The set without the degree-drop points: the values of K for which p keeps its degree
+        and every root is in the open LHP (the answer when K is taken as generic, e.g. a plant
+        coefficient that cannot vanish)."""
+        drops = [d.K for d in self.degree_drops if d.stable]
+        if not drops:
+            return self.set
+        return RealSet(self.set).difference(RealSet([Span(k, k, True, True) for k in drops]))
 
     @property
     def first_column(self) -> tuple:
@@ -737,7 +818,11 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
             good.append(False)
             continue
         good.append(is_hurwitz_coeffs([_kpoly_eval(c, x) for c in coeff_fr]))
-    spans = _spans_from_gaps(gaps, good)
+    # a degree drop is decided at the point itself (see the module docstring)
+    drops = {i: _degree_drop(coeffs, r, s) for i, r in enumerate(roots)
+             if "degree-drop" in r.roles and not {"undefined", "vanishes"} & r.roles}
+    points = [Span(d.K, d.K, True, True) for d in drops.values() if d.stable]
+    spans = RealSet(tuple(_spans_from_gaps(gaps, good)) + tuple(points))
 
     # critical points
     cl = [c.rep.to_list() for c in coeffs]
@@ -746,6 +831,7 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
     for i, r in enumerate(roots):
         left_ok = good[i]
         right_ok = good[i + 1]
+        in_set = i in drops and drops[i].stable
         Kstar = r.value()
         kinds = set()
         omegas: list = []
@@ -777,8 +863,10 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
                 double_origin = "origin" in kinds and (coeffs[-2].is_zero or F.red(coeffs[-2]).is_zero)
                 if not double_origin:
                     kinds.add("symmetric-pair")
+        interior = left_ok and right_ok and in_set
         crit.append(CriticalPoint(K=Kstar, omegas=tuple(omegas), kinds=tuple(sorted(kinds)),
-                                  boundary=left_ok or right_ok, exact=exact, note=note))
+                                  boundary=(left_ok or right_ok or in_set) and not interior,
+                                  exact=exact, note=note, in_set=in_set))
 
     tab = None
     P_expr = Poly.from_dict({(n - i, j): c for i, a in enumerate(coeffs) for (j,), c in a.terms()},
@@ -792,5 +880,5 @@ def stability_range(poly: Any, s: Symbol, K: Symbol, *, table: bool = True) -> S
     return StabilityResult(
         poly=P_expr, s=s, K=K, set=spans, critical=tuple(crit), table=tab,
         lead=lead.as_expr(), constant=const.as_expr(), hurwitz_det=delta.as_expr(),
-        coefficients=tuple(coeffs),
+        coefficients=tuple(coeffs), degree_drops=tuple(drops[i] for i in sorted(drops)),
     )

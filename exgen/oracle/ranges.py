@@ -20,8 +20,10 @@ from .roots import OracleInconclusive, as_fraction, clusters, mp_roots, refine_c
 #     end (delta = 1e-6 * max(1, |end|), less than an eighth of the width): must be stable
 #     (a < -1e-40 at 40 digits);
 #   * outside (the gaps between spans and beyond): the same kind of points: must not be stable;
-#   * at every finite endpoint (evaluated at 40 digits): must not be stable, or be a point where
-#     the problem is ill-posed (leading coefficient or a denominator zero, polynomial zero);
+#   * at every finite endpoint (evaluated at 60 digits): included iff stable there, or excluded
+#     where the problem is ill-posed (a denominator zero, polynomial zero); where the leading
+#     coefficient vanishes the polynomial of lower degree is the one tested (a nonzero constant
+#     has no roots: stable), so a degree drop can be an included endpoint or isolated point;
 #   * a scan of a(K) on a grid over each span and each gap (numpy, batched companion
 #     eigenvalues), refining interior local maxima inside spans (a missed isolated excluded point
 #     shows up as a local maximum reaching 0) and interior local minima in gaps (a missed stable
@@ -72,7 +74,9 @@ def _horner(c, x):
 
 def _alpha_at_mp(coeffs, dco, Kv, dps=40):
     """(relative spectral abscissa, status) at K = Kv (an mpf) with `dps` digits; status is
-    "ok", "degree-drop", "undefined" or "zero"."""
+    "ok", "undefined" or "zero". Where the leading coefficients vanish (to the working
+    precision) the polynomial of lower degree is measured; a nonzero constant gives -1 (no
+    roots, the least abscissa)."""
     with mp.workdps(dps):
         Kv = mp.mpf(Kv)
         den = _horner([mp.mpf(c.numerator) / c.denominator for c in dco], Kv)
@@ -83,8 +87,10 @@ def _alpha_at_mp(coeffs, dco, Kv, dps=40):
             return None, "undefined"
         if big <= tiny:
             return None, "zero"
-        if abs(vals[0]) <= tiny * big:
-            return None, "degree-drop"
+        while abs(vals[0]) <= tiny * big:  # a degree drop (big > tiny: some value is not zero)
+            vals = vals[1:]
+        if len(vals) == 1:
+            return mp.mpf(-1), "ok"
         if vals[-1] == 0:
             return mp.mpf(0), "ok"  # an exact root at the origin
         scale = big
@@ -350,7 +356,7 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
         if e in (mp.inf, -mp.inf):
             continue
         st, status = stable_at_end(e)
-        if status in ("degree-drop", "undefined", "zero"):
+        if status in ("undefined", "zero"):
             if closed:
                 problems.append(f"endpoint K = {mp.nstr(e, 15)} is included but ill-posed ({status})")
             continue
@@ -360,7 +366,9 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
             continue  # on the axis: not stable, as expected for an open end
         if bool(st) != bool(closed):
             problems.append(f"endpoint K = {mp.nstr(e, 15)}: stable={st}, included={closed}")
-    # ill-posed points (leading coefficient or denominator zero) must not be inside a span
+    # ill-posed points (a denominator zero) must not be inside a span; a point inside a span
+    # where the leading coefficient vanishes must be stable (its value at 40 digits is a point
+    # next to the degree drop, of full degree: stable on both sides when the drop is inside)
     for name, cs in (("leading coefficient", coeffs[0]), ("denominator", dco)):
         cf = [float(c) for c in cs]
         while cf and cf[0] == 0:
@@ -372,7 +380,10 @@ def check_stability_set(poly, s, K, spans, *, grid: int = 48, scan: bool = True)
                 x = z.real
                 for lo, hi, _lc, _hc in ends:
                     if float(lo) + 1e-6 * max(1.0, abs(x)) < x < float(hi) - 1e-6 * max(1.0, abs(x)):
-                        problems.append(f"K ~ {x:.12g} in the set: the {name} vanishes there")
+                        if name == "denominator":
+                            problems.append(f"K ~ {x:.12g} in the set: the {name} vanishes there")
+                        elif stable_at(mp.mpf(x), True)[0] is False:
+                            problems.append(f"K ~ {x:.12g} in the set (the {name} vanishes there) but not stable")
     if scan:
         fco = [[float(c) for c in cs] for cs in coeffs]
 

@@ -126,3 +126,32 @@ def test_text_report_in_portuguese(capsys):
     text = capsys.readouterr().out
     assert "Tabela de Routh" in text and "marginalmente estável" in text
     assert "polinômio auxiliar" in text.lower()
+
+
+# ---- issue 12: the engine items through the command line (JSON, and text in pt and en) -------
+# Expectations are derived by hand in the comments (or from numeric roots), not from the engine.
+
+
+def run_text(capsys, *argv, lang="en") -> str:
+    assert main(["solve", *argv, "--lang", lang]) == 0
+    return capsys.readouterr().out
+
+
+@pytest.mark.parametrize("poly, expected, drop_degree", [
+    # K != 0: K > 0 and 1 > K; K = 0: s^2 + s + 1, stable
+    ("K s^3 + s^2 + s + 1", "0 <= K < 1", 2),
+    # -K^2 > 0 never; K = 0: s^2 + s + 1
+    ("-K^2 s^3 + s^2 + s + 1", "K = 0", 2),
+])
+def test_routh_range_includes_degree_drop_points(capsys, poly, expected, drop_degree):
+    out = run_json(capsys, "routh", poly, "--param", "K")
+    assert parse_set(out["stable_range"], variable="K") == parse_set(expected, variable="K")
+    (drop,) = out["degree_drops"]
+    assert drop["K"] == "0" and drop["degree"] == drop_degree and drop["stable"] is True
+    assert parse_expr(drop["poly"], names={"s"}) == parse_expr("s^2 + s + 1", names={"s"})
+    crit = {c["K"]: c for c in out["critical"]}
+    assert crit["0"]["in_set"] is True and "degree-drop" in crit["0"]["kinds"]
+    en = run_text(capsys, "routh", poly, "--param", "K")
+    assert "the degree drops to 2: p(s) = s**2 + s + 1" in en and "K = 0 is in the set." in en
+    pt = run_text(capsys, "routh", poly, "--param", "K", lang="pt")
+    assert "o grau cai para 2: p(s) = s**2 + s + 1" in pt and "K = 0 pertence ao conjunto." in pt

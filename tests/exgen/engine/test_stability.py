@@ -14,9 +14,10 @@ from sympy import CRootOf, Rational, Symbol, expand, oo, sqrt
 
 from exgen.model.errors import UserError
 from exgen.oracle import check_crossings, check_stability_set
-from exgen.engine.stability import Span, format_set, stability_range
+from exgen.engine.stability import RealSet, Span, format_set, stability_range
 
 from gen_stability import random_family
+from hurwitz_numeric import grid, hurwitz_at
 
 s = Symbol("s")
 K = Symbol("K")
@@ -119,12 +120,67 @@ def test_algebraic_critical_gain_of_degree_three():
     assert ax and all(c.exact for c in ax) and isinstance(ax[0].K, CRootOf)
 
 
-def test_degree_drop_is_excluded():
+def numeric_disagreements(p, r, lo=-4, hi=4, n=400) -> list:
+    """K where membership in r.set differs from numeric roots (numpy / mpmath): a grid of exact
+    rationals plus every exact critical point (degree drops included); grid points within 1e-6
+    of a critical point are left to the exact points."""
+    crit = [c.K for c in r.critical]
+    near = [float(c) for c in crit]
+    bad = []
+    for k in grid(lo, hi, n) + crit:
+        if k not in crit and any(abs(float(k) - c) < 1e-6 for c in near):
+            continue
+        if RealSet(r.set).contains(k) != hurwitz_at(p, s, {K: k}):
+            bad.append(k)
+    return bad
+
+
+def closed(lo, hi, lo_closed, hi_closed):
+    return Span(lo, hi, lo_closed, hi_closed)
+
+
+# the sets written by hand: for K with a0(K) != 0 the notes' cubic conditions (a0, a1, a3 of one
+# sign and a1 a2 > a0 a3), and at a0(K*) = 0 the polynomial of lower degree on its own
+@pytest.mark.parametrize("p, expected", [
+    # 0 < K < 1, and K = 0 gives s^2 + s + 1: [0, 1) (the issue's example)
+    (K * s ** 3 + s ** 2 + s + 1, [closed(0, 1, True, False)]),
+    # -K^2 > 0 never; K = 0 gives s^2 + s + 1: {0}
+    (-K ** 2 * s ** 3 + s ** 2 + s + 1, [closed(0, 0, True, True)]),
+    # 2 < K^2 < 3, and K^2 = 2 gives s^2 + s + 1: radical endpoints included
+    ((K ** 2 - 2) * s ** 3 + s ** 2 + s + 1,
+     [closed(-sqrt(3), -sqrt(2), False, True), closed(sqrt(2), sqrt(3), True, False)]),
+    # K = sqrt(2) gives sqrt(2) s^2 + s + 1 (in), K = -sqrt(2) gives -sqrt(2) s^2 + s + 1 (out);
+    # for K^2 > 2: K > 0 and K > K^2 - 2, so sqrt(2) < K < 2
+    ((K ** 2 - 2) * s ** 3 + K * s ** 2 + s + 1, [closed(sqrt(2), 2, True, False)]),
+    # (K - 1)^2 > 0 off K = 1, and K = 1 gives s + 1: every K
+    ((K - 1) ** 2 * s ** 2 + s + 1, [closed(-oo, oo, False, False)]),
+    ((K - 1) * s ** 2 + s + 1, [closed(1, oo, True, False)]),
+    # (s + 1)(K s^2 + 1): an axis pair for K > 0, a real root > 0 for K < 0; K = 0 gives s + 1
+    (K * s ** 3 + K * s ** 2 + s + 1, [closed(0, 0, True, True)]),
+    # K = 0 gives the constant 1: no roots, so none outside the open left half plane
+    (K * s + 1, [closed(0, oo, True, False)]),
+])
+def test_degree_drop_point_is_in_the_set_when_the_lower_degree_polynomial_is_hurwitz(p, expected):
+    r = stability_range(p, s, K)
+    assert r.set == RealSet(expected)
+    assert numeric_disagreements(p, r) == []
+    assert check_stability_set(p, s, K, r.set).ok
+    drops = {d.K: d for d in r.degree_drops}
+    assert drops and all(c.in_set == drops[c.K].stable for c in r.critical if c.K in drops)
+    for d in drops.values():  # the lower-degree polynomial, recomputed by substitution
+        assert expand(d.poly - expand(p.subs(K, d.K))) == 0
+        assert d.stable == hurwitz_at(d.poly, s, {})
+    # K generic (the degree kept): the same set without the degree-drop points
+    assert r.generic_set == RealSet(expected).difference(RealSet([Span(k, k, True, True) for k in drops]))
+
+
+def test_degree_drop_boundary_flags():
+    r = stability_range(K * s ** 3 + s ** 2 + s + 1, s, K)
+    c0 = next(c for c in r.critical if c.K == 0)
+    assert c0.kinds == ("degree-drop",) and c0.in_set and c0.boundary
     r = stability_range((K - 1) ** 2 * s ** 2 + s + 1, s, K)
-    assert r.set == spans((-oo, 1), (1, oo))
-    assert dict((c.K, c.kinds) for c in r.critical)[1] == ("degree-drop",)
-    r = stability_range((K - 1) * s ** 2 + s + 1, s, K)
-    assert r.set == spans((1, oo))
+    (c1,) = r.critical
+    assert c1.in_set and not c1.boundary  # inside (-oo, oo)
 
 
 def test_denominators_in_K_are_excluded():
@@ -163,7 +219,7 @@ def test_first_order():
     r = stability_range(s + K - 2, s, K)
     assert r.set == spans((2, oo))
     r = stability_range(K * s + 1, s, K)
-    assert r.set == spans((0, oo))
+    assert r.set == (Span(0, oo, True, False),)  # K = 0: the constant 1 (no roots)
 
 
 def test_other_symbol_names():

@@ -119,9 +119,17 @@ def test_fixed_axis_pair_next_to_a_near_axis_pair_is_never_stable():
 
 
 def test_set_check_degree_drop_policy():
+    # at K = 1 the polynomial is s + 1 (stable): K = 1 belongs to the set
     p = (K - 1) ** 2 * s ** 2 + s + 1
-    assert check_stability_set(p, s, K, [Span(-oo, 1), Span(1, oo)]).ok
-    assert not check_stability_set(p, s, K, [Span(-oo, oo)]).ok
+    assert check_stability_set(p, s, K, [Span(-oo, oo)]).ok
+    assert not check_stability_set(p, s, K, [Span(-oo, 1), Span(1, oo)]).ok
+    # at K = 0, s^2 + s + 1: [0, 1), not (0, 1)
+    p = K * s ** 3 + s ** 2 + s + 1
+    assert check_stability_set(p, s, K, [Span(0, 1, True, False)]).ok
+    assert not check_stability_set(p, s, K, [Span(0, 1)]).ok
+    # at K = 0, s^2 - s + 1 (unstable): (0, 1) only
+    p = K * s ** 3 + s ** 2 - s + 1
+    assert not check_stability_set(p, s, K, [Span(0, 0, True, True)]).ok
 
 
 def test_set_check_with_radical_endpoints():
