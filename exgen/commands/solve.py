@@ -265,6 +265,7 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
         "reasons": {k: {"code": v.code, "text": v.text(lang)} for k, v in sorted(r.reasons.items())},
         "HG": format_value(r.HG), "Y_R": format_value(r.Y_R), "Z_R": format_value(r.Z_R),
         "E_R": format_value(r.E_R), "Ehat_Rhat": format_value(r.Ehat_Rhat),
+        **_stability_json(r.stability),
     }
     if r.conditions:
         result["conditions"] = [sympy.sstr(c) for c in r.conditions]
@@ -279,6 +280,7 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
         f"E/R = {result['E_R']}   (E = R - Z)",
         f"Ê/R̂ = {result['Ehat_Rhat']}   (Ê = R̂ - Y, R = F·R̂)",
         f"{_w('stable_loop', lang)}: {r.stable if r.stable is not None else '?'}  ({r.reasons['stable'].text(lang)})",
+        *_stability_lines(result, lang),
         f"{_w('type_HG', lang)}: {r.type};  Kp = {result['Kp']},  Kv = {result['Kv']},  Ka = {result['Ka']}",
         f"{_w('limit', lang)}: e_ss = lim s·E(s)·R(s) (s → 0) = {result['e_ss']}",
         f"ê_ss = {result['e_y_ss']},  y_ss = {result['y_ss']}",
@@ -287,6 +289,32 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
         if key in r.reasons and getattr(r, key) is None:
             lines.append(f"  {key}: {r.reasons[key].text(lang)}")
     return result, "\n".join(lines)
+
+
+def _stability_json(st) -> dict:
+    """The keys a symbolic loop adds: the exact stable set of its one parameter, and why no
+    value makes it stable."""
+    out: dict[str, Any] = {}
+    if st.stable_set is not None:
+        out["stable_range"] = format_set(st.stable_set)
+        out["parameter"] = st.params[0].name
+    if st.never:
+        out["never_stable"] = st.never[0]
+    return out
+
+
+def _stability_lines(result: dict, lang: str) -> list[str]:
+    """The report's lines on a symbolic loop: the values of its one parameter for which it is
+    stable, and the Routh conditions assumed."""
+    lines = []
+    if "stable_range" in result:
+        if result["stable_range"] == "EmptySet":
+            lines.append(_w("stable_for_none", lang).format(K=result["parameter"]))
+        else:
+            lines.append(f"{_w('stable_for', lang)} {result['parameter']} ∈ {result['stable_range']}")
+    if result.get("conditions"):
+        lines.append(f"{_w('assumed', lang)}: " + ", ".join(result["conditions"]))
+    return lines
 
 
 # ---- pd ----------------------------------------------------------------------------------------
@@ -345,6 +373,7 @@ def solve_disturbance(plant: str, controller: str, amplitudes: dict[str, str | N
         "Y_Dy": format_value(d.Y_Dy), "Y_Dn": format_value(d.Y_Dn),
         "gains": ({k2: _value(v) for k2, v in d.gains.items()} if d.gains is not None else None),
         "reasons": {k2: {"code": v.code, "text": v.text(lang)} for k2, v in sorted(d.reasons.items())},
+        **_stability_json(d.stability),
     }
     if d.conditions:
         result["conditions"] = [sympy.sstr(c) for c in d.conditions]
@@ -358,9 +387,8 @@ def solve_disturbance(plant: str, controller: str, amplitudes: dict[str, str | N
         f"y_ss = {result['y_ss']}",
         *([f"  ({d.reasons['y_ss'].text(lang)})"] if "y_ss" in d.reasons else []),
         f"{_w('rejected', lang)}: {', '.join(d.rejected) if d.rejected else _w('none', lang)}",
+        *_stability_lines(result, lang),
     ]
-    if d.conditions:
-        lines.append(f"{_w('assumed', lang)}: " + ", ".join(result["conditions"]))
     return result, "\n".join(lines)
 
 

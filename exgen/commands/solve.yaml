@@ -86,6 +86,12 @@ none:
 assumed:
   en: stability conditions assumed
   pt: condições de estabilidade supostas
+stable_for:
+  en: Closed loop stable for
+  pt: Malha fechada estável para
+stable_for_none:
+  en: No value of {K} makes the closed loop stable
+  pt: Nenhum valor de {K} torna a malha fechada estável
 drops:
   en: Values where the leading coefficient vanishes (the degree drops)
   pt: Valores em que o coeficiente dominante se anula (o grau cai)

@@ -10,7 +10,8 @@ valid only when the closed loop is stable. Stability is decided on the character
 Delta = den(P) den(K) + num(P) num(K) (each block in lowest terms, no cancellation between P and
 K, as in `exgen.engine.lti`): exactly when the coefficients are numbers; with symbolic parameters the
 values are given assuming the parameters make the loop stable, and the Routh conditions are
-returned (`conditions`). A disturbance is *rejected* when its steady-state gain is identically
+returned (`conditions`), unless no parameter value makes it stable (verdict 'never-stable', as
+in `exgen.engine.lti.stability`: no value). A disturbance is *rejected* when its steady-state gain is identically
 zero (for every parameter value where the loop is stable; symbolic parameters are generic).
 
 Amplitudes not given are the symbols ``r``, ``d_u``, ``d_y``, ``d_n`` (the notes' r, d_u, d_y,
@@ -27,7 +28,7 @@ import sympy
 from sympy import Symbol, oo
 
 from exgen.model.errors import UserError
-from exgen.engine.lti import TF, Reason, Stability, as_tf, display_poly, displayed, stability
+from exgen.engine.lti import TF, Reason, Stability, as_tf, display_poly, displayed, never_stable_why, stability
 
 __all__ = [
     "INPUTS",
@@ -128,13 +129,16 @@ _REASONS = {
                  "closed loop unstable: y(t) has no steady state"),
     "marginal": ("malha fechada marginalmente estável: y(t) não converge",
                  "closed loop marginally stable: y(t) does not settle"),
-    "not-stable": ("a malha fechada não é estável para nenhum valor dos parâmetros",
-                   "the closed loop is not stable for any value of the parameters"),
+    "never-stable": ("a malha fechada não é estável para nenhum valor dos parâmetros: {why}",
+                     "the closed loop is not stable for any value of the parameters: {why}"),
 }
 
 
-def _reason(code: str) -> Reason:
+def _reason(code: str, st: Stability | None = None) -> Reason:
     pt, en = _REASONS[code]
+    if code == "never-stable":
+        why = never_stable_why(st)
+        pt, en = pt.format(why=why["pt"]), en.format(why=why["en"])
     return Reason(code, pt, en)
 
 
@@ -165,8 +169,8 @@ def disturbance(P: Any, K: Any, r: Any = None, du: Any = None, dy: Any = None,
             "dn": _amplitude(dn, "dn")}
     st = stability(delta)
     reasons = {}
-    if st.verdict in ("unstable", "marginal", "not-stable"):
-        reasons["stable"] = _reason(st.verdict)
+    if st.verdict in ("unstable", "marginal", "never-stable"):
+        reasons["stable"] = _reason(st.verdict, st)
         reasons["y_ss"] = reasons["stable"]
         return DisturbanceResult(p, k, tfs, delta, st, st.stable, amps, None,
                                  None, (), reasons)

@@ -23,9 +23,13 @@ Conventions and policies (the answer key relies on them):
 * **Prefilter F** lies outside the loop: for Y and E^ = R^ - Y its poles must be in the open left
   half plane or at s = 0, otherwise y(t) has no limit.
 * **Symbolic parameters** are treated as generic: a coefficient that is not identically zero is
-  taken as non-zero (so K_I/s keeps the type), and stability cannot be decided: ``stable`` is
-  None, the values are given *assuming* the parameters make the loop stable, and the Routh
-  conditions on the parameters are returned instead.
+  taken as non-zero (so K_I/s keeps the type, and the degree of Delta never drops). When no
+  parameter value makes the loop stable (decided exactly for one parameter, by sound
+  sufficient tests for several: a missing term, two coefficients of opposite signs for every
+  value, a Routh table that is special for every value) the verdict is 'never-stable' and no
+  value is given. Otherwise stability cannot be decided: ``stable`` is None, the values are
+  given *assuming* the parameters make the loop stable, and the Routh conditions on the
+  parameters are returned instead.
 * **Inputs** are unit step R = 1/s, unit ramp R = 1/s^2 and unit parabola r = t^2/2, R = 1/s^3.
 """
 
@@ -61,6 +65,7 @@ __all__ = [
     "system_type",
     "error_constants",
     "final_value",
+    "never_stable_why",
     "stability",
     "tidy_conditions",
     "ess",
@@ -485,13 +490,17 @@ class Stability:
     """Verdict on a characteristic polynomial.
 
     `verdict` is 'stable', 'marginal', 'unstable' (numeric coefficients, decided exactly),
-    'not-stable' (symbolic coefficients, but no parameter value makes the loop stable) or
-    'conditional' (symbolic coefficients, `stable` None). In the conditional case the loop is
-    stable iff every entry of the Routh first column has the same sign: `conditions` is the
-    branch "all entries > 0" in readable form (see `tidy_conditions`), `mirror` the branch
-    "all entries < 0" (None when a numeric entry rules it out, e.g. a positive numeric
-    leading coefficient; when only the negative branch is possible it is `conditions`);
-    `condition` is the whole exact condition (a SymPy Boolean)."""
+    'never-stable' (symbolic coefficients, but no parameter value makes the loop stable; `never`
+    says why, see `_never_stable`) or 'conditional' (symbolic coefficients, `stable` None). In
+    the conditional case the loop is stable iff every entry of the Routh first column has the
+    same sign: `conditions` is the branch "all entries > 0" in readable form (see
+    `tidy_conditions`), `mirror` the branch "all entries < 0" (None when a numeric entry rules
+    it out, e.g. a positive numeric leading coefficient; when only the negative branch is
+    possible it is `conditions`); `condition` is the whole exact condition (a SymPy Boolean).
+
+    With one parameter (`params` = (K,)) `stable_set` is the exact set of K for which the loop
+    is stable (a RealSet; K generic: a value at which the degree of the polynomial drops is not
+    counted, see `exgen.engine.stability.StabilityResult.generic_set`); None otherwise."""
 
     poly: Poly
     verdict: str
@@ -501,6 +510,9 @@ class Stability:
     lhp: int | None = None
     first_column: tuple = ()
     branches: tuple = ()  # signs (+1 / -1) of the possible all-same-sign branches
+    params: tuple = ()
+    stable_set: Any = None
+    never: tuple = ()  # (code, {detail: value}) of the test that found no stable value
 
     @cached_property
     def _tidy(self) -> tuple:
@@ -533,13 +545,14 @@ def stability(delta: Poly) -> Stability:
 def _stability(delta: Poly) -> Stability:
     """Exact stability of the closed loop whose characteristic polynomial is `delta`.
 
-    Rational coefficients: decided by `exgen.engine.routh.root_counts` (verdict 'stable', 'marginal' or
-    'unstable'). Symbolic coefficients: the Routh first column (`exgen.engine.routh.routh_table`) and the
-    conditions that its entries all have the same sign (verdict 'conditional', `stable` None;
-    see `Stability`). When the table shows, for every
-    value of the parameters, a root at s = 0 or a special case (a zero first element or a zero
-    row), the loop can never be stable: verdict 'not-stable', `stable` False. Irrational
-    numeric coefficients are refused (UserError): the exact test needs rationals."""
+    Rational coefficients: decided by `exgen.engine.routh.root_counts` (verdict 'stable',
+    'marginal' or 'unstable'). Symbolic coefficients: the Routh first column
+    (`exgen.engine.routh.routh_table`) and the conditions that its entries all have the same
+    sign (verdict 'conditional', `stable` None; see `Stability`), unless no parameter value can
+    make the loop stable (verdict 'never-stable', `stable` False): decided exactly for one
+    parameter (the stability range of `exgen.engine.stability` is empty), by the sound
+    sufficient tests of `_never_stable` for several. Irrational numeric coefficients are
+    refused (UserError): the exact test needs rationals."""
     from exgen.engine import routh
 
     s = delta.gens[0]
@@ -566,14 +579,84 @@ def _stability(delta: Poly) -> Stability:
             "(only rational functions of the parameters are supported)"
         ) from None
     col = tuple(sympy.sympify(c) for c in table.first_column)
-    if table.origin_multiplicity or table.special_cases:
-        return Stability(delta, "not-stable", False, first_column=col)
     pos_ok = all(c.free_symbols or c.is_positive for c in col)
     neg_ok = all(c.free_symbols or c.is_negative for c in col)
-    if not (pos_ok or neg_ok):
-        return Stability(delta, "not-stable", False, first_column=col)
+    never = _never_stable(coeffs, table, pos_ok or neg_ok)
+    stable_set = None
+    if len(params) == 1:
+        stable_set = _one_parameter_set(delta, s, params[0])
+        if not never and stable_set is not None and stable_set.is_empty:
+            never = ("empty-range", {})
+    if never:
+        return Stability(delta, "never-stable", False, first_column=col, params=params,
+                         stable_set=stable_set, never=never)
     branches = tuple(sg for sg, ok in ((1, pos_ok), (-1, neg_ok)) if ok)
-    return Stability(delta, "conditional", None, first_column=col, branches=branches)
+    return Stability(delta, "conditional", None, first_column=col, branches=branches, params=params,
+                     stable_set=stable_set)
+
+
+def _one_parameter_set(delta: Poly, s: Symbol, K: Symbol):
+    """The exact set of K (generic: degree kept) where delta is Hurwitz, or None when the
+    coefficients are outside what `stability_range` handles (e.g. algebraic numbers)."""
+    from exgen.engine.stability import stability_range
+
+    try:
+        return stability_range(delta.as_expr(), s, K, table=False).generic_set
+    except UserError:
+        return None
+
+
+def _never_stable(coeffs: list, table, column_ok: bool) -> tuple:
+    """Sound sufficient tests that no parameter value makes the polynomial with these
+    coefficients (highest power first, polynomials in the parameters) Hurwitz, the parameters
+    being generic (a coefficient not identically zero, the leading one in particular, is taken
+    as nonzero). Returns (code, details) for the first test that applies, () if none does:
+
+    * "origin": the constant term is identically zero (a root at s = 0 for every value);
+    * "missing-term": the coefficient of s^power is identically zero (the necessary condition
+      "every coefficient nonzero with one sign" fails for every value);
+    * "opposite-signs": two coefficients whose product is <= 0 for every real value (a square
+      times a factor of known sign, see `_sign_everywhere`), e.g. K and -K, or -6 and 1;
+    * "table": the Routh table in the parameters has a zero first element or a row of zeros
+      for every value (roots symmetric about the origin);
+    * "first-column": numeric entries of both signs in the Routh first column."""
+    n = len(coeffs) - 1
+    if coeffs[-1] == 0:
+        return ("origin", {})
+    for i, c in enumerate(coeffs[1:], start=1):
+        if c == 0:
+            return ("missing-term", {"power": n - i})
+    for i in range(n + 1):
+        for j in range(i + 1, n + 1):
+            if _sign_everywhere(sympy.expand(coeffs[i] * coeffs[j])) == -1:
+                return ("opposite-signs", {"powers": (n - i, n - j), "coefficients": (coeffs[i], coeffs[j])})
+    if table.origin_multiplicity or table.special_cases:
+        return ("table", {})
+    if not column_ok:
+        return ("first-column", {})
+    return ()
+
+
+def _sign_everywhere(e: sympy.Expr) -> int | None:
+    """+1 when the polynomial e is >= 0 for every real value of its symbols, -1 when it is
+    <= 0, None when this test cannot tell (sound, not complete): factors of even multiplicity
+    are squares, and each factor of odd multiplicity must be a sum of monomials with only even
+    exponents and coefficients of one sign."""
+    if e == 0:
+        return None
+    if not e.free_symbols:
+        return 1 if e > 0 else -1
+    coeff, factors = sympy.factor_list(e)
+    sign = 1 if coeff > 0 else -1
+    for f, m in factors:
+        if m % 2 == 0:
+            continue
+        P = Poly(f, *sorted(f.free_symbols, key=lambda x: x.name))
+        signs = {c > 0 for c in P.coeffs()}
+        if len(signs) != 1 or any(k % 2 for mon in P.monoms() for k in mon):
+            return None
+        sign *= 1 if signs.pop() else -1
+    return sign
 
 
 def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
@@ -706,9 +789,9 @@ class EssResult:
     `e_ss` is the limit of e = r - z (unit input r), `e_y_ss` that of e^ = r^ - y with
     r = F r^ (unit r^), `y_ss` that of y for unit r^. Each is an exact value, ``oo``/``-oo``
     (stable loop, signal growing without bound) or None (no limit: unstable or marginal loop,
-    unstable prefilter); `reasons[name]` says why (keys 'stable', 'e_ss', 'e_y_ss', 'y_ss').
-    `stable` is None for symbolic parameters: the values then assume stability and
-    `conditions` are the Routh conditions for it."""
+    never stable for any parameter value, unstable prefilter); `reasons[name]` says why (keys
+    'stable', 'e_ss', 'e_y_ss', 'y_ss'). `stable` is None for symbolic parameters: the values
+    then assume stability and `conditions` are the Routh conditions for it."""
 
     input: str
     type: int
@@ -762,10 +845,32 @@ def _reason(section: str, key: str, code: str, **values) -> Reason:
                           for lang in ("pt", "en")))
 
 
+def _power(k: int) -> str:
+    return "s" if k == 1 else f"s^{k}"
+
+
+def never_stable_why(st: Stability) -> dict:
+    """{pt, en}: why no parameter value makes the loop stable (st.verdict 'never-stable')."""
+    code, detail = st.never
+    values: dict = {}
+    if code == "missing-term":
+        values = {"term": _power(detail["power"])}
+    elif code == "opposite-signs":
+        (i, j), (a, b) = detail["powers"], detail["coefficients"]
+        values = {"ti": _power(i), "tj": _power(j),
+                  "a": sympy.sstr(sympy.factor(a)), "b": sympy.sstr(sympy.factor(b))}
+    elif code == "empty-range":
+        values = {"K": st.params[0].name}
+    texts = _texts()["never"][code]
+    return {lang: texts[lang].format(**values) for lang in ("pt", "en")}
+
+
 def _stability_reason(st: Stability) -> Reason:
     if st.verdict == "unstable" and st.rhp is None:
         return _reason("stability", "unstable-sign", "unstable")
-    if st.verdict in ("stable", "marginal", "unstable", "not-stable"):
+    if st.verdict == "never-stable":
+        return _reason("stability", "never-stable", "never-stable", why=never_stable_why(st))
+    if st.verdict in ("stable", "marginal", "unstable"):
         return _reason("stability", st.verdict, st.verdict, jw=st.jw, rhp=st.rhp)
     return _reason("stability", "conditional", "conditional")
 
@@ -821,7 +926,7 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
     if st.verdict == "conditional" and st.mirror is None:
         known = [c.lhs - c.rhs for c in st.conditions if isinstance(c, sympy.StrictGreaterThan)]
     for name, T in (("e_ss", lp.E_R), ("e_y_ss", lp.Ehat_Rhat), ("y_ss", lp.Y_Rhat)):
-        if st.verdict in ("unstable", "marginal", "not-stable"):
+        if st.verdict in ("unstable", "marginal", "never-stable"):
             values[name] = None
             reasons[name] = _value_reason(name, st.verdict, None, input, st)
             continue

@@ -38,12 +38,31 @@ stability:
   unstable:
     pt: malha fechada instável ({rhp} polo(s) no semiplano direito, {jw} no eixo imaginário)
     en: closed loop unstable ({rhp} pole(s) in the right half plane, {jw} on the imaginary axis)
-  not-stable:
-    pt: malha fechada nunca estável (para todo valor dos parâmetros há polo em s = 0 ou raízes simétricas / no eixo)
-    en: closed loop never stable (for every parameter value there is a pole at s = 0 or a root pair symmetric about the origin / on the axis)
+  never-stable:
+    pt: 'malha fechada não é estável para nenhum valor dos parâmetros: {why}'
+    en: 'closed loop not stable for any value of the parameters: {why}'
   conditional:
     pt: 'parâmetros simbólicos: estabilidade depende das condições de Routh; valores supõem malha estável'
     en: 'symbolic parameters: stability depends on the Routh conditions; values assume a stable loop'
+never:
+  origin:
+    pt: o termo independente do polinômio característico é identicamente nulo (polo em s = 0 para todo valor)
+    en: the constant term of the characteristic polynomial is identically zero (a pole at s = 0 for every value)
+  missing-term:
+    pt: falta o termo em {term} no polinômio característico (coeficiente identicamente nulo), e a estabilidade exige todos os coeficientes não nulos e de mesmo sinal
+    en: the characteristic polynomial has no {term} term (its coefficient is identically zero), and stability needs every coefficient nonzero with one sign
+  opposite-signs:
+    pt: os coeficientes de {ti} ({a}) e de {tj} ({b}) nunca têm o mesmo sinal, e a estabilidade exige todos os coeficientes não nulos e de mesmo sinal
+    en: the coefficients of {ti} ({a}) and {tj} ({b}) never have the same sign, and stability needs every coefficient nonzero with one sign
+  table:
+    pt: para todo valor a tabela de Routh tem um zero na primeira coluna ou uma linha nula (polo em s = 0, raízes simétricas em relação à origem ou no eixo)
+    en: for every value the Routh table has a zero in the first column or a row of zeros (a pole at s = 0, roots symmetric about the origin or on the axis)
+  first-column:
+    pt: a primeira coluna de Routh tem entradas numéricas de sinais opostos
+    en: the Routh first column has numeric entries of opposite signs
+  empty-range:
+    pt: o conjunto dos valores de {K} com todos os polos no semiplano esquerdo aberto é vazio (faixa de estabilidade exata de Routh)
+    en: the set of values of {K} with every pole in the open left half plane is empty (exact Routh stability range)
 values:
   final-value:
     pt: 'teorema do valor final: lim s→0 s·{X} = {value}{assume}'
@@ -54,9 +73,9 @@ values:
   unstable:
     pt: 'malha fechada instável: {sig} não converge (ilimitado); o teorema do valor final não se aplica'
     en: 'closed loop unstable: {sig} is unbounded; the final value theorem does not apply'
-  not-stable:
-    pt: 'malha fechada nunca estável: {sig} não converge; o teorema do valor final não se aplica'
-    en: 'closed loop never stable: {sig} does not settle; the final value theorem does not apply'
+  never-stable:
+    pt: 'malha fechada não é estável para nenhum valor dos parâmetros: {sig} não tem regime permanente; o teorema do valor final não se aplica'
+    en: 'closed loop not stable for any value of the parameters: {sig} has no steady state; the final value theorem does not apply'
   marginal:
     pt: 'malha fechada marginalmente estável: {sig} não converge (oscila); valor final indefinido'
     en: 'closed loop marginally stable: {sig} does not settle; the final value is undefined'

@@ -137,6 +137,34 @@ def run_text(capsys, *argv, lang="en") -> str:
     return capsys.readouterr().out
 
 
+NEVER_STABLE = [
+    # s^3 + 2 s^2 + K: no s term
+    ["ess", "--G", "K/(s^2(s+2))", "--input", "parabola"],
+    # s^3 + s^2 - 6 s + K: -6 < 0 < 1
+    ["ess", "--G", "K/(s(s-2)(s+3))", "--input", "ramp"],
+    # T s^3 + s^2 + K0 K_I: no s term
+    ["disturbance", "--plant", "K0/(T s + 1)", "--controller", "K_I/s^2"],
+    # s^3 + 5 s^2 - 4 s + 4 (K_P - 5): -4 < 0 < 1
+    ["disturbance", "--plant", "4/((s-2)(s+2)(s+5))", "--controller", "K_P"],
+]
+
+
+@pytest.mark.parametrize("argv", NEVER_STABLE)
+def test_never_stable_loops_get_no_value(capsys, argv):
+    out = run_json(capsys, *argv)
+    assert out["stable"] is False
+    values = ("e_ss", "e_y_ss", "y_ss") if argv[0] == "ess" else ("y_ss",)
+    for key in values:
+        assert out[key] is None and out["reasons"][key]["code"] == "never-stable"
+    assert out["reasons"]["stable"]["code"] == "never-stable"
+    assert "conditions" not in out
+    if "stable_range" in out:  # one parameter: the exact set, empty
+        assert out["stable_range"] == "EmptySet"
+    for lang, words in (("en", "not stable for any value"), ("pt", "nenhum valor")):
+        text = run_text(capsys, *argv, lang=lang)
+        assert words in text and "assuming" not in text and "supondo" not in text
+
+
 @pytest.mark.parametrize("poly, expected, drop_degree", [
     # K != 0: K > 0 and 1 > K; K = 0: s^2 + s + 1, stable
     ("K s^3 + s^2 + s + 1", "0 <= K < 1", 2),

@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import random
+
 import pytest
 import sympy as sp
+from hurwitz_numeric import grid, hurwitz_at, hurwitz_family
+from sympy import Rational
 
 from exgen.engine.disturbance import AMPLITUDE_SYMBOLS, disturbance, large_gain
 from exgen.model.errors import UserError
 from exgen.engine.lti import S as s
+from exgen.engine.stability import Span
 
 K0, T, KP, KI, KD = sp.symbols("K_0 T K_P K_I K_D")
 r, du, dy, dn = (AMPLITUDE_SYMBOLS[k] for k in ("r", "du", "dy", "dn"))
@@ -128,3 +133,34 @@ def test_deterministic():
     a = disturbance(P, (KP * s + KI) / s)
     b = disturbance(P, (KP * s + KI) / s)
     assert str(a.y_ss) == str(b.y_ss) and str(a.Y_Dy) == str(b.Y_Dy)
+
+
+# ---- issue 12: loops no gain stabilises get no steady state (numeric roots as the oracle) -----
+
+
+def test_never_stable_symbolic_loops_have_no_steady_state():
+    rng = random.Random(5)
+    # K0/(T s + 1) with K_I/s^2: T s^3 + s^2 + K0 K_I, no s term (the issue's example)
+    res = disturbance(P, KI / s**2)
+    delta = res.characteristic.as_expr()
+    for _ in range(300):
+        vals = {x: sp.Rational(rng.randint(-50, 50), rng.choice([1, 4])) for x in (T, K0, KI)}
+        if vals[T] != 0:
+            assert not hurwitz_at(delta, s, vals)
+    assert res.stable is False and res.y_ss is None and res.gains is None and res.rejected == ()
+    assert res.reasons["stable"].code == "never-stable" and res.reasons["y_ss"].code == "never-stable"
+    assert "s term" in res.reasons["y_ss"].en and "termo em s" in res.reasons["y_ss"].pt
+    # 4/((s - 2)(s + 2)(s + 5)) with K_P: s^3 + 5 s^2 - 4 s + 4 (K_P - 5): -4 < 0 < 1 for every K_P
+    res = disturbance(4 / ((s - 2) * (s + 2) * (s + 5)), KP)
+    at = hurwitz_family(res.characteristic.as_expr(), s, KP)
+    assert not any(at(k) for k in grid(-100, 100, 4000))
+    assert res.stable is False and res.y_ss is None
+    assert res.stability.stable_set == () and res.stability.never[0] == "opposite-signs"
+
+
+def test_one_parameter_disturbance_loop_has_its_exact_stable_set():
+    # K0 = 2, T = 1, P control: s + 1 + 2 K_P, stable iff K_P > -1/2 (by hand)
+    res = disturbance(2 / (s + 1), KP)
+    assert res.stable is None and res.stability.stable_set == (Span(Rational(-1, 2), sp.oo),)
+    at = hurwitz_family(res.characteristic.as_expr(), s, KP)
+    assert all(at(k) == (k > Rational(-1, 2)) for k in grid(-3, 3, 120) if k != Rational(-1, 2))

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import random
+
 import pytest
 import sympy as sp
+from hurwitz_numeric import grid, hurwitz_at, hurwitz_family
 
 from exgen.model.errors import UserError
 from exgen.engine.lti import (
@@ -283,3 +286,112 @@ def test_numeric_required():
 def test_zero_denominator_expression():
     with pytest.raises(UserError, match="zero denominator"):
         as_tf(sp.Mul(1, sp.Pow(s - s, -1, evaluate=False), evaluate=False))
+
+
+# --------------------------------------------------------------------------------------------
+# issue 12: loops that no parameter value stabilises, signs that depend on the parameters,
+# hidden unstable modes, repeated conditions. Expectations are written by hand or computed
+# from numeric roots (tests/support/hurwitz_numeric.py), never from the engine.
+# --------------------------------------------------------------------------------------------
+
+K, T, K0 = sp.symbols("K T K_0")
+GRID = grid(-50, 50, 2000) + grid(-1, 1, 400)  # exact rationals, fine near 0
+
+
+@pytest.mark.parametrize("G, inp, why", [
+    # s^3 + 2 s^2 + K: no s term, never Hurwitz (the issue's example, e_ss was 2/K)
+    (K / (s**2 * (s + 2)), "parabola", "missing-term"),
+    # s^3 + s^2 - 6 s + K: the coefficients of s^3 and s have opposite signs for every K
+    (K / (s * (s - 2) * (s + 3)), "ramp", "opposite-signs"),
+    # s^3 + 5 s^2 - 4 s + 4 (K - 5) (the disturbance example, as a forward path)
+    (4 * K / ((s - 2) * (s + 2) * (s + 5)), "step", "opposite-signs"),
+])
+def test_never_stable_for_one_parameter(G, inp, why):
+    r = ess(G, input=inp)
+    at = hurwitz_family(r.loop.delta.as_expr(), s, K)
+    assert not any(at(k) for k in GRID)  # numeric: no K on the grid
+    assert r.stable is False and r.stability.verdict == "never-stable"
+    assert r.stability.never[0] == why and r.stability.stable_set == ()
+    assert r.e_ss is None and r.e_y_ss is None and r.y_ss is None
+    for key in ("e_ss", "e_y_ss", "y_ss"):
+        assert r.reasons[key].code == "never-stable"
+    assert r.reasons["stable"].code == "never-stable"
+    assert "not stable for any value" in r.reasons["stable"].en
+    assert "nenhum valor" in r.reasons["stable"].pt
+    assert r.conditions == ()
+
+
+def test_never_stable_with_several_parameters():
+    # K0 K_I / (s^2 (T s + 1)): T s^3 + s^2 + K0 K_I, no s term for any T, K0, K_I
+    KI = sp.Symbol("K_I")
+    r = ess(K0 * KI / (s**2 * (T * s + 1)), input="step")
+    delta = r.loop.delta.as_expr()
+    rng = random.Random(3)
+    for _ in range(300):
+        vals = {x: sp.Rational(rng.randint(-60, 60), rng.choice([1, 2, 7])) for x in (T, K0, KI)}
+        if vals[T] != 0:
+            assert not hurwitz_at(delta, s, vals)
+    assert r.stability.verdict == "never-stable" and r.stability.never[0] == "missing-term"
+    assert r.stability.stable_set is None and r.e_ss is None
+    # T s^2 + s - T K: the coefficients T and -T K... product -T^2 K has no fixed sign: undecided
+    # by the sufficient tests, and indeed stable for T = 1, K = -1 (s^2 + s + 1)
+    r = ess(-T * K / (s * (T * s + 1)), input="step")
+    assert r.stability.verdict == "conditional"
+    assert hurwitz_at(r.loop.delta.as_expr(), s, {T: 1, K: -1})
+
+
+def test_stable_set_of_one_parameter_matches_numeric_roots():
+    """Random loops K G(s) (small integer poles and zeros, some unstable): the engine's verdict
+    and exact stable set against numpy roots on a grid of K."""
+    rng = random.Random(12)
+    seen = {"never-stable": 0, "conditional": 0}
+    for _ in range(60):
+        poles = [rng.choice([0, 0, 1, 2, -1, -2, -3, -5]) for _ in range(rng.randint(2, 3))]
+        zeros = [rng.choice([-1, -4, 2]) for _ in range(rng.randint(0, len(poles) - 1))]
+        G = K * sp.Mul(*[s + z for z in zeros]) / sp.Mul(*[s + p for p in poles])
+        try:
+            r = ess(G, input="step")
+        except UserError:
+            continue
+        st = r.stability
+        seen[st.verdict] += 1
+        delta = r.loop.delta.as_expr()
+        at = hurwitz_family(delta, s, K)
+        numeric = {k: at(k) for k in grid(-40, 40, 320)}
+        if st.verdict == "never-stable":
+            assert not any(numeric.values()), (G, [k for k, v in numeric.items() if v][:3])
+            assert r.e_ss is None
+        else:
+            ends = [e for span in st.stable_set for e in (span.lo, span.hi) if e.is_finite]
+            for k, ok in numeric.items():
+                if any(abs(float(k - e)) < 1e-6 for e in ends):  # the boundary: a root on the axis
+                    continue
+                assert st.stable_set.contains(k) == ok, (G, k)
+    assert seen["never-stable"] >= 5 and seen["conditional"] >= 5, seen
+
+
+def test_never_stable_claims_with_several_parameters_are_sound():
+    """Random loops with a gain K and a symbolic plant pole a or time constant T: whenever the
+    engine says 'never-stable', no random sample of the parameters is Hurwitz (numpy roots)."""
+    a = sp.Symbol("a")
+    rng = random.Random(2024)
+    claims = 0
+    for _ in range(80):
+        fixed = sp.Mul(*[s + rng.choice([0, 0, 1, -2, 3]) for _ in range(rng.randint(0, 2))])
+        slow = rng.choice([s + a, T * s + 1, s**2 + a * s + 1, s**2 + a])
+        num = rng.choice([K, K * (s + 1), K * (s - 1), K * a])
+        try:
+            r = ess(num / (fixed * slow), input="step")
+        except UserError:
+            continue
+        if r.stability.verdict != "never-stable":
+            continue
+        claims += 1
+        delta = r.loop.delta.as_expr()
+        syms = sorted(delta.free_symbols - {s}, key=lambda x: x.name)
+        for _ in range(150):
+            vals = {x: sp.Rational(rng.randint(-80, 80), rng.choice([1, 3, 10])) for x in syms}
+            p = sp.Poly(delta.xreplace(vals), s)
+            if p.degree() == sp.Poly(delta, s).degree():  # generic values: the degree kept
+                assert not hurwitz_at(p.as_expr(), s, {}), (num / (fixed * slow), vals)
+    assert claims >= 10, claims
