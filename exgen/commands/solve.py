@@ -269,6 +269,8 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
     }
     if r.conditions:
         result["conditions"] = [sympy.sstr(c) for c in r.conditions]
+    if r.sign_conditions:
+        result["sign_conditions"] = r.sign_conditions
     unit = {"step": "R = 1/s", "ramp": "R = 1/s^2", "parabola": "R = 1/s^3 (r = t^2/2)"}[input_kind]
     lines = [
         f"G(s) = {sympy.sstr(g)}" + (f",  H(s) = {sympy.sstr(h)}" if h is not None else "")

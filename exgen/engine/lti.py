@@ -29,7 +29,8 @@ Conventions and policies (the answer key relies on them):
   value, a Routh table that is special for every value) the verdict is 'never-stable' and no
   value is given. Otherwise stability cannot be decided: ``stable`` is None, the values are
   given *assuming* the parameters make the loop stable, and the Routh conditions on the
-  parameters are returned instead.
+  parameters are returned instead; an infinite value whose sign depends on the parameters is
+  None ('sign-depends') with the condition for each sign.
 * **Inputs** are unit step R = 1/s, unit ramp R = 1/s^2 and unit parabola r = t^2/2, R = 1/s^3.
 """
 
@@ -65,6 +66,7 @@ __all__ = [
     "system_type",
     "error_constants",
     "final_value",
+    "growth_coefficient",
     "never_stable_why",
     "stability",
     "tidy_conditions",
@@ -725,25 +727,28 @@ def _is_product(e: sympy.Expr) -> bool:
 # --------------------------------------------------------------------------------------------
 
 
-def final_value(sX: TF, known_positive: Iterable[sympy.Expr] = ()) -> tuple[sympy.Expr, str]:
+def final_value(sX: TF, known_positive: Iterable[sympy.Expr] = ()) -> tuple[sympy.Expr | None, str]:
     """lim_{t->oo} x(t) from s X(s), for a signal whose poles other than s = 0 are all in the
     open left half plane (the caller has checked that): (value, 'final-value') when s X(s)
     has no pole at 0, otherwise (+-oo, 'unbounded'): x(t) ~ c t^k / k! with c the leading
-    Laurent coefficient, whose sign gives the sign of the infinity. With symbolic parameters
-    (taken real) the sign is decided from the factors of c: squares are positive, and so are
-    the expressions in `known_positive` (the Routh conditions assumed to hold); when it cannot
-    be decided the value is ``oo*sign(c)``."""
+    Laurent coefficient (`growth_coefficient`), whose sign gives the sign of the infinity.
+    With symbolic parameters (taken real) the sign is decided from the factors of c: squares
+    are positive, and so are the expressions in `known_positive` (the Routh conditions assumed
+    to hold); when it cannot be decided: (None, 'sign-depends')."""
     m = sX.order_at_zero()
     if m < 0:
         return sympy.Integer(0), "final-value"
-    c = sX.leading_at_zero()
     if m == 0:
-        return _simplify(c), "final-value"
-    c = _simplify(c)
-    sg = _sign_of(c, list(known_positive))
+        return _simplify(sX.leading_at_zero()), "final-value"
+    sg = _sign_of(growth_coefficient(sX), list(known_positive))
     if sg is None:
-        return oo * sympy.sign(c), "unbounded"
+        return None, "sign-depends"
     return (oo if sg > 0 else -oo), "unbounded"
+
+
+def growth_coefficient(sX: TF) -> sympy.Expr:
+    """c in s X(s) ~ c / s^k near s = 0 (x(t) ~ c t^k / k!), simplified."""
+    return _simplify(sX.leading_at_zero())
 
 
 def _sign_of(c: sympy.Expr, known: list) -> int | None:
@@ -789,9 +794,15 @@ class EssResult:
     `e_ss` is the limit of e = r - z (unit input r), `e_y_ss` that of e^ = r^ - y with
     r = F r^ (unit r^), `y_ss` that of y for unit r^. Each is an exact value, ``oo``/``-oo``
     (stable loop, signal growing without bound) or None (no limit: unstable or marginal loop,
-    never stable for any parameter value, unstable prefilter); `reasons[name]` says why (keys
-    'stable', 'e_ss', 'e_y_ss', 'y_ss'). `stable` is None for symbolic parameters: the values
-    then assume stability and `conditions` are the Routh conditions for it."""
+    never stable for any parameter value, unstable prefilter, or an unbounded growth whose sign
+    depends on the parameters); `reasons[name]` says why (keys 'stable', 'e_ss', 'e_y_ss',
+    'y_ss'). `stable` is None for symbolic parameters: the values then assume stability and
+    `conditions` are the Routh conditions for it.
+
+    `sign_conditions[name]` = {"oo": condition, "-oo": condition} for a value left None
+    because its infinity has a sign that depends on the parameters (reason 'sign-depends'):
+    with one parameter K the exact sets of K (within the stable set) as "K ∈ (0, oo)", else
+    "c > 0" / "c < 0" for the growth coefficient c."""
 
     input: str
     type: int
@@ -805,6 +816,7 @@ class EssResult:
     reasons: dict
     loop: Loop = field(repr=False)
     stability: Stability = field(repr=False)
+    sign_conditions: dict = field(default_factory=dict)
 
     @property
     def conditions(self) -> tuple:
@@ -875,11 +887,11 @@ def _stability_reason(st: Stability) -> Reason:
     return _reason("stability", "conditional", "conditional")
 
 
-def _value_reason(name: str, code: str, value, kind: str, st: Stability) -> Reason:
+def _value_reason(name: str, code: str, value, kind: str, st: Stability, **more) -> Reason:
     signal = _texts()["signals"][name]
     assume = _texts()["assume"] if st.stable is None else ""
     return _reason("values", code, code, sig=signal, X=signal["X"], value=value, inp=_texts()["inputs"][kind],
-                   assume=assume)
+                   assume=more.pop("assume", assume), **more)
 
 
 def _prefilter_ok(F: TF) -> bool | None:
@@ -901,6 +913,35 @@ def _prefilter_ok(F: TF) -> bool | None:
     return routh.is_hurwitz_coeffs(list(coeffs))
 
 
+def _infinity_sign(sX: TF, st: Stability) -> tuple:
+    """(value, code, conditions, texts) for a signal growing without bound whose sign
+    `final_value` could not decide. With one parameter the exact sets of K (inside the stable
+    set) where the growth coefficient c is positive and negative decide it when one of them is
+    empty; otherwise the value is None ('sign-depends'), `conditions` = {"oo": ..., "-oo": ...}
+    in the grader's syntax ("K ∈ (0, oo)", or "c > 0" / "c < 0" with several parameters) and
+    `texts` the same as a reader sees them ({"pos": {pt, en}, "neg": {pt, en}})."""
+    from grader.text import format_human, format_set
+
+    c = growth_coefficient(sX)
+    if st.stable_set is not None:
+        from exgen.engine.stability import set_from_condition
+
+        K = st.params[0]
+        pos = st.stable_set.intersection(set_from_condition([c], K, "all-positive"))
+        neg = st.stable_set.intersection(set_from_condition([-c], K, "all-positive"))
+        if neg.is_empty:
+            return oo, "unbounded", None, {}
+        if pos.is_empty:
+            return -oo, "unbounded", None, {}
+        cond = {"oo": f"{K} ∈ {format_set(pos)}", "-oo": f"{K} ∈ {format_set(neg)}"}
+        human = {key: {lang: format_human(x, lang, variable=K.name) for lang in ("pt", "en")}
+                 for key, x in (("pos", pos), ("neg", neg))}
+        return None, "sign-depends", cond, human
+    c = sympy.factor(c)
+    cond = {"oo": sympy.sstr(sympy.StrictGreaterThan(c, 0)), "-oo": sympy.sstr(sympy.StrictLessThan(c, 0))}
+    return None, "sign-depends", cond, {"pos": cond["oo"], "neg": cond["-oo"]}
+
+
 def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
     """Steady-state analysis of the loop of the notes for a unit `input`.
 
@@ -920,12 +961,14 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
     st = stability(lp.delta)
     reasons: dict[str, Reason] = {"stable": _stability_reason(st)}
     values: dict[str, Any] = {}
+    signs: dict = {}
     f_ok = _prefilter_ok(lp.F)
     # with symbolic parameters, the signs the Routh conditions fix (single branch only)
     known = []
     if st.verdict == "conditional" and st.mirror is None:
         known = [c.lhs - c.rhs for c in st.conditions if isinstance(c, sympy.StrictGreaterThan)]
     for name, T in (("e_ss", lp.E_R), ("e_y_ss", lp.Ehat_Rhat), ("y_ss", lp.Y_Rhat)):
+        sX = (T * Rk).shift(1)
         if st.verdict in ("unstable", "marginal", "never-stable"):
             values[name] = None
             reasons[name] = _value_reason(name, st.verdict, None, input, st)
@@ -934,10 +977,16 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
             values[name] = None
             reasons[name] = _value_reason(name, "prefilter", None, input, st)
             continue
-        sX = (T * Rk).shift(1)
         v, code = final_value(sX, known)
+        extra = {}
+        if code == "sign-depends":
+            v, code, cond, extra = _infinity_sign(sX, st)
+            if cond is not None:
+                signs[name] = cond
+                if st.stable_set is not None:
+                    extra["assume"] = ""  # the sets lie inside the stable set
         values[name] = v
-        reasons[name] = _value_reason(name, code, v, input, st)
+        reasons[name] = _value_reason(name, code, v, input, st, **extra)
     return EssResult(
         input=input,
         type=typ,
@@ -951,4 +1000,5 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
         reasons=reasons,
         loop=lp,
         stability=st,
+        sign_conditions=signs,
     )

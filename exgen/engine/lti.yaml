@@ -73,6 +73,9 @@ values:
   unstable:
     pt: 'malha fechada instável: {sig} não converge (ilimitado); o teorema do valor final não se aplica'
     en: 'closed loop unstable: {sig} is unbounded; the final value theorem does not apply'
+  sign-depends:
+    pt: '{sig} cresce sem limite para {inp} (s·{X} tem polo em s = 0), com sinal que depende dos parâmetros: +∞ para {pos}, −∞ para {neg}{assume}'
+    en: '{sig} grows without bound for a {inp} (s·{X} has a pole at s = 0), with a sign that depends on the parameters: +∞ for {pos}, −∞ for {neg}{assume}'
   never-stable:
     pt: 'malha fechada não é estável para nenhum valor dos parâmetros: {sig} não tem regime permanente; o teorema do valor final não se aplica'
     en: 'closed loop not stable for any value of the parameters: {sig} has no steady state; the final value theorem does not apply'

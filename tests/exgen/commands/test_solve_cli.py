@@ -137,6 +137,14 @@ def run_text(capsys, *argv, lang="en") -> str:
     return capsys.readouterr().out
 
 
+def run_cli(*argv):
+    """A subprocess run: exit code, stdout, stderr (a traceback would show in stderr)."""
+    proc = subprocess.run([sys.executable, "-m", "exgen.cli", "solve", *argv],
+                          capture_output=True, text=True, timeout=120)
+    assert "Traceback" not in proc.stderr, proc.stderr
+    return proc.returncode, proc.stdout, proc.stderr
+
+
 NEVER_STABLE = [
     # s^3 + 2 s^2 + K: no s term
     ["ess", "--G", "K/(s^2(s+2))", "--input", "parabola"],
@@ -163,6 +171,27 @@ def test_never_stable_loops_get_no_value(capsys, argv):
     for lang, words in (("en", "not stable for any value"), ("pt", "nenhum valor")):
         text = run_text(capsys, *argv, lang=lang)
         assert words in text and "assuming" not in text and "supondo" not in text
+
+
+@pytest.mark.parametrize("argv, key, pos, neg", [
+    # Y/R = K/(s + 1 + K), stable iff K > -1; y ~ K/(1 + K) t
+    (["ess", "--G", "K/(s+1)", "--input", "ramp"], "y_ss", "K > 0", "-1 < K < 0"),
+    # F = 1/s and a step: the same y(t)
+    (["ess", "--G", "K/(s+1)", "--F", "1/s", "--input", "step"], "y_ss", "K > 0", "-1 < K < 0"),
+])
+def test_sign_that_depends_on_the_parameter_is_null_with_both_conditions(capsys, argv, key, pos, neg):
+    code, stdout, stderr = run_cli(*argv, "--json")
+    assert code == 0, stderr
+    out = json.loads(stdout)
+    assert out[key] is None and out["reasons"][key]["code"] == "sign-depends"
+    cond = out["sign_conditions"][key]
+    assert parse_set(cond["oo"], variable="K") == parse_set(pos, variable="K")
+    assert parse_set(cond["-oo"], variable="K") == parse_set(neg, variable="K")
+    assert parse_set(out["stable_range"], variable="K") == parse_set("K > -1", variable="K")
+    en = run_text(capsys, *argv)
+    assert "+∞ for K ∈ (0, ∞), −∞ for K ∈ (-1, 0)" in en
+    pt = run_text(capsys, *argv, lang="pt")
+    assert "+∞ para K ∈ (0; ∞), −∞ para K ∈ (-1; 0)" in pt
 
 
 @pytest.mark.parametrize("poly, expected, drop_degree", [

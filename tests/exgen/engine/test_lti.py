@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import random
 
+import numpy as np
 import pytest
 import sympy as sp
 from hurwitz_numeric import grid, hurwitz_at, hurwitz_family
@@ -395,3 +396,46 @@ def test_never_stable_claims_with_several_parameters_are_sound():
             if p.degree() == sp.Poly(delta, s).degree():  # generic values: the degree kept
                 assert not hurwitz_at(p.as_expr(), s, {}), (num / (fixed * slow), vals)
     assert claims >= 10, claims
+
+
+
+def test_infinite_value_with_a_parameter_dependent_sign_is_none_with_both_conditions():
+    # Y/R = K/(s + 1 + K), stable iff K > -1; for a unit ramp y ~ K/(1 + K) t: +oo for K > 0,
+    # -oo for -1 < K < 0 (by hand); e = r - y ~ t/(1 + K) > 0: +oo
+    r = ess(K / (s + 1), input="ramp")
+    assert r.y_ss is None and r.reasons["y_ss"].code == "sign-depends"
+    assert r.sign_conditions["y_ss"] == {"oo": "K ∈ (0, oo)", "-oo": "K ∈ (-1, 0)"}
+    assert r.e_ss == oo and r.e_y_ss == oo
+    assert "+∞ for K ∈ (0, ∞), −∞ for K ∈ (-1, 0)" in r.reasons["y_ss"].en
+    assert "+∞ para K ∈ (0; ∞), −∞ para K ∈ (-1; 0)" in r.reasons["y_ss"].pt
+    # F = 1/s and a step: the same y; r^ - y ~ (1 - K/(1 + K)) ... = t/(1 + K) - ... by hand:
+    # s E^ = 1 - K/(s (s + 1 + K)) ~ -K/(1 + K) / s: +oo for -1 < K < 0, -oo for K > 0
+    r = ess(K / (s + 1), F=1 / s, input="step")
+    assert r.y_ss is None and r.e_y_ss is None
+    assert r.sign_conditions["e_y_ss"] == {"oo": "K ∈ (-1, 0)", "-oo": "K ∈ (0, oo)"}
+    assert r.e_ss == 1 / (K + 1)
+
+
+def test_sign_dependent_infinity_agrees_with_simulation():
+    """The slope of y(t) for a unit ramp into K/(s + 1) (simulated with scipy): positive for
+    K = 2 and 1/2, negative for K = -1/2 and -9/10, as the sign conditions say."""
+    from scipy import signal
+
+    cond = ess(K / (s + 1), input="ramp").sign_conditions["y_ss"]
+    from grader.parse import parse_set
+
+    pos, neg = parse_set(cond["oo"], variable="K"), parse_set(cond["-oo"], variable="K")
+    t = np.linspace(0, 200, 20001)
+    for k in (2.0, 0.5, -0.5, -0.9):
+        _t, y, _x = signal.lsim(([k], [1.0, 1.0 + k]), U=t, T=t)
+        slope = (y[-1] - y[-2001]) / (t[-1] - t[-2001])
+        kk = sp.nsimplify(k)
+        assert (slope > 0) == pos.contains(kk) and (slope < 0) == neg.contains(kk), (k, slope)
+
+
+def test_sign_conditions_with_several_parameters_are_relations():
+    # Delta = T s^2 + (T + 1) s + 1 + K T: both branches possible, so the sign of e ~ t/(1 + K T)
+    # is not fixed: +oo for 1/(K T + 1) > 0, -oo for < 0
+    r = ess(K * T / ((s + 1) * (T * s + 1)), input="ramp")
+    assert r.e_ss is None and r.reasons["e_ss"].code == "sign-depends"
+    assert r.sign_conditions["e_ss"] == {"oo": "1/(K*T + 1) > 0", "-oo": "1/(K*T + 1) < 0"}

@@ -37,6 +37,7 @@ from exgen.engine.disturbance import disturbance, large_gain
 from exgen.model.errors import UserError
 from exgen.engine.lti import S as s
 from exgen.engine.lti import ess
+from grader.parse import parse_set
 
 N_FAST = 300
 N_SLOW = 5000
@@ -235,6 +236,12 @@ def test_ess_symbolic_gain_vs_oracle():
             kk = sp.Rational(k.numerator, k.denominator)
             for key in ("e_ss", "e_y_ss", "y_ss"):
                 a = getattr(r, key)
+                if a is None and r.reasons[key].code == "sign-depends":
+                    # the sign of the infinity depends on K: K must lie in the oracle's sign's set
+                    want = "oo" if o[key] == INF else "-oo" if o[key] == -INF else None
+                    if want is None or not parse_set(r.sign_conditions[key][want], variable="K").contains(kk):
+                        bad.append((key, g, h, f, inp, k, r.sign_conditions[key], o[key]))
+                    continue
                 if a is not None and a.free_symbols:
                     a = a.subs(K, kk)
                     if a.has(sp.sign):
