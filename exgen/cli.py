@@ -18,6 +18,13 @@ class _OneLineParser(argparse.ArgumentParser):
     def error(self, message: str):  # noqa: D401 - argparse API
         raise UserError(f"{self.prog}: {message} (see --help)")
 
+    def _parse_optional(self, arg_string):
+        # every option of exgen is long (--name) but -h: a value that starts with one minus sign
+        # ("-s^3 - 2s + 4", "-K/(s+1)") is a value, not an unknown option
+        if arg_string[:1] == "-" and arg_string[:2] != "--" and arg_string not in self._option_string_actions:
+            return None
+        return super()._parse_optional(arg_string)
+
 
 def _add_common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object (the contract of DESIGN.md)")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import json
+import re
 from pathlib import Path
 from typing import Any, Callable
 
@@ -106,14 +107,29 @@ def _verdict_word(counts, lang: str) -> str:
     return _w("stable" if counts.stable else "marginal" if counts.marginal else "unstable", lang)
 
 
+_EQUALS_ZERO = re.compile(r"^(?P<poly>[^=]*)=\s*0\s*$")
+
+
+def _polynomial_text(text: str) -> str:
+    """The polynomial of "p(s)" or of the equation "p(s) = 0" (the notes write it so)."""
+    m = _EQUALS_ZERO.match(text)
+    return m.group("poly") if m else text
+
+
 def solve_routh(poly_text: str, param: str | None = None, var: str = "s", lang: str = "en") -> tuple[dict, str]:
     from exgen.engine.routh import routh_table
 
     s = Symbol(var)
-    expr = parse_input(poly_text, "POLY", lang=lang)
+    expr = parse_input(_polynomial_text(poly_text), "POLY", lang=lang)
     names = _free_names(expr)
     allowed = {var} | ({param} if param else set())
     extra = [n for n in names if n not in allowed]
+    if extra and var not in names:
+        # no variable at all: the symbol found is the variable under another name
+        raise UserError(
+            f"POLY: the variable {var} does not appear (found {', '.join(extra)}): "
+            + (f"give --var {extra[0]} if {extra[0]} is the variable" if len(extra) == 1 else
+               "give --var NAME for the variable" + ("" if param else " and --param NAME for the parameter")))
     if extra:
         if param:
             raise UserError(f"POLY: unexpected symbol(s) {', '.join(extra)}: only {var} and the parameter {param} may appear")
@@ -271,6 +287,9 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
         result["conditions"] = [sympy.sstr(c) for c in r.conditions]
     if r.sign_conditions:
         result["sign_conditions"] = r.sign_conditions
+    if r.hidden is not None:
+        result["hidden_modes"] = format_value(r.hidden)
+        result["input_output"] = {k: _value(v) for k, v in r.input_output.items()}
     unit = {"step": "R = 1/s", "ramp": "R = 1/s^2", "parabola": "R = 1/s^3 (r = t^2/2)"}[input_kind]
     lines = [
         f"G(s) = {sympy.sstr(g)}" + (f",  H(s) = {sympy.sstr(h)}" if h is not None else "")
@@ -281,16 +300,25 @@ def solve_ess(G: str, H: str | None, F: str | None, input_kind: str, lang: str =
         f"Z/R = {result['Z_R']}",
         f"E/R = {result['E_R']}   (E = R - Z)",
         f"Ê/R̂ = {result['Ehat_Rhat']}   (Ê = R̂ - Y, R = F·R̂)",
-        f"{_w('stable_loop', lang)}: {r.stable if r.stable is not None else '?'}  ({r.reasons['stable'].text(lang)})",
+        f"{_w('stable_loop', lang)}: {_yes_no(r.stable, lang)}  ({r.reasons['stable'].text(lang)})",
         *_stability_lines(result, lang),
         f"{_w('type_HG', lang)}: {r.type};  Kp = {result['Kp']},  Kv = {result['Kv']},  Ka = {result['Ka']}",
-        f"{_w('limit', lang)}: e_ss = lim s·E(s)·R(s) (s → 0) = {result['e_ss']}",
-        f"ê_ss = {result['e_y_ss']},  y_ss = {result['y_ss']}",
+        f"{_w('limit', lang)}: e_ss = lim s·E(s)·R(s) (s → 0) = {_shown(result['e_ss'], lang)}",
+        f"ê_ss = {_shown(result['e_y_ss'], lang)},  y_ss = {_shown(result['y_ss'], lang)}",
     ]
     for key in ("e_ss", "e_y_ss", "y_ss"):
         if key in r.reasons and getattr(r, key) is None:
             lines.append(f"  {key}: {r.reasons[key].text(lang)}")
     return result, "\n".join(lines)
+
+
+def _yes_no(flag: bool | None, lang: str) -> str:
+    return _w("depends" if flag is None else "word_yes" if flag else "word_no", lang)
+
+
+def _shown(value: str | None, lang: str) -> str:
+    """A value of the report, or the words for no value (the reason follows)."""
+    return value if value is not None else _w("no_value", lang)
 
 
 def _stability_json(st) -> dict:
@@ -328,7 +356,9 @@ def solve_pd(plant: str, zeta: str | None, wn: str | None, KP: str | None, KD: s
 
     p = parse_input(plant, "--plant", names={"s"}, lang=lang)
     if zeta is not None and wn is not None and KP is None and KD is None:
-        d = pd_design(parse_input(zeta, "--zeta", lang=lang), parse_input(wn, "--wn", lang=lang), p)
+        # a specification that needs a negative gain is answered, with a warning
+        d = pd_design(parse_input(zeta, "--zeta", lang=lang), parse_input(wn, "--wn", lang=lang), p,
+                      allow_negative=True)
     elif KP is not None and KD is not None and zeta is None and wn is None:
         d = pd_from_gains(parse_input(KP, "--KP", lang=lang), parse_input(KD, "--KD", lang=lang), p)
     else:
@@ -341,13 +371,14 @@ def solve_pd(plant: str, zeta: str | None, wn: str | None, KP: str | None, KD: s
         "characteristic": format_value(d.characteristic),
         "T": format_value(d.T),
         "warnings": [w.text(lang) for w in d.warnings],
+        "warning_codes": [w.code for w in d.warnings],
     }
     lines = [
         f"P(s) = {sympy.sstr(p)},  K(s) = K_P + K_D s",
         f"{_w('characteristic', lang)}: {result['characteristic']}  =  s^2 + 2ζωn s + ωn^2",
         f"ζ = {result['zeta']},  ωn = {result['wn']}",
         f"K_P = {result['KP']},  K_D = {result['KD']}",
-        f"{_w('zero', lang)}: s = {result['zero']}",
+        f"{_w('zero', lang)}: " + (f"s = {result['zero']}" if result["zero"] is not None else _w("none", lang)),
         f"{_w('poles', lang)}: {', '.join(result['poles'])}",
         f"T(s) = {result['T']}  (α = {result['alpha']})",
         *result["warnings"],
@@ -386,7 +417,7 @@ def solve_disturbance(plant: str, controller: str, amplitudes: dict[str, str | N
         f"Y/Du = {result['Y_Du']}",
         f"Y/Dy = {result['Y_Dy']}",
         f"Y/Dn = {result['Y_Dn']}",
-        f"y_ss = {result['y_ss']}",
+        f"y_ss = {_shown(result['y_ss'], lang)}",
         *([f"  ({d.reasons['y_ss'].text(lang)})"] if "y_ss" in d.reasons else []),
         f"{_w('rejected', lang)}: {', '.join(d.rejected) if d.rejected else _w('none', lang)}",
         *_stability_lines(result, lang),

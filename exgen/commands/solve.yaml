@@ -86,6 +86,18 @@ none:
 assumed:
   en: stability conditions assumed
   pt: condições de estabilidade supostas
+no_value:
+  en: no value (see below)
+  pt: sem valor (ver abaixo)
+word_yes:
+  en: 'yes'
+  pt: sim
+word_no:
+  en: 'no'
+  pt: não
+depends:
+  en: depends on the parameters
+  pt: depende dos parâmetros
 stable_for:
   en: Closed loop stable for
   pt: Malha fechada estável para

@@ -31,6 +31,9 @@ Conventions and policies (the answer key relies on them):
   given *assuming* the parameters make the loop stable, and the Routh conditions on the
   parameters are returned instead; an infinite value whose sign depends on the parameters is
   None ('sign-depends') with the condition for each sign.
+* **Hidden modes**: a numeric loop whose only unstable (or axis) modes cancel between G and H
+  is internally unstable (marginal): no value, and the reasons say which factor cancels and what
+  the (stable) transfer function from the input alone would give.
 * **Inputs** are unit step R = 1/s, unit ramp R = 1/s^2 and unit parabola r = t^2/2, R = 1/s^3.
 """
 
@@ -668,9 +671,10 @@ def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
     that are (up to sign and a numeric constant) earlier condition expressions, or squares,
     have a known sign and are dropped, so that (4K - 30)/5 > 0 becomes 2K - 15 > 0 and
     (a b - c)/a > 0 after a > 0 becomes a b - c > 0. Entries that are positive numbers are
-    omitted; equivalent to the plain list of ``c > 0`` under the stated order."""
+    omitted, and so are repeats of a condition already listed (K/2 > 0 after K > 0);
+    equivalent to the plain list of ``c > 0`` under the stated order."""
     known: list[sympy.Expr] = []
-    out = []
+    out: list = []
     for c in column:
         c = sympy.factor(sympy.sympify(c))
         if not c.free_symbols:
@@ -702,7 +706,8 @@ def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
         else:
             rel = sympy.StrictGreaterThan(c, 0)
             known.append(sympy.expand(c))
-        out.append(rel)
+        if rel not in out:
+            out.append(rel)
     return tuple(out)
 
 
@@ -802,7 +807,11 @@ class EssResult:
     `sign_conditions[name]` = {"oo": condition, "-oo": condition} for a value left None
     because its infinity has a sign that depends on the parameters (reason 'sign-depends'):
     with one parameter K the exact sets of K (within the stable set) as "K ∈ (0, oo)", else
-    "c > 0" / "c < 0" for the growth coefficient c."""
+    "c > 0" / "c < 0" for the growth coefficient c. `hidden` is the product of the factors of
+    the characteristic polynomial that cancel between G and H and are not in the open left half
+    plane (a numeric loop that is internally unstable or marginal), None when there is none;
+    `input_output[name]` is then what the transfer function from r alone would give (its poles
+    being stable): not a steady state of the loop."""
 
     input: str
     type: int
@@ -817,6 +826,8 @@ class EssResult:
     loop: Loop = field(repr=False)
     stability: Stability = field(repr=False)
     sign_conditions: dict = field(default_factory=dict)
+    hidden: sympy.Expr | None = None
+    input_output: dict = field(default_factory=dict)
 
     @property
     def conditions(self) -> tuple:
@@ -877,7 +888,10 @@ def never_stable_why(st: Stability) -> dict:
     return {lang: texts[lang].format(**values) for lang in ("pt", "en")}
 
 
-def _stability_reason(st: Stability) -> Reason:
+def _stability_reason(st: Stability, hidden: sympy.Expr | None = None) -> Reason:
+    if hidden is not None:
+        return _reason("stability", f"{st.verdict}-hidden", st.verdict, jw=st.jw, rhp=st.rhp,
+                       modes=sympy.sstr(hidden))
     if st.verdict == "unstable" and st.rhp is None:
         return _reason("stability", "unstable-sign", "unstable")
     if st.verdict == "never-stable":
@@ -911,6 +925,23 @@ def _prefilter_ok(F: TF) -> bool | None:
     # the coefficients are rational with a nonzero leading one and degree >= 1: is_hurwitz
     # would rebuild exactly this list (through an expression); test it directly
     return routh.is_hurwitz_coeffs(list(coeffs))
+
+
+def _hidden_modes(lp: Loop) -> sympy.Expr | None:
+    """For a numeric loop: the factors of Delta that cancel between G and H (Delta = c (den L +
+    num L), c the common factor of num(G) num(H) and den(G) den(H)) and are not all in the open
+    LHP, factored; None when there is none or when 1 + HG itself is not stable (then the
+    visible loop is unstable anyway)."""
+    from exgen.engine import routh
+
+    visible = lp.E_R.den  # den L + num L up to a constant (num L, den L coprime)
+    q, rem = lp.delta.set_domain(sympy.QQ).div(visible.set_domain(sympy.QQ))
+    if not rem.is_zero or q.degree() < 1 or not routh.is_hurwitz_coeffs(visible.all_coeffs()):
+        return None
+    bad = [(f, m) for f, m in q.factor_list()[1] if not routh.is_hurwitz_coeffs(f.all_coeffs())]
+    if not bad:
+        return None
+    return sympy.Mul(*[display_poly(f) ** m for f, m in bad])
 
 
 def _infinity_sign(sX: TF, st: Stability) -> tuple:
@@ -959,9 +990,11 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
     Rk = _input_tf(input, s)
     typ, Kp, Kv, Ka = error_constants(lp.L)
     st = stability(lp.delta)
-    reasons: dict[str, Reason] = {"stable": _stability_reason(st)}
+    hidden = _hidden_modes(lp) if st.verdict in ("unstable", "marginal") else None
+    reasons: dict[str, Reason] = {"stable": _stability_reason(st, hidden)}
     values: dict[str, Any] = {}
     signs: dict = {}
+    io: dict = {}
     f_ok = _prefilter_ok(lp.F)
     # with symbolic parameters, the signs the Routh conditions fix (single branch only)
     known = []
@@ -971,7 +1004,13 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
         sX = (T * Rk).shift(1)
         if st.verdict in ("unstable", "marginal", "never-stable"):
             values[name] = None
-            reasons[name] = _value_reason(name, st.verdict, None, input, st)
+            if hidden is not None and (name == "e_ss" or f_ok):
+                # the transfer function from r alone has stable poles: what it would give
+                io[name] = final_value(sX)[0]
+                reasons[name] = _value_reason(name, f"{st.verdict}-hidden", io[name], input, st,
+                                              modes=sympy.sstr(hidden))
+            else:
+                reasons[name] = _value_reason(name, st.verdict, None, input, st)
             continue
         if name != "e_ss" and f_ok is False:
             values[name] = None
@@ -1001,4 +1040,6 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
         loop=lp,
         stability=st,
         sign_conditions=signs,
+        hidden=hidden,
+        input_output=io,
     )

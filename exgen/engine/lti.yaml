@@ -41,6 +41,12 @@ stability:
   never-stable:
     pt: 'malha fechada não é estável para nenhum valor dos parâmetros: {why}'
     en: 'closed loop not stable for any value of the parameters: {why}'
+  unstable-hidden:
+    pt: 'malha fechada internamente instável ({rhp} polo(s) no semiplano direito, {jw} no eixo imaginário): o(s) modo(s) de {modes} = 0 se cancela(m) entre G e H (modo oculto), embora 1 + HG sozinho seja estável'
+    en: 'closed loop internally unstable ({rhp} pole(s) in the right half plane, {jw} on the imaginary axis): the mode(s) of {modes} = 0 cancel between G and H (a hidden mode), although 1 + HG alone is stable'
+  marginal-hidden:
+    pt: 'malha fechada internamente marginalmente estável ({jw} polo(s) simples no eixo imaginário): o(s) modo(s) de {modes} = 0 se cancela(m) entre G e H (modo oculto), embora 1 + HG sozinho seja estável'
+    en: 'closed loop internally marginally stable ({jw} simple pole(s) on the imaginary axis): the mode(s) of {modes} = 0 cancel between G and H (a hidden mode), although 1 + HG alone is stable'
   conditional:
     pt: 'parâmetros simbólicos: estabilidade depende das condições de Routh; valores supõem malha estável'
     en: 'symbolic parameters: stability depends on the Routh conditions; values assume a stable loop'
@@ -79,6 +85,12 @@ values:
   never-stable:
     pt: 'malha fechada não é estável para nenhum valor dos parâmetros: {sig} não tem regime permanente; o teorema do valor final não se aplica'
     en: 'closed loop not stable for any value of the parameters: {sig} has no steady state; the final value theorem does not apply'
+  unstable-hidden:
+    pt: 'malha internamente instável: o modo oculto de {modes} = 0 cresce a partir de qualquer condição inicial ou perturbação, então {sig} não tem regime permanente; só a função de transferência da entrada (de polos estáveis) daria lim s→0 s·{X} = {value}'
+    en: 'internally unstable loop: the hidden mode of {modes} = 0 grows from any initial condition or disturbance, so {sig} has no steady state; the transfer function from the input alone (stable poles) would give lim s→0 s·{X} = {value}'
+  marginal-hidden:
+    pt: 'malha internamente marginalmente estável: o modo oculto de {modes} = 0 não decai, então {sig} não converge; só a função de transferência da entrada (de polos estáveis) daria lim s→0 s·{X} = {value}'
+    en: 'internally marginally stable loop: the hidden mode of {modes} = 0 does not decay, so {sig} does not settle; the transfer function from the input alone (stable poles) would give lim s→0 s·{X} = {value}'
   marginal:
     pt: 'malha fechada marginalmente estável: {sig} não converge (oscila); valor final indefinido'
     en: 'closed loop marginally stable: {sig} does not settle; the final value is undefined'

@@ -170,7 +170,7 @@ def test_never_stable_loops_get_no_value(capsys, argv):
         assert out["stable_range"] == "EmptySet"
     for lang, words in (("en", "not stable for any value"), ("pt", "nenhum valor")):
         text = run_text(capsys, *argv, lang=lang)
-        assert words in text and "assuming" not in text and "supondo" not in text
+        assert words in text and "None" not in text and "assuming" not in text and "supondo" not in text
 
 
 @pytest.mark.parametrize("argv, key, pos, neg", [
@@ -189,9 +189,9 @@ def test_sign_that_depends_on_the_parameter_is_null_with_both_conditions(capsys,
     assert parse_set(cond["-oo"], variable="K") == parse_set(neg, variable="K")
     assert parse_set(out["stable_range"], variable="K") == parse_set("K > -1", variable="K")
     en = run_text(capsys, *argv)
-    assert "+∞ for K ∈ (0, ∞), −∞ for K ∈ (-1, 0)" in en
+    assert "+∞ for K ∈ (0, ∞), −∞ for K ∈ (-1, 0)" in en and "None" not in en
     pt = run_text(capsys, *argv, lang="pt")
-    assert "+∞ para K ∈ (0; ∞), −∞ para K ∈ (-1; 0)" in pt
+    assert "+∞ para K ∈ (0; ∞), −∞ para K ∈ (-1; 0)" in pt and "sem valor" in pt
 
 
 @pytest.mark.parametrize("poly, expected, drop_degree", [
@@ -212,3 +212,81 @@ def test_routh_range_includes_degree_drop_points(capsys, poly, expected, drop_de
     assert "the degree drops to 2: p(s) = s**2 + s + 1" in en and "K = 0 is in the set." in en
     pt = run_text(capsys, "routh", poly, "--param", "K", lang="pt")
     assert "o grau cai para 2: p(s) = s**2 + s + 1" in pt and "K = 0 pertence ao conjunto." in pt
+
+
+def test_conditions_are_not_repeated(capsys):
+    # s^3 + 2 s^2 + K s + K: first column 1, 2, K/2, K: the single condition K > 0
+    out = run_json(capsys, "ess", "--G", "K(s+1)/(s^2(s+2))", "--input", "step")
+    assert out["conditions"] == ["K > 0"]
+    assert parse_set(out["stable_range"], variable="K") == parse_set("K > 0", variable="K")
+
+
+def test_unstable_loop_text_has_no_None(capsys):
+    for lang, words in (("en", "no value"), ("pt", "sem valor")):
+        text = run_text(capsys, "ess", "--G", "1/(s-2)", "--input", "step", lang=lang)
+        assert "None" not in text and words in text
+        text = run_text(capsys, "disturbance", "--plant", "1/(s-2)", "--controller", "1", lang=lang)
+        assert "None" not in text and words in text
+
+
+def test_hidden_unstable_cancellation_is_internally_unstable(capsys):
+    argv = ["ess", "--G", "(s-1)/((s+1)(s+2))", "--H", "1/(s-1)", "--input", "step"]
+    out = run_json(capsys, *argv)
+    # Delta = (s - 1)(s^2 + 3 s + 3): unstable; E/R = (s + 1)(s + 2)/(s^2 + 3 s + 3): E/R(0) = 2/3
+    assert out["stable"] is False and out["e_ss"] is None
+    assert parse_expr(out["hidden_modes"], names={"s"}) == parse_expr("s - 1", names={"s"})
+    assert out["input_output"]["e_ss"] == "2/3"
+    assert out["reasons"]["e_ss"]["code"] == "unstable-hidden"
+    en = run_text(capsys, *argv)
+    assert "internally unstable" in en and "hidden mode" in en and "unbounded" not in en
+    pt = run_text(capsys, *argv, lang="pt")
+    assert "internamente instável" in pt and "modo oculto" in pt
+
+
+def test_pd_gives_negative_gains_with_a_warning(capsys):
+    import numpy as np
+
+    out = run_json(capsys, "pd", "--plant", "1/(s^2+s)", "--zeta", "1/10", "--wn", "2")
+    # K_P = wn^2 = 4, K_D = 2 zeta wn - 1 = -3/5
+    assert (out["KP"], out["KD"]) == ("4", "-3/5")
+    assert out["warning_codes"] == ["negative-gain"]
+    roots = np.roots([1, 1 + float(parse_expr(out["KD"])), float(parse_expr(out["KP"]))])
+    assert abs(roots[0]) == pytest.approx(2) and -roots[0].real / abs(roots[0]) == pytest.approx(0.1)
+    assert "negative gain" in run_text(capsys, "pd", "--plant", "1/(s^2+s)", "--zeta", "1/10", "--wn", "2")
+    assert "ganho negativo" in run_text(capsys, "pd", "--plant", "1/(s^2+s)", "--zeta", "1/10", "--wn", "2",
+                                        lang="pt")
+
+
+def test_expressions_that_start_with_a_minus_sign(capsys):
+    # -(s + 1)(s + 2): both roots in the LHP
+    out = run_json(capsys, "routh", "-s^2-3s-2")
+    assert (out["rhp"], out["jw"], out["lhp"]) == (0, 0, 2)
+    # G = -3/(1 - s) = 3/(s - 1): Delta = s + 2, Kp = G(0) = -3, e_ss = 1/(1 + Kp) = -1/2
+    out = run_json(capsys, "ess", "--G", "-3/(1-s)", "--input", "step")
+    assert out["stable"] is True and out["e_ss"] == "-1/2"
+    code, stdout, _ = run_cli("routh", "-s^2-3s-2", "--json")
+    assert code == 0 and json.loads(stdout)["lhp"] == 2
+
+
+def test_equation_equals_zero_is_accepted(capsys):
+    assert run_json(capsys, "routh", "s^3+2s^2+s+2 = 0") == run_json(capsys, "routh", "s^3+2s^2+s+2")
+    out = run_json(capsys, "routh", "s^3 + 5s^2 + (K-6)s + K = 0", "--param", "K")
+    assert out["stable_range"] == "(15/2, oo)"
+
+
+@pytest.mark.parametrize("argv, fragment, absent", [
+    (["routh", "x^2+x+1"], "--var x", "--param"),
+    (["routh", "x^2+K x+1"], "--var", None),
+    (["routh", "s^2 + 1 = 5"], "POLY", None),
+    (["routh", "-s^2 - a s - b"], "parameter", None),
+])
+def test_more_bad_input_one_line_exit_2(argv, fragment, absent):
+    code, stdout, stderr = run_cli(*argv)
+    lines = stderr.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and stdout == "", stderr
+    assert fragment in lines[0] and (absent is None or absent not in lines[0])
+
+
+def test_var_hint_is_right(capsys):
+    out = run_json(capsys, "routh", "x^2+x+1", "--var", "x")
+    assert out["stable"] is True

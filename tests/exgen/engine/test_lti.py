@@ -371,34 +371,6 @@ def test_stable_set_of_one_parameter_matches_numeric_roots():
     assert seen["never-stable"] >= 5 and seen["conditional"] >= 5, seen
 
 
-def test_never_stable_claims_with_several_parameters_are_sound():
-    """Random loops with a gain K and a symbolic plant pole a or time constant T: whenever the
-    engine says 'never-stable', no random sample of the parameters is Hurwitz (numpy roots)."""
-    a = sp.Symbol("a")
-    rng = random.Random(2024)
-    claims = 0
-    for _ in range(80):
-        fixed = sp.Mul(*[s + rng.choice([0, 0, 1, -2, 3]) for _ in range(rng.randint(0, 2))])
-        slow = rng.choice([s + a, T * s + 1, s**2 + a * s + 1, s**2 + a])
-        num = rng.choice([K, K * (s + 1), K * (s - 1), K * a])
-        try:
-            r = ess(num / (fixed * slow), input="step")
-        except UserError:
-            continue
-        if r.stability.verdict != "never-stable":
-            continue
-        claims += 1
-        delta = r.loop.delta.as_expr()
-        syms = sorted(delta.free_symbols - {s}, key=lambda x: x.name)
-        for _ in range(150):
-            vals = {x: sp.Rational(rng.randint(-80, 80), rng.choice([1, 3, 10])) for x in syms}
-            p = sp.Poly(delta.xreplace(vals), s)
-            if p.degree() == sp.Poly(delta, s).degree():  # generic values: the degree kept
-                assert not hurwitz_at(p.as_expr(), s, {}), (num / (fixed * slow), vals)
-    assert claims >= 10, claims
-
-
-
 def test_infinite_value_with_a_parameter_dependent_sign_is_none_with_both_conditions():
     # Y/R = K/(s + 1 + K), stable iff K > -1; for a unit ramp y ~ K/(1 + K) t: +oo for K > 0,
     # -oo for -1 < K < 0 (by hand); e = r - y ~ t/(1 + K) > 0: +oo
@@ -439,3 +411,68 @@ def test_sign_conditions_with_several_parameters_are_relations():
     r = ess(K * T / ((s + 1) * (T * s + 1)), input="ramp")
     assert r.e_ss is None and r.reasons["e_ss"].code == "sign-depends"
     assert r.sign_conditions["e_ss"] == {"oo": "1/(K*T + 1) > 0", "-oo": "1/(K*T + 1) < 0"}
+
+
+def test_hidden_unstable_mode_says_internally_unstable_and_what_E_over_R_gives():
+    G = (s - 1) / ((s + 1) * (s + 2))
+    H = 1 / (s - 1)
+    r = ess(G, H, input="step")
+    # by hand: Delta = (s + 1)(s + 2)(s - 1) + (s - 1) = (s - 1)(s^2 + 3 s + 3); E/R = 1/(1 + HG)
+    # = (s + 1)(s + 2)/(s^2 + 3 s + 3), stable, E/R(0) = 2/3
+    roots = np.roots([float(c) for c in r.loop.delta.all_coeffs()])
+    assert max(z.real for z in roots) == pytest.approx(1.0)
+    assert all(z.real < 0 for z in np.roots([1, 3, 3]))
+    assert r.stable is False and r.e_ss is None
+    assert r.hidden == s - 1
+    assert r.input_output["e_ss"] == sp.Rational(2, 3)
+    assert r.reasons["e_ss"].code == "unstable-hidden"
+    assert "internally unstable" in r.reasons["stable"].en and "internamente instável" in r.reasons["stable"].pt
+    assert "hidden mode" in r.reasons["e_ss"].en and "= 2/3" in r.reasons["e_ss"].en
+    assert "modo oculto" in r.reasons["e_ss"].pt
+    assert "unbounded" not in r.reasons["e_ss"].en
+    # a visibly unstable loop keeps the plain reason
+    r = ess(1 / (s - 2), input="step")
+    assert r.hidden is None and r.reasons["e_ss"].code == "unstable"
+
+
+def test_hidden_mode_on_the_axis_is_internally_marginal():
+    # G = s/(s + 1), H = 1/s: Delta = s (s + 1) + s = s (s + 2); E/R = (s + 1)/(s + 2), step: 1/2
+    r = ess(s / (s + 1), 1 / s, input="step")
+    assert r.stability.verdict == "marginal" and r.e_ss is None and r.hidden == s
+    assert r.input_output["e_ss"] == sp.Rational(1, 2)
+    assert r.reasons["e_ss"].code == "marginal-hidden"
+
+
+def test_repeated_routh_conditions_are_listed_once():
+    # Delta = s^3 + 2 s^2 + K s + K: first column 1, 2, K/2, K (by hand): the one condition K > 0
+    r = ess(K * (s + 1) / (s**2 * (s + 2)), input="step")
+    assert r.conditions == (K > 0,)
+    delta = r.loop.delta.as_expr()
+    assert all(hurwitz_at(delta, s, {K: k}) == (k > 0) for k in grid(-5, 5, 100) if k != 0)
+
+
+def test_never_stable_claims_with_several_parameters_are_sound():
+    """Random loops with a gain K and a symbolic plant pole a or time constant T: whenever the
+    engine says 'never-stable', no random sample of the parameters is Hurwitz (numpy roots)."""
+    a = sp.Symbol("a")
+    rng = random.Random(2024)
+    claims = 0
+    for _ in range(80):
+        fixed = sp.Mul(*[s + rng.choice([0, 0, 1, -2, 3]) for _ in range(rng.randint(0, 2))])
+        slow = rng.choice([s + a, T * s + 1, s**2 + a * s + 1, s**2 + a])
+        num = rng.choice([K, K * (s + 1), K * (s - 1), K * a])
+        try:
+            r = ess(num / (fixed * slow), input="step")
+        except UserError:
+            continue
+        if r.stability.verdict != "never-stable":
+            continue
+        claims += 1
+        delta = r.loop.delta.as_expr()
+        syms = sorted(delta.free_symbols - {s}, key=lambda x: x.name)
+        for _ in range(150):
+            vals = {x: sp.Rational(rng.randint(-80, 80), rng.choice([1, 3, 10])) for x in syms}
+            p = sp.Poly(delta.xreplace(vals), s)
+            if p.degree() == sp.Poly(delta, s).degree():  # generic values: the degree kept
+                assert not hurwitz_at(p.as_expr(), s, {}), (num / (fixed * slow), vals)
+    assert claims >= 10, claims
