@@ -35,7 +35,7 @@ import sympy
 from sympy import Poly, Symbol, exp, log, pi, sqrt
 
 from exgen.model.errors import UserError
-from exgen.engine.lti import S, TF, Reason, as_tf, error_constants, final_value
+from exgen.engine.lti import S, TF, Reason, as_tf, error_constants, final_value, sympified
 from exgen.engine.routh import is_hurwitz
 
 __all__ = [
@@ -71,12 +71,7 @@ KD = Symbol("K_D")
 
 
 def _exact(x: Any, name: str) -> sympy.Expr:
-    try:
-        e = sympy.sympify(x)
-    except (sympy.SympifyError, TypeError, SyntaxError):
-        raise UserError(f"{name} is not a number: {x!r}") from None
-    if not isinstance(e, sympy.Expr):
-        raise UserError(f"{name} is not a number")
+    e = sympified(x, name + " is not a number: {x!r}", f"{name} is not a number")
     if e.has(sympy.Float):
         raise UserError(f"{name} is a floating-point number; write it exactly (e.g. 7/10, not 0.7)")
     if e.has(sympy.zoo, sympy.nan, sympy.I) or e.has(sympy.oo, -sympy.oo):

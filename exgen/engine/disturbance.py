@@ -28,7 +28,9 @@ import sympy
 from sympy import Symbol, oo
 
 from exgen.model.errors import UserError
-from exgen.engine.lti import TF, Reason, Stability, as_tf, display_poly, displayed, never_stable_why, stability
+from exgen.engine.lti import (
+    TF, Reason, Stability, as_tf, display_poly, displayed, never_stable_why, stability, sympified,
+)
 
 __all__ = [
     "INPUTS",
@@ -96,12 +98,10 @@ class DisturbanceResult:
 def _amplitude(x: Any, name: str) -> sympy.Expr:
     if x is None:
         return AMPLITUDE_SYMBOLS[name]
-    try:
-        e = sympy.sympify(x)
-    except (sympy.SympifyError, TypeError, SyntaxError):
-        raise UserError(f"the amplitude {name} is not a number: {x!r}") from None
-    if not isinstance(e, sympy.Expr) or e.has(sympy.Float):
-        raise UserError(f"the amplitude {name} must be an exact number (e.g. 1/2, not 0.5)")
+    inexact = f"the amplitude {name} must be an exact number (e.g. 1/2, not 0.5)"
+    e = sympified(x, f"the amplitude {name} is not a number: " + "{x!r}", inexact)
+    if e.has(sympy.Float):
+        raise UserError(inexact)
     if e.has(sympy.Symbol("s")) or e.has(sympy.zoo, sympy.nan, oo, -oo, sympy.I):
         raise UserError(f"the amplitude {name} must be a finite real constant")
     return e

@@ -61,6 +61,7 @@ __all__ = [
     "Loop",
     "EssResult",
     "INPUTS",
+    "sympified",
     "as_tf",
     "forward_path",
     "loop_gain",
@@ -262,6 +263,18 @@ def _numeric_expr(e: sympy.Expr) -> bool:
 # --------------------------------------------------------------------------------------------
 
 
+def sympified(x: Any, unreadable: str, not_expression: str) -> sympy.Expr:
+    """`x` as a SymPy expression; UserError(unreadable, with {x!r} filled in) when SymPy cannot
+    read it, UserError(not_expression) when it is something else (a relation, a tuple)."""
+    try:
+        e = sympy.sympify(x)
+    except (sympy.SympifyError, TypeError, SyntaxError):
+        raise UserError(unreadable.format(x=x)) from None
+    if not isinstance(e, sympy.Expr):
+        raise UserError(not_expression)
+    return e
+
+
 def as_tf(
     expr: Any,
     name: str = "G",
@@ -280,12 +293,7 @@ def as_tf(
     function when `nonzero`, an improper one when `proper`.
     """
     label = f"{name}(s)"
-    try:
-        e = sympy.sympify(expr)
-    except (sympy.SympifyError, TypeError, SyntaxError):
-        raise UserError(f"{label} is not a mathematical expression: {expr!r}") from None
-    if not isinstance(e, sympy.Expr):
-        raise UserError(f"{label} is not an expression")
+    e = sympified(expr, label + " is not a mathematical expression: {x!r}", f"{label} is not an expression")
     # a symbol spelled "s" with other assumptions is the same variable to a user
     alias = {x: s for x in e.free_symbols if x.name == s.name and x != s}
     if alias:
