@@ -86,3 +86,42 @@ none:
 assumed:
   en: stability conditions assumed
   pt: condições de estabilidade supostas
+no_value:
+  en: no value (see below)
+  pt: sem valor (ver abaixo)
+word_yes:
+  en: 'yes'
+  pt: sim
+word_no:
+  en: 'no'
+  pt: não
+depends:
+  en: depends on the parameters
+  pt: depende dos parâmetros
+stable_for:
+  en: Closed loop stable for
+  pt: Malha fechada estável para
+stable_for_none:
+  en: No value of {K} makes the closed loop stable
+  pt: Nenhum valor de {K} torna a malha fechada estável
+drops:
+  en: Values where the leading coefficient vanishes (the degree drops)
+  pt: Valores em que o coeficiente dominante se anula (o grau cai)
+drop:
+  en: 'the degree drops to {n}: p(s) = {poly}, {what};'
+  pt: 'o grau cai para {n}: p(s) = {poly}, {what};'
+drop_roots:
+  en: every root in the open left half plane (Routh)
+  pt: todas as raízes no semiplano esquerdo aberto (Routh)
+drop_not:
+  en: not every root in the open left half plane (Routh)
+  pt: nem todas as raízes no semiplano esquerdo aberto (Routh)
+drop_constant:
+  en: a nonzero constant (no roots, none outside the open left half plane)
+  pt: uma constante não nula (sem raízes, nenhuma fora do semiplano esquerdo aberto)
+drop_in:
+  en: '{K} = {value} is in the set.'
+  pt: '{K} = {value} pertence ao conjunto.'
+drop_out:
+  en: '{K} = {value} is not in the set.'
+  pt: '{K} = {value} não pertence ao conjunto.'

@@ -23,9 +23,17 @@ Conventions and policies (the answer key relies on them):
 * **Prefilter F** lies outside the loop: for Y and E^ = R^ - Y its poles must be in the open left
   half plane or at s = 0, otherwise y(t) has no limit.
 * **Symbolic parameters** are treated as generic: a coefficient that is not identically zero is
-  taken as non-zero (so K_I/s keeps the type), and stability cannot be decided: ``stable`` is
-  None, the values are given *assuming* the parameters make the loop stable, and the Routh
-  conditions on the parameters are returned instead.
+  taken as non-zero (so K_I/s keeps the type, and the degree of Delta never drops). When no
+  parameter value makes the loop stable (decided exactly for one parameter, by sound
+  sufficient tests for several: a missing term, two coefficients of opposite signs for every
+  value, a Routh table that is special for every value) the verdict is 'never-stable' and no
+  value is given. Otherwise stability cannot be decided: ``stable`` is None, the values are
+  given *assuming* the parameters make the loop stable, and the Routh conditions on the
+  parameters are returned instead; an infinite value whose sign depends on the parameters is
+  None ('sign-depends') with the condition for each sign.
+* **Hidden modes**: a numeric loop whose only unstable (or axis) modes cancel between G and H
+  is internally unstable (marginal): no value, and the reasons say which factor cancels and what
+  the (stable) transfer function from the input alone would give.
 * **Inputs** are unit step R = 1/s, unit ramp R = 1/s^2 and unit parabola r = t^2/2, R = 1/s^3.
 """
 
@@ -53,6 +61,7 @@ __all__ = [
     "Loop",
     "EssResult",
     "INPUTS",
+    "sympified",
     "as_tf",
     "forward_path",
     "loop_gain",
@@ -61,6 +70,8 @@ __all__ = [
     "system_type",
     "error_constants",
     "final_value",
+    "growth_coefficient",
+    "never_stable_why",
     "stability",
     "tidy_conditions",
     "ess",
@@ -252,6 +263,18 @@ def _numeric_expr(e: sympy.Expr) -> bool:
 # --------------------------------------------------------------------------------------------
 
 
+def sympified(x: Any, unreadable: str, not_expression: str) -> sympy.Expr:
+    """`x` as a SymPy expression; UserError(unreadable, with {x!r} filled in) when SymPy cannot
+    read it, UserError(not_expression) when it is something else (a relation, a tuple)."""
+    try:
+        e = sympy.sympify(x)
+    except (sympy.SympifyError, TypeError, SyntaxError):
+        raise UserError(unreadable.format(x=x)) from None
+    if not isinstance(e, sympy.Expr):
+        raise UserError(not_expression)
+    return e
+
+
 def as_tf(
     expr: Any,
     name: str = "G",
@@ -270,12 +293,7 @@ def as_tf(
     function when `nonzero`, an improper one when `proper`.
     """
     label = f"{name}(s)"
-    try:
-        e = sympy.sympify(expr)
-    except (sympy.SympifyError, TypeError, SyntaxError):
-        raise UserError(f"{label} is not a mathematical expression: {expr!r}") from None
-    if not isinstance(e, sympy.Expr):
-        raise UserError(f"{label} is not an expression")
+    e = sympified(expr, label + " is not a mathematical expression: {x!r}", f"{label} is not an expression")
     # a symbol spelled "s" with other assumptions is the same variable to a user
     alias = {x: s for x in e.free_symbols if x.name == s.name and x != s}
     if alias:
@@ -485,13 +503,17 @@ class Stability:
     """Verdict on a characteristic polynomial.
 
     `verdict` is 'stable', 'marginal', 'unstable' (numeric coefficients, decided exactly),
-    'not-stable' (symbolic coefficients, but no parameter value makes the loop stable) or
-    'conditional' (symbolic coefficients, `stable` None). In the conditional case the loop is
-    stable iff every entry of the Routh first column has the same sign: `conditions` is the
-    branch "all entries > 0" in readable form (see `tidy_conditions`), `mirror` the branch
-    "all entries < 0" (None when a numeric entry rules it out, e.g. a positive numeric
-    leading coefficient; when only the negative branch is possible it is `conditions`);
-    `condition` is the whole exact condition (a SymPy Boolean)."""
+    'never-stable' (symbolic coefficients, but no parameter value makes the loop stable; `never`
+    says why, see `_never_stable`) or 'conditional' (symbolic coefficients, `stable` None). In
+    the conditional case the loop is stable iff every entry of the Routh first column has the
+    same sign: `conditions` is the branch "all entries > 0" in readable form (see
+    `tidy_conditions`), `mirror` the branch "all entries < 0" (None when a numeric entry rules
+    it out, e.g. a positive numeric leading coefficient; when only the negative branch is
+    possible it is `conditions`); `condition` is the whole exact condition (a SymPy Boolean).
+
+    With one parameter (`params` = (K,)) `stable_set` is the exact set of K for which the loop
+    is stable (a RealSet; K generic: a value at which the degree of the polynomial drops is not
+    counted, see `exgen.engine.stability.StabilityResult.generic_set`); None otherwise."""
 
     poly: Poly
     verdict: str
@@ -501,6 +523,9 @@ class Stability:
     lhp: int | None = None
     first_column: tuple = ()
     branches: tuple = ()  # signs (+1 / -1) of the possible all-same-sign branches
+    params: tuple = ()
+    stable_set: Any = None
+    never: tuple = ()  # (code, {detail: value}) of the test that found no stable value
 
     @cached_property
     def _tidy(self) -> tuple:
@@ -533,13 +558,14 @@ def stability(delta: Poly) -> Stability:
 def _stability(delta: Poly) -> Stability:
     """Exact stability of the closed loop whose characteristic polynomial is `delta`.
 
-    Rational coefficients: decided by `exgen.engine.routh.root_counts` (verdict 'stable', 'marginal' or
-    'unstable'). Symbolic coefficients: the Routh first column (`exgen.engine.routh.routh_table`) and the
-    conditions that its entries all have the same sign (verdict 'conditional', `stable` None;
-    see `Stability`). When the table shows, for every
-    value of the parameters, a root at s = 0 or a special case (a zero first element or a zero
-    row), the loop can never be stable: verdict 'not-stable', `stable` False. Irrational
-    numeric coefficients are refused (UserError): the exact test needs rationals."""
+    Rational coefficients: decided by `exgen.engine.routh.root_counts` (verdict 'stable',
+    'marginal' or 'unstable'). Symbolic coefficients: the Routh first column
+    (`exgen.engine.routh.routh_table`) and the conditions that its entries all have the same
+    sign (verdict 'conditional', `stable` None; see `Stability`), unless no parameter value can
+    make the loop stable (verdict 'never-stable', `stable` False): decided exactly for one
+    parameter (the stability range of `exgen.engine.stability` is empty), by the sound
+    sufficient tests of `_never_stable` for several. Irrational numeric coefficients are
+    refused (UserError): the exact test needs rationals."""
     from exgen.engine import routh
 
     s = delta.gens[0]
@@ -566,14 +592,84 @@ def _stability(delta: Poly) -> Stability:
             "(only rational functions of the parameters are supported)"
         ) from None
     col = tuple(sympy.sympify(c) for c in table.first_column)
-    if table.origin_multiplicity or table.special_cases:
-        return Stability(delta, "not-stable", False, first_column=col)
     pos_ok = all(c.free_symbols or c.is_positive for c in col)
     neg_ok = all(c.free_symbols or c.is_negative for c in col)
-    if not (pos_ok or neg_ok):
-        return Stability(delta, "not-stable", False, first_column=col)
+    never = _never_stable(coeffs, table, pos_ok or neg_ok)
+    stable_set = None
+    if len(params) == 1:
+        stable_set = _one_parameter_set(delta, s, params[0])
+        if not never and stable_set is not None and stable_set.is_empty:
+            never = ("empty-range", {})
+    if never:
+        return Stability(delta, "never-stable", False, first_column=col, params=params,
+                         stable_set=stable_set, never=never)
     branches = tuple(sg for sg, ok in ((1, pos_ok), (-1, neg_ok)) if ok)
-    return Stability(delta, "conditional", None, first_column=col, branches=branches)
+    return Stability(delta, "conditional", None, first_column=col, branches=branches, params=params,
+                     stable_set=stable_set)
+
+
+def _one_parameter_set(delta: Poly, s: Symbol, K: Symbol):
+    """The exact set of K (generic: degree kept) where delta is Hurwitz, or None when the
+    coefficients are outside what `stability_range` handles (e.g. algebraic numbers)."""
+    from exgen.engine.stability import stability_range
+
+    try:
+        return stability_range(delta.as_expr(), s, K, table=False).generic_set
+    except UserError:
+        return None
+
+
+def _never_stable(coeffs: list, table, column_ok: bool) -> tuple:
+    """Sound sufficient tests that no parameter value makes the polynomial with these
+    coefficients (highest power first, polynomials in the parameters) Hurwitz, the parameters
+    being generic (a coefficient not identically zero, the leading one in particular, is taken
+    as nonzero). Returns (code, details) for the first test that applies, () if none does:
+
+    * "origin": the constant term is identically zero (a root at s = 0 for every value);
+    * "missing-term": the coefficient of s^power is identically zero (the necessary condition
+      "every coefficient nonzero with one sign" fails for every value);
+    * "opposite-signs": two coefficients whose product is <= 0 for every real value (a square
+      times a factor of known sign, see `_sign_everywhere`), e.g. K and -K, or -6 and 1;
+    * "table": the Routh table in the parameters has a zero first element or a row of zeros
+      for every value (roots symmetric about the origin);
+    * "first-column": numeric entries of both signs in the Routh first column."""
+    n = len(coeffs) - 1
+    if coeffs[-1] == 0:
+        return ("origin", {})
+    for i, c in enumerate(coeffs[1:], start=1):
+        if c == 0:
+            return ("missing-term", {"power": n - i})
+    for i in range(n + 1):
+        for j in range(i + 1, n + 1):
+            if _sign_everywhere(sympy.expand(coeffs[i] * coeffs[j])) == -1:
+                return ("opposite-signs", {"powers": (n - i, n - j), "coefficients": (coeffs[i], coeffs[j])})
+    if table.origin_multiplicity or table.special_cases:
+        return ("table", {})
+    if not column_ok:
+        return ("first-column", {})
+    return ()
+
+
+def _sign_everywhere(e: sympy.Expr) -> int | None:
+    """+1 when the polynomial e is >= 0 for every real value of its symbols, -1 when it is
+    <= 0, None when this test cannot tell (sound, not complete): factors of even multiplicity
+    are squares, and each factor of odd multiplicity must be a sum of monomials with only even
+    exponents and coefficients of one sign."""
+    if e == 0:
+        return None
+    if not e.free_symbols:
+        return 1 if e > 0 else -1
+    coeff, factors = sympy.factor_list(e)
+    sign = 1 if coeff > 0 else -1
+    for f, m in factors:
+        if m % 2 == 0:
+            continue
+        P = Poly(f, *sorted(f.free_symbols, key=lambda x: x.name))
+        signs = {c > 0 for c in P.coeffs()}
+        if len(signs) != 1 or any(k % 2 for mon in P.monoms() for k in mon):
+            return None
+        sign *= 1 if signs.pop() else -1
+    return sign
 
 
 def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
@@ -583,9 +679,10 @@ def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
     that are (up to sign and a numeric constant) earlier condition expressions, or squares,
     have a known sign and are dropped, so that (4K - 30)/5 > 0 becomes 2K - 15 > 0 and
     (a b - c)/a > 0 after a > 0 becomes a b - c > 0. Entries that are positive numbers are
-    omitted; equivalent to the plain list of ``c > 0`` under the stated order."""
+    omitted, and so are repeats of a condition already listed (K/2 > 0 after K > 0);
+    equivalent to the plain list of ``c > 0`` under the stated order."""
     known: list[sympy.Expr] = []
-    out = []
+    out: list = []
     for c in column:
         c = sympy.factor(sympy.sympify(c))
         if not c.free_symbols:
@@ -617,7 +714,8 @@ def tidy_conditions(column: Iterable[sympy.Expr]) -> tuple:
         else:
             rel = sympy.StrictGreaterThan(c, 0)
             known.append(sympy.expand(c))
-        out.append(rel)
+        if rel not in out:
+            out.append(rel)
     return tuple(out)
 
 
@@ -642,25 +740,28 @@ def _is_product(e: sympy.Expr) -> bool:
 # --------------------------------------------------------------------------------------------
 
 
-def final_value(sX: TF, known_positive: Iterable[sympy.Expr] = ()) -> tuple[sympy.Expr, str]:
+def final_value(sX: TF, known_positive: Iterable[sympy.Expr] = ()) -> tuple[sympy.Expr | None, str]:
     """lim_{t->oo} x(t) from s X(s), for a signal whose poles other than s = 0 are all in the
     open left half plane (the caller has checked that): (value, 'final-value') when s X(s)
     has no pole at 0, otherwise (+-oo, 'unbounded'): x(t) ~ c t^k / k! with c the leading
-    Laurent coefficient, whose sign gives the sign of the infinity. With symbolic parameters
-    (taken real) the sign is decided from the factors of c: squares are positive, and so are
-    the expressions in `known_positive` (the Routh conditions assumed to hold); when it cannot
-    be decided the value is ``oo*sign(c)``."""
+    Laurent coefficient (`growth_coefficient`), whose sign gives the sign of the infinity.
+    With symbolic parameters (taken real) the sign is decided from the factors of c: squares
+    are positive, and so are the expressions in `known_positive` (the Routh conditions assumed
+    to hold); when it cannot be decided: (None, 'sign-depends')."""
     m = sX.order_at_zero()
     if m < 0:
         return sympy.Integer(0), "final-value"
-    c = sX.leading_at_zero()
     if m == 0:
-        return _simplify(c), "final-value"
-    c = _simplify(c)
-    sg = _sign_of(c, list(known_positive))
+        return _simplify(sX.leading_at_zero()), "final-value"
+    sg = _sign_of(growth_coefficient(sX), list(known_positive))
     if sg is None:
-        return oo * sympy.sign(c), "unbounded"
+        return None, "sign-depends"
     return (oo if sg > 0 else -oo), "unbounded"
+
+
+def growth_coefficient(sX: TF) -> sympy.Expr:
+    """c in s X(s) ~ c / s^k near s = 0 (x(t) ~ c t^k / k!), simplified."""
+    return _simplify(sX.leading_at_zero())
 
 
 def _sign_of(c: sympy.Expr, known: list) -> int | None:
@@ -706,9 +807,19 @@ class EssResult:
     `e_ss` is the limit of e = r - z (unit input r), `e_y_ss` that of e^ = r^ - y with
     r = F r^ (unit r^), `y_ss` that of y for unit r^. Each is an exact value, ``oo``/``-oo``
     (stable loop, signal growing without bound) or None (no limit: unstable or marginal loop,
-    unstable prefilter); `reasons[name]` says why (keys 'stable', 'e_ss', 'e_y_ss', 'y_ss').
-    `stable` is None for symbolic parameters: the values then assume stability and
-    `conditions` are the Routh conditions for it."""
+    never stable for any parameter value, unstable prefilter, or an unbounded growth whose sign
+    depends on the parameters); `reasons[name]` says why (keys 'stable', 'e_ss', 'e_y_ss',
+    'y_ss'). `stable` is None for symbolic parameters: the values then assume stability and
+    `conditions` are the Routh conditions for it.
+
+    `sign_conditions[name]` = {"oo": condition, "-oo": condition} for a value left None
+    because its infinity has a sign that depends on the parameters (reason 'sign-depends'):
+    with one parameter K the exact sets of K (within the stable set) as "K ∈ (0, oo)", else
+    "c > 0" / "c < 0" for the growth coefficient c. `hidden` is the product of the factors of
+    the characteristic polynomial that cancel between G and H and are not in the open left half
+    plane (a numeric loop that is internally unstable or marginal), None when there is none;
+    `input_output[name]` is then what the transfer function from r alone would give (its poles
+    being stable): not a steady state of the loop."""
 
     input: str
     type: int
@@ -722,6 +833,9 @@ class EssResult:
     reasons: dict
     loop: Loop = field(repr=False)
     stability: Stability = field(repr=False)
+    sign_conditions: dict = field(default_factory=dict)
+    hidden: sympy.Expr | None = None
+    input_output: dict = field(default_factory=dict)
 
     @property
     def conditions(self) -> tuple:
@@ -762,19 +876,44 @@ def _reason(section: str, key: str, code: str, **values) -> Reason:
                           for lang in ("pt", "en")))
 
 
-def _stability_reason(st: Stability) -> Reason:
+def _power(k: int) -> str:
+    return "s" if k == 1 else f"s^{k}"
+
+
+def never_stable_why(st: Stability) -> dict:
+    """{pt, en}: why no parameter value makes the loop stable (st.verdict 'never-stable')."""
+    code, detail = st.never
+    values: dict = {}
+    if code == "missing-term":
+        values = {"term": _power(detail["power"])}
+    elif code == "opposite-signs":
+        (i, j), (a, b) = detail["powers"], detail["coefficients"]
+        values = {"ti": _power(i), "tj": _power(j),
+                  "a": sympy.sstr(sympy.factor(a)), "b": sympy.sstr(sympy.factor(b))}
+    elif code == "empty-range":
+        values = {"K": st.params[0].name}
+    texts = _texts()["never"][code]
+    return {lang: texts[lang].format(**values) for lang in ("pt", "en")}
+
+
+def _stability_reason(st: Stability, hidden: sympy.Expr | None = None) -> Reason:
+    if hidden is not None:
+        return _reason("stability", f"{st.verdict}-hidden", st.verdict, jw=st.jw, rhp=st.rhp,
+                       modes=sympy.sstr(hidden))
     if st.verdict == "unstable" and st.rhp is None:
         return _reason("stability", "unstable-sign", "unstable")
-    if st.verdict in ("stable", "marginal", "unstable", "not-stable"):
+    if st.verdict == "never-stable":
+        return _reason("stability", "never-stable", "never-stable", why=never_stable_why(st))
+    if st.verdict in ("stable", "marginal", "unstable"):
         return _reason("stability", st.verdict, st.verdict, jw=st.jw, rhp=st.rhp)
     return _reason("stability", "conditional", "conditional")
 
 
-def _value_reason(name: str, code: str, value, kind: str, st: Stability) -> Reason:
+def _value_reason(name: str, code: str, value, kind: str, st: Stability, **more) -> Reason:
     signal = _texts()["signals"][name]
     assume = _texts()["assume"] if st.stable is None else ""
     return _reason("values", code, code, sig=signal, X=signal["X"], value=value, inp=_texts()["inputs"][kind],
-                   assume=assume)
+                   assume=more.pop("assume", assume), **more)
 
 
 def _prefilter_ok(F: TF) -> bool | None:
@@ -796,6 +935,52 @@ def _prefilter_ok(F: TF) -> bool | None:
     return routh.is_hurwitz_coeffs(list(coeffs))
 
 
+def _hidden_modes(lp: Loop) -> sympy.Expr | None:
+    """For a numeric loop: the factors of Delta that cancel between G and H (Delta = c (den L +
+    num L), c the common factor of num(G) num(H) and den(G) den(H)) and are not all in the open
+    LHP, factored; None when there is none or when 1 + HG itself is not stable (then the
+    visible loop is unstable anyway)."""
+    from exgen.engine import routh
+
+    visible = lp.E_R.den  # den L + num L up to a constant (num L, den L coprime)
+    q, rem = lp.delta.set_domain(sympy.QQ).div(visible.set_domain(sympy.QQ))
+    if not rem.is_zero or q.degree() < 1 or not routh.is_hurwitz_coeffs(visible.all_coeffs()):
+        return None
+    bad = [(f, m) for f, m in q.factor_list()[1] if not routh.is_hurwitz_coeffs(f.all_coeffs())]
+    if not bad:
+        return None
+    return sympy.Mul(*[display_poly(f) ** m for f, m in bad])
+
+
+def _infinity_sign(sX: TF, st: Stability) -> tuple:
+    """(value, code, conditions, texts) for a signal growing without bound whose sign
+    `final_value` could not decide. With one parameter the exact sets of K (inside the stable
+    set) where the growth coefficient c is positive and negative decide it when one of them is
+    empty; otherwise the value is None ('sign-depends'), `conditions` = {"oo": ..., "-oo": ...}
+    in the grader's syntax ("K ∈ (0, oo)", or "c > 0" / "c < 0" with several parameters) and
+    `texts` the same as a reader sees them ({"pos": {pt, en}, "neg": {pt, en}})."""
+    from grader.text import format_human, format_set
+
+    c = growth_coefficient(sX)
+    if st.stable_set is not None:
+        from exgen.engine.stability import set_from_condition
+
+        K = st.params[0]
+        pos = st.stable_set.intersection(set_from_condition([c], K, "all-positive"))
+        neg = st.stable_set.intersection(set_from_condition([-c], K, "all-positive"))
+        if neg.is_empty:
+            return oo, "unbounded", None, {}
+        if pos.is_empty:
+            return -oo, "unbounded", None, {}
+        cond = {"oo": f"{K} ∈ {format_set(pos)}", "-oo": f"{K} ∈ {format_set(neg)}"}
+        human = {key: {lang: format_human(x, lang, variable=K.name) for lang in ("pt", "en")}
+                 for key, x in (("pos", pos), ("neg", neg))}
+        return None, "sign-depends", cond, human
+    c = sympy.factor(c)
+    cond = {"oo": sympy.sstr(sympy.StrictGreaterThan(c, 0)), "-oo": sympy.sstr(sympy.StrictLessThan(c, 0))}
+    return None, "sign-depends", cond, {"pos": cond["oo"], "neg": cond["-oo"]}
+
+
 def ess(G: Any, H: Any = None, F: Any = None, input: str = "step") -> EssResult:
     """Steady-state analysis of the loop of the notes for a unit `input`.
 
@@ -813,26 +998,42 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
     Rk = _input_tf(input, s)
     typ, Kp, Kv, Ka = error_constants(lp.L)
     st = stability(lp.delta)
-    reasons: dict[str, Reason] = {"stable": _stability_reason(st)}
+    hidden = _hidden_modes(lp) if st.verdict in ("unstable", "marginal") else None
+    reasons: dict[str, Reason] = {"stable": _stability_reason(st, hidden)}
     values: dict[str, Any] = {}
+    signs: dict = {}
+    io: dict = {}
     f_ok = _prefilter_ok(lp.F)
     # with symbolic parameters, the signs the Routh conditions fix (single branch only)
     known = []
     if st.verdict == "conditional" and st.mirror is None:
         known = [c.lhs - c.rhs for c in st.conditions if isinstance(c, sympy.StrictGreaterThan)]
     for name, T in (("e_ss", lp.E_R), ("e_y_ss", lp.Ehat_Rhat), ("y_ss", lp.Y_Rhat)):
-        if st.verdict in ("unstable", "marginal", "not-stable"):
+        sX = (T * Rk).shift(1)
+        if st.verdict in ("unstable", "marginal", "never-stable"):
             values[name] = None
-            reasons[name] = _value_reason(name, st.verdict, None, input, st)
+            if hidden is not None and (name == "e_ss" or f_ok):
+                # the transfer function from r alone has stable poles: what it would give
+                io[name] = final_value(sX)[0]
+                reasons[name] = _value_reason(name, f"{st.verdict}-hidden", io[name], input, st,
+                                              modes=sympy.sstr(hidden))
+            else:
+                reasons[name] = _value_reason(name, st.verdict, None, input, st)
             continue
         if name != "e_ss" and f_ok is False:
             values[name] = None
             reasons[name] = _value_reason(name, "prefilter", None, input, st)
             continue
-        sX = (T * Rk).shift(1)
         v, code = final_value(sX, known)
+        extra = {}
+        if code == "sign-depends":
+            v, code, cond, extra = _infinity_sign(sX, st)
+            if cond is not None:
+                signs[name] = cond
+                if st.stable_set is not None:
+                    extra["assume"] = ""  # the sets lie inside the stable set
         values[name] = v
-        reasons[name] = _value_reason(name, code, v, input, st)
+        reasons[name] = _value_reason(name, code, v, input, st, **extra)
     return EssResult(
         input=input,
         type=typ,
@@ -846,4 +1047,7 @@ def _ess(g: TF, H: TF | None, F: TF | None, input: str) -> EssResult:
         reasons=reasons,
         loop=lp,
         stability=st,
+        sign_conditions=signs,
+        hidden=hidden,
+        input_output=io,
     )

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import random
+
+import numpy as np
 import pytest
 import sympy as sp
+from hurwitz_numeric import grid, hurwitz_at, hurwitz_family
 
 from exgen.model.errors import UserError
 from exgen.engine.lti import (
@@ -283,3 +287,192 @@ def test_numeric_required():
 def test_zero_denominator_expression():
     with pytest.raises(UserError, match="zero denominator"):
         as_tf(sp.Mul(1, sp.Pow(s - s, -1, evaluate=False), evaluate=False))
+
+
+# --------------------------------------------------------------------------------------------
+# issue 12: loops that no parameter value stabilises, signs that depend on the parameters,
+# hidden unstable modes, repeated conditions. Expectations are written by hand or computed
+# from numeric roots (tests/support/hurwitz_numeric.py), never from the engine.
+# --------------------------------------------------------------------------------------------
+
+K, T, K0 = sp.symbols("K T K_0")
+GRID = grid(-50, 50, 2000) + grid(-1, 1, 400)  # exact rationals, fine near 0
+
+
+@pytest.mark.parametrize("G, inp, why", [
+    # s^3 + 2 s^2 + K: no s term, never Hurwitz (the issue's example, e_ss was 2/K)
+    (K / (s**2 * (s + 2)), "parabola", "missing-term"),
+    # s^3 + s^2 - 6 s + K: the coefficients of s^3 and s have opposite signs for every K
+    (K / (s * (s - 2) * (s + 3)), "ramp", "opposite-signs"),
+    # s^3 + 5 s^2 - 4 s + 4 (K - 5) (the disturbance example, as a forward path)
+    (4 * K / ((s - 2) * (s + 2) * (s + 5)), "step", "opposite-signs"),
+])
+def test_never_stable_for_one_parameter(G, inp, why):
+    r = ess(G, input=inp)
+    at = hurwitz_family(r.loop.delta.as_expr(), s, K)
+    assert not any(at(k) for k in GRID)  # numeric: no K on the grid
+    assert r.stable is False and r.stability.verdict == "never-stable"
+    assert r.stability.never[0] == why and r.stability.stable_set == ()
+    assert r.e_ss is None and r.e_y_ss is None and r.y_ss is None
+    for key in ("e_ss", "e_y_ss", "y_ss"):
+        assert r.reasons[key].code == "never-stable"
+    assert r.reasons["stable"].code == "never-stable"
+    assert "not stable for any value" in r.reasons["stable"].en
+    assert "nenhum valor" in r.reasons["stable"].pt
+    assert r.conditions == ()
+
+
+def test_never_stable_with_several_parameters():
+    # K0 K_I / (s^2 (T s + 1)): T s^3 + s^2 + K0 K_I, no s term for any T, K0, K_I
+    KI = sp.Symbol("K_I")
+    r = ess(K0 * KI / (s**2 * (T * s + 1)), input="step")
+    delta = r.loop.delta.as_expr()
+    rng = random.Random(3)
+    for _ in range(300):
+        vals = {x: sp.Rational(rng.randint(-60, 60), rng.choice([1, 2, 7])) for x in (T, K0, KI)}
+        if vals[T] != 0:
+            assert not hurwitz_at(delta, s, vals)
+    assert r.stability.verdict == "never-stable" and r.stability.never[0] == "missing-term"
+    assert r.stability.stable_set is None and r.e_ss is None
+    # T s^2 + s - T K: the coefficients T and -T K... product -T^2 K has no fixed sign: undecided
+    # by the sufficient tests, and indeed stable for T = 1, K = -1 (s^2 + s + 1)
+    r = ess(-T * K / (s * (T * s + 1)), input="step")
+    assert r.stability.verdict == "conditional"
+    assert hurwitz_at(r.loop.delta.as_expr(), s, {T: 1, K: -1})
+
+
+def test_stable_set_of_one_parameter_matches_numeric_roots():
+    """Random loops K G(s) (small integer poles and zeros, some unstable): the engine's verdict
+    and exact stable set against numpy roots on a grid of K."""
+    rng = random.Random(12)
+    seen = {"never-stable": 0, "conditional": 0}
+    for _ in range(60):
+        poles = [rng.choice([0, 0, 1, 2, -1, -2, -3, -5]) for _ in range(rng.randint(2, 3))]
+        zeros = [rng.choice([-1, -4, 2]) for _ in range(rng.randint(0, len(poles) - 1))]
+        G = K * sp.Mul(*[s + z for z in zeros]) / sp.Mul(*[s + p for p in poles])
+        try:
+            r = ess(G, input="step")
+        except UserError:
+            continue
+        st = r.stability
+        seen[st.verdict] += 1
+        delta = r.loop.delta.as_expr()
+        at = hurwitz_family(delta, s, K)
+        numeric = {k: at(k) for k in grid(-40, 40, 320)}
+        if st.verdict == "never-stable":
+            assert not any(numeric.values()), (G, [k for k, v in numeric.items() if v][:3])
+            assert r.e_ss is None
+        else:
+            ends = [e for span in st.stable_set for e in (span.lo, span.hi) if e.is_finite]
+            for k, ok in numeric.items():
+                if any(abs(float(k - e)) < 1e-6 for e in ends):  # the boundary: a root on the axis
+                    continue
+                assert st.stable_set.contains(k) == ok, (G, k)
+    assert seen["never-stable"] >= 5 and seen["conditional"] >= 5, seen
+
+
+def test_infinite_value_with_a_parameter_dependent_sign_is_none_with_both_conditions():
+    # Y/R = K/(s + 1 + K), stable iff K > -1; for a unit ramp y ~ K/(1 + K) t: +oo for K > 0,
+    # -oo for -1 < K < 0 (by hand); e = r - y ~ t/(1 + K) > 0: +oo
+    r = ess(K / (s + 1), input="ramp")
+    assert r.y_ss is None and r.reasons["y_ss"].code == "sign-depends"
+    assert r.sign_conditions["y_ss"] == {"oo": "K ∈ (0, oo)", "-oo": "K ∈ (-1, 0)"}
+    assert r.e_ss == oo and r.e_y_ss == oo
+    assert "+∞ for K ∈ (0, ∞), −∞ for K ∈ (-1, 0)" in r.reasons["y_ss"].en
+    assert "+∞ para K ∈ (0; ∞), −∞ para K ∈ (-1; 0)" in r.reasons["y_ss"].pt
+    # F = 1/s and a step: the same y; r^ - y ~ (1 - K/(1 + K)) ... = t/(1 + K) - ... by hand:
+    # s E^ = 1 - K/(s (s + 1 + K)) ~ -K/(1 + K) / s: +oo for -1 < K < 0, -oo for K > 0
+    r = ess(K / (s + 1), F=1 / s, input="step")
+    assert r.y_ss is None and r.e_y_ss is None
+    assert r.sign_conditions["e_y_ss"] == {"oo": "K ∈ (-1, 0)", "-oo": "K ∈ (0, oo)"}
+    assert r.e_ss == 1 / (K + 1)
+
+
+def test_sign_dependent_infinity_agrees_with_simulation():
+    """The slope of y(t) for a unit ramp into K/(s + 1) (simulated with scipy): positive for
+    K = 2 and 1/2, negative for K = -1/2 and -9/10, as the sign conditions say."""
+    from scipy import signal
+
+    cond = ess(K / (s + 1), input="ramp").sign_conditions["y_ss"]
+    from grader.parse import parse_set
+
+    pos, neg = parse_set(cond["oo"], variable="K"), parse_set(cond["-oo"], variable="K")
+    t = np.linspace(0, 200, 20001)
+    for k in (2.0, 0.5, -0.5, -0.9):
+        _t, y, _x = signal.lsim(([k], [1.0, 1.0 + k]), U=t, T=t)
+        slope = (y[-1] - y[-2001]) / (t[-1] - t[-2001])
+        kk = sp.nsimplify(k)
+        assert (slope > 0) == pos.contains(kk) and (slope < 0) == neg.contains(kk), (k, slope)
+
+
+def test_sign_conditions_with_several_parameters_are_relations():
+    # Delta = T s^2 + (T + 1) s + 1 + K T: both branches possible, so the sign of e ~ t/(1 + K T)
+    # is not fixed: +oo for 1/(K T + 1) > 0, -oo for < 0
+    r = ess(K * T / ((s + 1) * (T * s + 1)), input="ramp")
+    assert r.e_ss is None and r.reasons["e_ss"].code == "sign-depends"
+    assert r.sign_conditions["e_ss"] == {"oo": "1/(K*T + 1) > 0", "-oo": "1/(K*T + 1) < 0"}
+
+
+def test_hidden_unstable_mode_says_internally_unstable_and_what_E_over_R_gives():
+    G = (s - 1) / ((s + 1) * (s + 2))
+    H = 1 / (s - 1)
+    r = ess(G, H, input="step")
+    # by hand: Delta = (s + 1)(s + 2)(s - 1) + (s - 1) = (s - 1)(s^2 + 3 s + 3); E/R = 1/(1 + HG)
+    # = (s + 1)(s + 2)/(s^2 + 3 s + 3), stable, E/R(0) = 2/3
+    roots = np.roots([float(c) for c in r.loop.delta.all_coeffs()])
+    assert max(z.real for z in roots) == pytest.approx(1.0)
+    assert all(z.real < 0 for z in np.roots([1, 3, 3]))
+    assert r.stable is False and r.e_ss is None
+    assert r.hidden == s - 1
+    assert r.input_output["e_ss"] == sp.Rational(2, 3)
+    assert r.reasons["e_ss"].code == "unstable-hidden"
+    assert "internally unstable" in r.reasons["stable"].en and "internamente instável" in r.reasons["stable"].pt
+    assert "hidden mode" in r.reasons["e_ss"].en and "= 2/3" in r.reasons["e_ss"].en
+    assert "modo oculto" in r.reasons["e_ss"].pt
+    assert "unbounded" not in r.reasons["e_ss"].en
+    # a visibly unstable loop keeps the plain reason
+    r = ess(1 / (s - 2), input="step")
+    assert r.hidden is None and r.reasons["e_ss"].code == "unstable"
+
+
+def test_hidden_mode_on_the_axis_is_internally_marginal():
+    # G = s/(s + 1), H = 1/s: Delta = s (s + 1) + s = s (s + 2); E/R = (s + 1)/(s + 2), step: 1/2
+    r = ess(s / (s + 1), 1 / s, input="step")
+    assert r.stability.verdict == "marginal" and r.e_ss is None and r.hidden == s
+    assert r.input_output["e_ss"] == sp.Rational(1, 2)
+    assert r.reasons["e_ss"].code == "marginal-hidden"
+
+
+def test_repeated_routh_conditions_are_listed_once():
+    # Delta = s^3 + 2 s^2 + K s + K: first column 1, 2, K/2, K (by hand): the one condition K > 0
+    r = ess(K * (s + 1) / (s**2 * (s + 2)), input="step")
+    assert r.conditions == (K > 0,)
+    delta = r.loop.delta.as_expr()
+    assert all(hurwitz_at(delta, s, {K: k}) == (k > 0) for k in grid(-5, 5, 100) if k != 0)
+
+
+def test_never_stable_claims_with_several_parameters_are_sound():
+    """Random loops with a gain K and a symbolic plant pole a or time constant T: whenever the
+    engine says 'never-stable', no random sample of the parameters is Hurwitz (numpy roots)."""
+    a = sp.Symbol("a")
+    rng = random.Random(2024)
+    claims = 0
+    for _ in range(80):
+        fixed = sp.Mul(*[s + rng.choice([0, 0, 1, -2, 3]) for _ in range(rng.randint(0, 2))])
+        slow = rng.choice([s + a, T * s + 1, s**2 + a * s + 1, s**2 + a])
+        num = rng.choice([K, K * (s + 1), K * (s - 1), K * a])
+        try:
+            r = ess(num / (fixed * slow), input="step")
+        except UserError:
+            continue
+        if r.stability.verdict != "never-stable":
+            continue
+        claims += 1
+        delta = r.loop.delta.as_expr()
+        syms = sorted(delta.free_symbols - {s}, key=lambda x: x.name)
+        for _ in range(150):
+            vals = {x: sp.Rational(rng.randint(-80, 80), rng.choice([1, 3, 10])) for x in syms}
+            p = sp.Poly(delta.xreplace(vals), s)
+            if p.degree() == sp.Poly(delta, s).degree():  # generic values: the degree kept
+                assert not hurwitz_at(p.as_expr(), s, {}), (num / (fixed * slow), vals)
+    assert claims >= 10, claims
