@@ -8,7 +8,8 @@ import dataclasses
 import io
 import re
 
-__all__ = ["Record", "decode", "detect_delimiter", "split_records", "strip_cell", "shorten"]
+__all__ = ["Record", "decode", "detect_delimiter", "split_records", "strip_cell", "shorten",
+           "is_blank"]
 
 
 @dataclasses.dataclass
@@ -113,6 +114,15 @@ def split_records(text: str, delimiter: str) -> list[Record]:
 
 def strip_cell(value: str) -> str:
     return value.strip().strip("\ufeff")
+
+
+# what LMSs write in a cell left unanswered (Moodle: "-")
+NO_RESPONSE = ("", "-", "\u2013", "\u2014")
+
+
+def is_blank(value: str) -> bool:
+    """An unanswered cell: empty, or Moodle's "no response" dash."""
+    return strip_cell(value) in NO_RESPONSE
 
 
 def shorten(text: str, limit: int = 300) -> str:

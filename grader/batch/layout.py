@@ -45,8 +45,9 @@ METADATA_HEADERS = ["name", "nome", "full name", "nome completo", "first name", 
                      "department", "departamento", "turma", "class", "section", "secao",
                      "score", "pontuacao", "grade", "nota", "total", "city", "cidade",
                      "ip address", "endereco ip", "group", "grupo", "attempt", "tentativa"]
-METADATA_PREFIXES = ("grade/", "nota/", "right answer", "resposta correta", "question ",
-                      "questao ", "q. ", "pergunta ")
+METADATA_PREFIXES = ("grade/", "nota/", "avaliar/", "avaliacao/", "marks/", "notas/",
+                      "right answer", "resposta correta", "question ", "questao ", "q. ",
+                      "pergunta ")
 PT_HEADER_WORDS = ("aluno", "matricula", "resposta", "questao", "pergunta", "carimbo",
                     "endereco de e", "nome", "estudante")
 _RESPONSE_N = re.compile(r"^(?:response|resposta|answer)\s*(\d+)$")

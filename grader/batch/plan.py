@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from grader.batch.csvfile import Record, strip_cell
+from grader.batch.csvfile import Record, is_blank, strip_cell
 from grader.batch.layout import Layout, Matcher
 from grader.batch.timestamps import is_dayfirst, timestamp
 from grader.key import Key
@@ -133,7 +133,7 @@ def _answered(records: list[Record], layout: Layout, matcher: Matcher, plan: Pla
         if layout.kind == "wide":
             answers = {qid: fields[i] for i, qid in layout.question_cols.items()}
             unknown = {layout.unknown_cols[i]: fields[i] for i in sorted(layout.unknown_cols)
-                       if fields[i].strip()}
+                       if not is_blank(fields[i])}
             answered.append(_Row(rec, report_id, known, answers, unknown, stamp))
             continue
         qtext = fields[layout.question_col]
@@ -240,7 +240,7 @@ def grading_tasks(key: Key, plan: Plan) -> tuple[dict, list]:
             got = given.get(q.id)
             if spec is None:
                 cells[(sid, q.id)] = {"state": "no-key", **(got or {})}
-            elif got is None or not got["answer"].strip():
+            elif got is None or is_blank(got["answer"]):
                 cells[(sid, q.id)] = {"state": "missing", **(got or {})}
             else:
                 cells[(sid, q.id)] = {"state": "graded", **got}

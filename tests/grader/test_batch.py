@@ -715,3 +715,40 @@ def test_cli_grade_end_to_end(tmp_path):
     assert code == 0
     rows = {r["student"]: r for r in read_grades(tmp_path / "moodle-semicolon-latin1-grades")}
     assert rows["s001"]["total"] == "3" and rows["s002"]["total"] == "1"
+
+
+@pytest.mark.parametrize("lang, header", [
+    ("en", ["Surname", "First name", "Email address", "ID number", "State", "Started on",
+            "Completed", "Time taken", "Grade/34.00"]),
+    ("pt", ["Sobrenome", "Nome", "Endereço de email", "Número de identificação", "Estado",
+            "Iniciado em", "Concluído", "Tempo utilizado", "Avaliar/34,00"]),
+])
+def test_moodle_dash_is_blank_and_its_columns_are_not_questions(tmp_path, lang, header):
+    """Moodle writes "-" for a question not answered: missing, never unparsable; its own
+    columns (state, dates, time taken, grade out of N) are no unknown question."""
+    ids = ["s001", "s002"]
+    key = make_key(ids, languages=(lang,))
+    specs = {sid: key["students"][sid]["answers"] for sid in ids}
+    header = list(header)
+    for n, q in enumerate(QIDS, 1):
+        header += [f"Resposta {n}" if lang == "pt" else f"Response {n}"]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n", delimiter=";" if lang == "pt" else ",")
+    w.writerow(header)
+    for sid in ids:
+        row = ["Silva", sid, f"{sid}@mail.com", sid, "Finalizada" if lang == "pt" else
+               "Finished", "15 março 2024 10:00", "15 março 2024 10:20", "20 minutos", "7,00"]
+        row += [right_answer(specs[sid][q], lang) for q in QIDS[:3]] + ["-", " - "]
+        w.writerow(row)
+    path = tmp_path / "moodle.csv"
+    path.write_text(buf.getvalue(), encoding="utf-8")
+    out = tmp_path / "out"
+    grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    roles = {c["header"]: c["role"] for c in report["input"]["columns"]}
+    assert "unknown-question" not in roles.values(), roles
+    assert not [r for r in report["reported"] if r["status"] == "unknown-question"]
+    for q in report["questions"][3:]:
+        assert q["counts"]["missing"] == 2 and q["counts"]["unparsable"] == 0
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["s001"]["q4.gains"] == "0" and "unparsable" not in rows["s001"]["issues"]
