@@ -84,18 +84,56 @@ def detect_delimiter(text: str) -> str:
     return tied[0]
 
 
+class _Lines:
+    """The physical lines of a text (with their endings), read one at a time by csv.reader;
+    ``pos`` is how many were read."""
+
+    def __init__(self, lines):
+        self.lines, self.pos = lines, 0
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        if self.pos >= len(self.lines):
+            raise StopIteration
+        self.pos += 1
+        return self.lines[self.pos - 1]
+
+
+UNCLOSED = "unclosed quote"
+
+
+def _unclosed(fields: list, raw: str, width: int, min_width: int) -> bool:
+    """A record over several lines that an unclosed quote made: the quote never closes (an
+    odd number of quote characters), or the lines it swallowed do not fit the header."""
+    if raw.count('"') % 2:
+        return True
+    if not width:
+        return False
+    n = len(fields)
+    return not (min_width <= n <= width
+                or (n > width and not any(f.strip() for f in fields[width:])))
+
+
 def split_records(text: str, delimiter: str) -> list[Record]:
-    """Every record of the text, an unreadable one with its csv error."""
-    lines = re.split(r"\r\n|\r|\n", text)
-    reader = csv.reader(io.StringIO(text, newline=""), delimiter=delimiter)
-    records, previous = [], 0
+    """Every record of the text, an unreadable one with its csv error. A quote left open
+    (``s001,"K > 7,5,1``) would swallow every later line into one record: such a record is
+    reported alone (its own line, read without quotes, with the error ``unclosed quote``) and
+    reading starts again at the next line."""
+    lines = re.findall(r"[^\r\n]*(?:\r\n|\r|\n)|[^\r\n]+$", text)
+    source = _Lines(lines)
+    records = []
+    width = min_width = 0
     # the csv module refuses fields over 128 KB and does not recover cleanly after that error;
     # a huge answer is the parser's to refuse (with its own message), so lift the limit while
     # this file is read
     old_limit = csv.field_size_limit()
     csv.field_size_limit(max(old_limit, len(text) + 1))
     try:
+        reader = csv.reader(source, delimiter=delimiter)
         while True:
+            begin = source.pos
             try:
                 fields = next(reader)
                 error = ""
@@ -103,10 +141,22 @@ def split_records(text: str, delimiter: str) -> list[Record]:
                 break
             except csv.Error as exc:
                 fields, error = [], str(exc)
-            start, end = previous + 1, reader.line_num
-            previous = end
-            raw = "\n".join(lines[start - 1:end])
-            records.append(Record(start, fields, raw, error))
+            end = source.pos
+            raw = "".join(lines[begin:end])
+            if end - begin > 1 and not error and _unclosed(fields, raw, width, min_width):
+                raw = lines[begin]
+                fields = next(csv.reader([raw], delimiter=delimiter, quoting=csv.QUOTE_NONE),
+                              [])
+                error = UNCLOSED + ": the quote opened in this line is never closed; the " \
+                    "line is read alone and the next line as the next record"
+                end = source.pos = begin + 1
+                reader = csv.reader(source, delimiter=delimiter)
+            raw = re.sub(r"(\r\n|\r|\n)$", "", raw)
+            raw = re.sub(r"\r\n|\r", "\n", raw)
+            records.append(Record(begin + 1, fields, raw, error))
+            if not width and not error and any(f.strip() for f in fields):
+                width = len(fields)
+                min_width = max((i + 1 for i, f in enumerate(fields) if f.strip()), default=0)
     finally:
         csv.field_size_limit(old_limit)
     return records

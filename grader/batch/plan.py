@@ -103,7 +103,16 @@ def _answered(records: list[Record], layout: Layout, matcher: Matcher, plan: Pla
     answered = []
     for rec in data:
         if rec.error:
-            plan.row(rec, "malformed", detail=f"unreadable CSV record: {rec.error}")
+            sid_raw = rec.fields[layout.student_col] if layout.student_col < len(rec.fields) \
+                else ""
+            known_id, report_id = matcher.student(sid_raw) if sid_raw.strip() else (None, "")
+            detail = f"unreadable CSV record: {rec.error}"
+            plan.row(rec, "malformed", student=report_id or None, detail=detail)
+            if report_id:
+                plan.issue(report_id, f"line {rec.line}: unreadable CSV record "
+                                      f"({rec.error.split(':')[0]}), not graded")
+                if known_id is None:
+                    plan.unknown_student(report_id, rec.line)
             continue
         fields = rec.fields
         if not fields or not any(f.strip() for f in fields):

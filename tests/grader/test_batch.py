@@ -752,3 +752,26 @@ def test_moodle_dash_is_blank_and_its_columns_are_not_questions(tmp_path, lang, 
         assert q["counts"]["missing"] == 2 and q["counts"]["unparsable"] == 0
     rows = {r["student"]: r for r in read_grades(out)}
     assert rows["s001"]["q4.gains"] == "0" and "unparsable" not in rows["s001"]["issues"]
+
+
+@pytest.mark.parametrize("row", ['a,"K > 7,5,1', 'a,1,"K > 7', 'a,"K > 7,5'])
+def test_unclosed_quote_is_reported_and_reading_resumes(tmp_path, row):
+    """An unclosed quote swallows no later line: its record is reported (kept, with its
+    student) and the next line is the next record, also when a later quote closes it."""
+    key = make_key(["a", "b", "c"], languages=("en",))
+    specs = {sid: key["students"][sid]["answers"] for sid in "abc"}
+    right = {sid: right_answer(specs[sid]["q1.k"], "en") for sid in "abc"}
+    text = (f"id,q1.k,q5.stable\n{row}\nb,{right['b']},x\n"
+            f'c,"{right["c"]}",x\n')
+    path = tmp_path / "r.csv"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    s = grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert s.records == 3 and len(report["rows"]) == 3  # the rows after the header
+    bad = next(r for r in report["reported"] if r["line"] == 2)
+    assert bad["status"] == "malformed" and "unclosed quote" in bad["detail"]
+    assert bad["contents"] == row and bad["student"] == "a"
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["b"]["q1.k"] == rows["c"]["q1.k"] == "2"
+    assert "unreadable" in rows["a"]["issues"]
