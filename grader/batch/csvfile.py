@@ -9,7 +9,7 @@ import io
 import re
 
 __all__ = ["Record", "decode", "detect_delimiter", "split_records", "strip_cell", "shorten",
-           "is_blank"]
+           "is_blank", "sep_line"]
 
 
 @dataclasses.dataclass
@@ -23,7 +23,8 @@ class Record:
 
 
 def decode(data: bytes) -> tuple[str, str]:
-    """(text, encoding): a BOM decides (UTF-8, UTF-16), else strict UTF-8, else Windows-1252
+    """(text, encoding): a BOM decides (UTF-8, UTF-16), else UTF-16 without a BOM when every
+    other byte of the text is zero, else strict UTF-8, else Windows-1252
     (what Excel writes), else Latin-1."""
     if data.startswith(b"\xef\xbb\xbf"):
         try:
@@ -35,6 +36,9 @@ def decode(data: bytes) -> tuple[str, str]:
             return data.decode("utf-16"), "utf-16"
         except UnicodeDecodeError:
             pass
+    bare = _utf16_without_bom(data)
+    if bare:
+        return data.decode(bare), bare
     try:
         return data.decode("utf-8"), "utf-8"
     except UnicodeDecodeError:
@@ -43,6 +47,38 @@ def decode(data: bytes) -> tuple[str, str]:
         return data.decode("cp1252"), "windows-1252"
     except UnicodeDecodeError:
         return data.decode("latin-1"), "latin-1"
+
+
+def _utf16_without_bom(data: bytes) -> str:
+    """``utf-16-le`` or ``utf-16-be`` when the bytes look like it (most characters ASCII, so
+    one byte of each pair zero, and the whole decodes), else ``""``."""
+    head = data[:4096]
+    pairs = len(head) // 2
+    if pairs < 2 or len(data) % 2:
+        return ""
+    low_zero = sum(1 for i in range(1, 2 * pairs, 2) if head[i] == 0)    # LE: "a\0"
+    high_zero = sum(1 for i in range(0, 2 * pairs, 2) if head[i] == 0)   # BE: "\0a"
+    for zeros, other, name in ((low_zero, high_zero, "utf-16-le"),
+                               (high_zero, low_zero, "utf-16-be")):
+        if zeros >= 0.6 * pairs and other <= 0.05 * pairs:
+            try:
+                data.decode(name)
+            except UnicodeDecodeError:
+                return ""
+            return name
+    return ""
+
+
+_SEP_LINE = re.compile(r"\A\ufeff?\s*sep=(.)[ \t]*(?=\r\n|\r|\n|\Z)", re.IGNORECASE)
+
+
+def sep_line(text: str) -> tuple[str, str]:
+    """(text, delimiter) for Excel's ``sep=;`` first line: the delimiter it names, and the
+    text with that line left blank (line numbers stay those of the file); else (text, "")."""
+    m = _SEP_LINE.match(text)
+    if not m or m.group(1) in "\"\r\n":
+        return text, ""
+    return text[m.end():], m.group(1)
 
 
 def detect_delimiter(text: str) -> str:

@@ -6,7 +6,8 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from grader.batch.csvfile import Record, decode, detect_delimiter, split_records, strip_cell
+from grader.batch.csvfile import (Record, decode, detect_delimiter, sep_line, split_records,
+                                  strip_cell)
 from grader.batch.errors import GradeInputError
 from grader.batch.layout import PT_HEADER_WORDS, Layout, Matcher, detect_layout, norm
 from grader.batch.plan import Plan, make_plan
@@ -43,7 +44,10 @@ def read_responses(csv_path, key: Key, lang: str | None = None) -> Responses:
     text, encoding = decode(data)
     if not text.strip():
         raise GradeInputError(f"{csv_path}: empty file")
-    delimiter = detect_delimiter(text)
+    text, delimiter = sep_line(text)   # Excel's "sep=;" first line names the delimiter
+    if not text.strip():
+        raise GradeInputError(f"{csv_path}: empty file")
+    delimiter = delimiter or detect_delimiter(text)
     records = split_records(text, delimiter)
     matcher = Matcher(key)
     try:

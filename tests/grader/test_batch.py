@@ -775,3 +775,41 @@ def test_unclosed_quote_is_reported_and_reading_resumes(tmp_path, row):
     rows = {r["student"]: r for r in read_grades(out)}
     assert rows["b"]["q1.k"] == rows["c"]["q1.k"] == "2"
     assert "unreadable" in rows["a"]["issues"]
+
+
+@pytest.mark.parametrize("encoding, sep", [
+    ("utf-8", "sep=;\r\n"), ("cp1252", "SEP=;\n"), ("utf-16-le", ""), ("utf-16-be", ""),
+    ("utf-16-le", "sep=;\r\n"),
+])
+def test_excel_sep_line_and_utf16_without_bom(tmp_path, encoding, sep):
+    """Excel's ``sep=;`` first line names the delimiter (the header is the next line, line
+    numbers stay the file's); UTF-16 without a BOM is read as UTF-16."""
+    key = make_key(["s001", "s002"], languages=("pt", "en"))
+    specs = {sid: key["students"][sid]["answers"] for sid in ("s001", "s002")}
+    # every cell holds commas, so only the sep line tells the delimiter
+    lines = ["Matrícula;Observação, ou nota;q1.k;q2.range"]
+    for sid in ("s001", "s002"):
+        lines.append(f"{sid};ok, sim, João;{right_answer(specs[sid]['q1.k'], 'pt')};"
+                     f"\"{right_answer(specs[sid]['q2.range'], 'pt')}\"")
+    text = sep + "\r\n".join(lines) + "\r\n"
+    path = tmp_path / "r.csv"
+    path.write_bytes(text.encode(encoding))
+    out = tmp_path / "out"
+    s = grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    assert s.delimiter == ";" and s.lang == "pt" and s.layout == "wide"
+    assert s.encoding == {"utf-8": "utf-8", "cp1252": "windows-1252"}.get(encoding, encoding)
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["s001"]["total"] == rows["s002"]["total"] == "4"
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    first = 3 if sep else 2
+    assert sorted(r["line"] for r in report["rows"] if r["status"] == "graded") == \
+        [first, first + 1]
+
+
+def test_sep_line_overrides_the_detected_delimiter():
+    from grader.batch.csvfile import detect_delimiter, sep_line
+    text = "Nome, sobrenome;Resposta, texto\nSilva, Ana;1,2\nSouza, Rui;4,5\n"
+    assert detect_delimiter(text) == ","  # what the cells alone suggest
+    assert sep_line("sep=;\r\n" + text) == ("\r\n" + text, ";")
+    assert sep_line("sep=\t\n" + text)[1] == "\t"
+    assert sep_line(text) == (text, "")
