@@ -35,8 +35,11 @@ Output (in ``--out DIR``; default: ``<csv name>-grades/`` next to the CSV)
 ``grades.csv``, ``feedback/<student>.md``, ``summary.md`` and ``report.json``
 (:mod:`grader.batch.reports`). Every file is written atomically (:mod:`grader.files`); a rerun
 gives byte-identical files (the one exception: an answer whose grading time sits right at the
-deadline may time out on one run and not on another). Stale ``.md`` files of earlier runs are
-removed.
+deadline may time out on one run and not on another). ``manifest.json`` lists the files a run
+wrote; a rerun removes only the files the earlier manifest lists that it did not write (a
+student gone from the CSV), never another file; a folder of ``--out`` that is a link leaving
+it (``feedback`` linked to a notes folder) is refused, nothing is written or removed through
+it.
 
 Grading runs ``grader.evaluate(spec, answer, lang=...)`` in a persistent
 :class:`grader.sandbox.Pool` (``--jobs`` workers, ``--timeout`` seconds per answer); a timeout

@@ -2,12 +2,15 @@
 
 read the key (:mod:`grader.key`) -> read and plan the responses (:mod:`.responses`) -> grade
 in the sandbox pool (:mod:`.run`) -> build the reports (:mod:`.reports`) -> write them
-atomically (:mod:`grader.files`), removing stale feedback files.
+atomically (:mod:`grader.files`) with a manifest of them, removing only the files an earlier
+run's manifest lists that this run did not write.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
+import os
 import sys
 from pathlib import Path
 
@@ -97,6 +100,7 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
     for (sid, qid, _spec, _answer), result in zip(tasks, results):
         cells[(sid, qid)]["result"] = result
     files, report = reports.build(key, responses, cells, len(tasks), timeout, csv_path.name)
+    files[MANIFEST] = _manifest(files)
     _write(out, files)
     totals = report["totals"]
     return Summary(out_dir=str(out), layout=responses.layout.kind,
@@ -108,18 +112,75 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
                    files=sorted(files))
 
 
+MANIFEST = "manifest.json"
+_MANIFEST_FORMAT = "grader-grade-manifest"
+
+
+def _manifest(files: dict[str, bytes]) -> bytes:
+    """The list of the files a run wrote (itself included): what the next run may remove."""
+    names = sorted(set(files) | {MANIFEST})
+    return (json.dumps({"format": _MANIFEST_FORMAT, "version": 1, "files": names},
+                       ensure_ascii=False, indent=1) + "\n").encode("utf-8")
+
+
+def _earlier_files(out: Path) -> list[str]:
+    """The files an earlier run's manifest lists (none when there is no readable manifest)."""
+    path = out / MANIFEST
+    try:
+        if path.is_symlink() or not path.is_file():
+            return []
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    if not isinstance(data, dict) or data.get("format") != _MANIFEST_FORMAT:
+        return []
+    names = data.get("files")
+    return [n for n in names if isinstance(n, str)] if isinstance(names, list) else []
+
+
+def _inside(real_out: Path, path: Path) -> bool:
+    """Whether ``path`` (followed through any link) stays inside the real ``--out`` folder."""
+    try:
+        return path.resolve().is_relative_to(real_out)
+    except (OSError, RuntimeError):
+        return False
+
+
+def _check_no_link_out(out: Path, files) -> None:
+    """Refuse to write when a folder the run writes into is a link leaving ``--out`` (a notes
+    folder linked as ``feedback``): nothing is written or removed through it."""
+    real_out = out.resolve()
+    folders = sorted({Path(f).parent for f in files} - {Path(".")})
+    for folder in folders:
+        path = out / folder
+        if os.path.lexists(path) and not _inside(real_out, path):
+            raise GradeInputError(f"{path}: a link to a folder outside {out}; nothing is "
+                                  "written through it: remove the link or choose another --out")
+
+
 def _write(out: Path, files: dict[str, bytes]) -> None:
-    """The feedback files first, then grades.csv, summary.md and report.json (a reader that
-    sees the report sees everything it names); stale feedback files of earlier runs go."""
+    """The feedback files first, then grades.csv, summary.md, report.json (a reader that sees
+    the report sees everything it names) and the manifest; then the files an earlier run's
+    manifest lists that this run did not write are removed (never another file, and never
+    through a link leaving ``out``)."""
     try:
         out.mkdir(parents=True, exist_ok=True)
+        _check_no_link_out(out, files)
+        earlier = _earlier_files(out)
         order = sorted(f for f in files if f.startswith("feedback/")) + \
             ["grades.csv", "summary.md", "report.json"]
+        order += sorted(set(files) - set(order) - {MANIFEST}) + [MANIFEST]
         for name in order:
             atomic_write(out / name, files[name], if_changed=True)
-        keep = {Path(f).name for f in files if f.startswith("feedback/")}
-        for stale in sorted((out / "feedback").glob("*.md")):
-            if stale.name not in keep:
+        real_out = out.resolve()
+        for name in sorted(set(earlier) - set(files)):
+            parts = Path(name).parts
+            if not parts or Path(name).is_absolute() or ".." in parts or name.startswith("."):
+                continue
+            stale = out / name
+            if not os.path.lexists(stale) or not _inside(real_out, stale.parent):
+                continue
+            if stale.is_symlink() or stale.is_file():
                 stale.unlink()
     except OSError as exc:
         raise GradeInputError(f"{out}: cannot write: {exc.strerror or exc}") from None

@@ -813,3 +813,54 @@ def test_sep_line_overrides_the_detected_delimiter():
     assert sep_line("sep=;\r\n" + text) == ("\r\n" + text, ";")
     assert sep_line("sep=\t\n" + text)[1] == "\t"
     assert sep_line(text) == (text, "")
+
+
+def test_feedback_linked_out_of_the_out_folder_is_never_touched(tmp_path):
+    """A notes folder linked as ``feedback``: grade refuses to write or delete through the
+    link (run twice, before and after a normal run), and the notes folder is untouched."""
+    notes = tmp_path / "notes"
+    notes.mkdir()
+    (notes / "zz.md").write_text("my notes", encoding="utf-8")
+    (notes / "a.md").write_text("about a", encoding="utf-8")
+    before = snapshot(notes)
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=("en",)))
+    path = tmp_path / "r.csv"
+    path.write_text("id,q1.k\na,1\nzz,2\n", encoding="utf-8")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "feedback").symlink_to(notes, target_is_directory=True)
+    for _ in range(2):
+        with pytest.raises(GradeInputError, match="link to a folder outside"):
+            grade_file(key_path, path, out, evaluate=fake_evaluate)
+        assert snapshot(notes) == before
+    # a normal run wrote feedback/zz.md; the folder is then replaced by the link
+    (out / "feedback").unlink()
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert "feedback/zz.md" in json.loads((out / "manifest.json").read_text())["files"]
+    shutil.rmtree(out / "feedback")
+    (out / "feedback").symlink_to(notes, target_is_directory=True)
+    path.write_text("id,q1.k\na,1\n", encoding="utf-8")
+    for _ in range(2):
+        with pytest.raises(GradeInputError, match="link to a folder outside"):
+            grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert snapshot(notes) == before
+
+
+def test_only_files_of_an_earlier_run_are_removed(tmp_path):
+    """A file of the instructor's in ``feedback`` stays; a student gone from the CSV loses
+    the feedback file an earlier run wrote (the manifest lists it)."""
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nzz,2\n")
+    (out / "feedback" / "notes.md").write_text("mine", encoding="utf-8")
+    manifest = json.loads((out / "manifest.json").read_text(encoding="utf-8"))
+    assert "feedback/zz.md" in manifest["files"] and "feedback/notes.md" not in manifest["files"]
+    path.write_text("id,q1.k\na,1\n", encoding="utf-8")
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert sorted(p.name for p in (out / "feedback").iterdir()) == ["a.md", "b.md", "notes.md"]
+    # a manifest edited to name a file outside the folder is not followed
+    outside = tmp_path / "outside.md"
+    outside.write_text("keep", encoding="utf-8")
+    (out / "manifest.json").write_text(json.dumps({
+        "format": "grader-grade-manifest", "version": 1,
+        "files": ["../outside.md", str(outside), "feedback/../../outside.md"]}))
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert outside.read_text(encoding="utf-8") == "keep"
