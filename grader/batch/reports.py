@@ -63,8 +63,9 @@ def build(key: Key, responses: Responses, cells: dict, answers_graded: int, time
             "notes": dict(sorted(st["notes"].items(), key=lambda kv: (-kv[1], kv[0]))),
             "mistakes": dict(sorted(st["mistakes"].items(), key=lambda kv: (-kv[1], kv[0]))),
         })
-    rows = [plan.rows[line] for line in sorted(plan.rows)]
-    reported = sorted(plan.reported, key=lambda r: (r["line"], r["status"]))
+    rows = [_capped_row(plan.rows[line]) for line in sorted(plan.rows)]
+    reported = [_capped_row(r) for r in sorted(plan.reported,
+                                               key=lambda r: (r["line"], r["status"]))]
     data_records = len(responses.records) - (1 if layout.has_header else 0)
     report = {
         "format": "grader-report", "version": 1,
@@ -129,10 +130,12 @@ def _students(key: Key, plan, cells: dict, labels: dict):
                 out = {"state": cell["state"], "category": cat, "points": points,
                        "earned": round(earned, 6)}
                 if "answer" in cell:
-                    out.update(answer=cell["answer"], line=cell["line"])
+                    out.update(_echo(cell["answer"]), line=cell["line"])
                 if result:
                     out.update({k: result[k] for k in ("correct", "score", "note",
                                                        "feedback", "understood")})
+                    out["understood"] = shorten(out["understood"], ECHO_LIMIT)
+                    out["feedback"] = shorten(out["feedback"], ECHO_LIMIT)
                     if "detail" in result:
                         out["detail"] = result["detail"]
                 answers_out[q.id] = out
@@ -163,7 +166,8 @@ def _students(key: Key, plan, cells: dict, labels: dict):
             plural = "s" if len(seen_lines) > 1 else ""
             issues.insert(0, f"not in the key: not graded (line{plural} "
                              + ", ".join(str(x) for x in seen_lines) + ")")
-            answers_out = {k: dict(v) for k, v in sorted(info["answers"].items())}
+            answers_out = {shorten(k, ECHO_LIMIT): dict(v, **_echo(v["answer"]))
+                           for k, v in sorted(info["answers"].items())}
             grade_rows.append([_csv_safe(sid), "", *[""] * len(key.questions), "", "",
                                _csv_safe("; ".join(issues))])
         students_out.append({"id": sid, "known": entry is not None,
@@ -173,6 +177,45 @@ def _students(key: Key, plan, cells: dict, labels: dict):
                              "max": round(maxi, 6) if entry is not None else None,
                              "issues": issues, "answers": answers_out})
     return students_out, grade_rows, q_stats, could_not
+
+
+# what the reports echo of a student's text: a 5 MB answer is not copied whole into the
+# feedback file and report.json; what is cut says so
+ECHO_LIMIT = 2000
+
+
+def _echo(answer: str) -> dict:
+    """An answer as report.json keeps it: ``answer`` (at most ECHO_LIMIT characters) and, when
+    it was cut, ``answer_chars`` (its length) and ``answer_cut``."""
+    if len(answer) <= ECHO_LIMIT:
+        return {"answer": answer}
+    return {"answer": answer[:ECHO_LIMIT], "answer_chars": len(answer), "answer_cut": True}
+
+
+def _capped_row(row: dict) -> dict:
+    """A row of report.json with each field and its contents cut to ECHO_LIMIT characters."""
+    row = dict(row, fields=[shorten(f, ECHO_LIMIT) for f in row["fields"]])
+    if "contents" in row and len(row["contents"]) > ECHO_LIMIT:
+        row["contents_chars"] = len(row["contents"])
+        row["contents"] = shorten(row["contents"], ECHO_LIMIT)
+    return row
+
+
+def _contents_md(row: dict) -> str:
+    """A reported record's contents as summary.md shows them: the first 300 characters and
+    the length of the whole record."""
+    contents = row["contents"]
+    if "contents_chars" in row:
+        return contents[:300] + f"… ({row['contents_chars']} characters)"
+    return shorten(contents)
+
+
+def _answer_md(a: dict, labels: dict) -> str:
+    """The answer as typed, with a note when the report keeps only its beginning."""
+    text = _md_code(a.get("answer", ""))
+    if a.get("answer_cut"):
+        text += " " + labels["answer-cut"].format(shown=ECHO_LIMIT, total=a["answer_chars"])
+    return text
 
 
 def _fmt(x: float) -> str:
@@ -279,7 +322,7 @@ def _feedback_md(st: dict, key: Key, labels: dict, lang: str) -> str:
     if not st["known"]:
         lines += ["", labels["unknown"], ""]
         for qtext, a in st["answers"].items():
-            lines.append(f"- {_md_text(qtext)}: {_md_code(a['answer'])}")
+            lines.append(f"- {_md_text(qtext)}: {_answer_md(a, labels)}")
         return "\n".join(lines).rstrip() + "\n"
     lines += [f"{labels['total']}: {_fmt_l(st['total'], lang)} / {_fmt_l(st['max'], lang)}", ""]
     for q in key.questions:
@@ -291,7 +334,7 @@ def _feedback_md(st: dict, key: Key, labels: dict, lang: str) -> str:
         if cat == "no-key":
             lines += [f"- {labels['verdict']}: {labels['no-key']}", ""]
             continue
-        lines.append(f"- {labels['answer']}: {_md_code(a.get('answer', ''))}")
+        lines.append(f"- {labels['answer']}: {_answer_md(a, labels)}")
         if a.get("understood"):
             lines.append(f"- {_understood_line(a['understood'], labels, lang)}")
         lines.append(f"- {labels['verdict']}: {_verdict_label(cat, a, labels, lang)}")
@@ -364,7 +407,7 @@ def _summary_md(report: dict, key: Key, lang: str) -> str:
         for r in report["reported"]:
             lines.append(f"| {r['line']} | {r['status']} | {_md_cell(r.get('student', ''))} | "
                          f"{_md_cell(r.get('detail', ''))} | "
-                         f"{_md_code(shorten(r['contents'])).replace('|', chr(92) + '|')} |")
+                         f"{_md_code(_contents_md(r)).replace('|', chr(92) + '|')} |")
     return "\n".join(lines).rstrip() + "\n"
 
 

@@ -12,6 +12,9 @@ feedback-total:
 feedback-answer:
   en: Answer (as typed)
   pt: Resposta (como digitada)
+feedback-answer-cut:
+  en: '(cut: the first {shown} of its {total} characters are shown)'
+  pt: '(cortada: mostrados os primeiros {shown} de seus {total} caracteres)'
 feedback-understood:
   en: Understood
   pt: Entendido

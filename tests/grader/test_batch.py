@@ -338,7 +338,8 @@ def test_summary_is_what_an_instructor_reads(brazilian):
     assert "## Linhas relatadas" in md
     assert re.search(r"… \(150\d\d\d characters\)", md)  # a huge row is shortened here
     full = next(r for r in brazilian["report"]["reported"] if r.get("student") == "s998")
-    assert len(full["contents"]) > 150_000  # and kept whole in report.json
+    # report.json keeps its first 2,000 characters and its length (issue 11: cap the echo)
+    assert full["contents_chars"] > 150_000 and len(full["contents"]) < 2100
 
 
 def test_rerun_is_byte_identical(brazilian, tmp_path):
@@ -864,3 +865,27 @@ def test_only_files_of_an_earlier_run_are_removed(tmp_path):
         "files": ["../outside.md", str(outside), "feedback/../../outside.md"]}))
     grade_file(key_path, path, out, evaluate=fake_evaluate)
     assert outside.read_text(encoding="utf-8") == "keep"
+
+
+@pytest.mark.parametrize("lang, note", [("en", "(cut: the first 2000 of its"),
+                                        ("pt", "(cortada: mostrados os primeiros 2000 de")])
+def test_a_huge_answer_is_not_echoed_whole(tmp_path, lang, note):
+    """A 5 MB answer: the feedback file and report.json keep its first 2,000 characters and
+    say it was cut; the grade is unchanged."""
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=(lang,)))
+    huge = "K > 7" + "9" * (5 * 1024 * 1024)
+    path = tmp_path / "r.csv"
+    path.write_text(f"id,q1.k,zz\na,{huge},{huge}\nb,1,\nnobody,{huge},\n", encoding="utf-8")
+    out = tmp_path / "out"
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    md = (out / "feedback" / "a.md").read_text(encoding="utf-8")
+    assert len(md) < 10_000 and note in md and f"{len(huge)}" in md
+    assert len((out / "feedback" / "nobody.md").read_bytes()) < 10_000
+    report_bytes = (out / "report.json").read_bytes()
+    assert len(report_bytes) < 40_000
+    report = json.loads(report_bytes)
+    a = next(s for s in report["students"] if s["id"] == "a")["answers"]["q1.k"]
+    assert a["answer"] == huge[:2000] and a["answer_cut"] and a["answer_chars"] == len(huge)
+    assert a["category"] == "wrong"
+    assert all(len(f) < 2100 for r in report["rows"] for f in r["fields"])
+    assert len((out / "summary.md").read_bytes()) < 20_000
