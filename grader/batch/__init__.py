@@ -33,7 +33,9 @@ Input
 Output (in ``--out DIR``; default: ``<csv name>-grades/`` next to the CSV)
 ------------------------------------------------------------------------
 ``grades.csv``, ``feedback/<student>.md``, ``summary.md`` and ``report.json``
-(:mod:`grader.batch.reports`). Every file is written atomically (:mod:`grader.files`); a rerun
+(:mod:`grader.batch.reports`). Every file is written whole or not at all: the files that
+changed are written into a new folder inside ``DIR`` (no fsync each), synced once, then renamed
+into place, report.json and the manifest last; a rerun
 gives byte-identical files (the one exception: an answer whose grading time sits right at the
 deadline may time out on one run and not on another). ``manifest.json`` lists the files a run
 wrote; a rerun removes only the files the earlier manifest lists that it did not write (a

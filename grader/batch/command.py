@@ -2,7 +2,7 @@
 
 read the key (:mod:`grader.key`) -> read and plan the responses (:mod:`.responses`) -> grade
 in the sandbox pool (:mod:`.run`) -> build the reports (:mod:`.reports`) -> write them
-atomically (:mod:`grader.files`) with a manifest of them, removing only the files an earlier
+into a new folder, synced once and renamed into place, with a manifest of them, removing only the files an earlier
 run's manifest lists that this run did not write.
 """
 
@@ -11,7 +11,9 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 from grader import key as answer_key
@@ -20,7 +22,6 @@ from grader.batch.errors import GradeInputError
 from grader.batch.plan import grading_tasks
 from grader.batch.responses import read_responses
 from grader.batch.run import run_grading, warm_up, warm_up_specs
-from grader.files import atomic_write
 
 __all__ = ["DEFAULT_JOBS", "DEFAULT_TIMEOUT", "Summary", "grade_file", "grade_command"]
 
@@ -158,20 +159,55 @@ def _check_no_link_out(out: Path, files) -> None:
                                   "written through it: remove the link or choose another --out")
 
 
+STAGING_PREFIX = ".grader-run-"
+
+
+def _same_bytes(path: Path, data: bytes) -> bool:
+    try:
+        return not path.is_symlink() and path.is_file() and path.stat().st_size == len(data) \
+            and path.read_bytes() == data
+    except OSError:
+        return False
+
+
 def _write(out: Path, files: dict[str, bytes]) -> None:
-    """The feedback files first, then grades.csv, summary.md, report.json (a reader that sees
-    the report sees everything it names) and the manifest; then the files an earlier run's
-    manifest lists that this run did not write are removed (never another file, and never
-    through a link leaving ``out``)."""
+    """The run's files, each whole or not at all: those that changed are written into a new
+    folder inside ``out`` without an fsync each, synced once, then renamed into place (the
+    feedback files first, then grades.csv, summary.md, report.json and the manifest: a reader
+    that sees the report sees everything it names). Then the files an earlier run's manifest
+    lists that this run did not write are removed (never another file, and never through a
+    link leaving ``out``)."""
+    stage = None
     try:
         out.mkdir(parents=True, exist_ok=True)
         _check_no_link_out(out, files)
+        for left in out.glob(STAGING_PREFIX + "*"):   # a run killed while writing
+            if left.is_dir() and not left.is_symlink():
+                shutil.rmtree(left, ignore_errors=True)
         earlier = _earlier_files(out)
         order = sorted(f for f in files if f.startswith("feedback/")) + \
             ["grades.csv", "summary.md", "report.json"]
         order += sorted(set(files) - set(order) - {MANIFEST}) + [MANIFEST]
-        for name in order:
-            atomic_write(out / name, files[name], if_changed=True)
+        changed = [name for name in order if not _same_bytes(out / name, files[name])]
+        if changed:
+            stage = Path(tempfile.mkdtemp(dir=out, prefix=STAGING_PREFIX))
+            folders = set()
+            for name in changed:
+                target = stage / name
+                if target.parent not in folders:
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    folders.add(target.parent)
+                with open(target, "wb") as fh:
+                    fh.write(files[name])
+                os.chmod(target, 0o644)
+            os.sync()   # once for the whole run, before any file is renamed into place
+            made = set()
+            for name in changed:
+                dest = out / name
+                if dest.parent not in made:
+                    dest.parent.mkdir(parents=True, exist_ok=True)
+                    made.add(dest.parent)
+                os.replace(stage / name, dest)
         real_out = out.resolve()
         for name in sorted(set(earlier) - set(files)):
             parts = Path(name).parts
@@ -184,6 +220,9 @@ def _write(out: Path, files: dict[str, bytes]) -> None:
                 stale.unlink()
     except OSError as exc:
         raise GradeInputError(f"{out}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        if stage is not None:
+            shutil.rmtree(stage, ignore_errors=True)
 
 
 def grade_command(args) -> int:

@@ -889,3 +889,37 @@ def test_a_huge_answer_is_not_echoed_whole(tmp_path, lang, note):
     assert a["category"] == "wrong"
     assert all(len(f) < 2100 for r in report["rows"] for f in r["fields"])
     assert len((out / "summary.md").read_bytes()) < 20_000
+
+
+def test_a_run_is_synced_once_and_renamed_into_place(tmp_path, monkeypatch):
+    """No fsync per file (90,005 of them made 100,000 rows take 343 s): the changed files are
+    written into a new folder, synced once, renamed into place; nothing is left of that folder,
+    also after a run killed while writing."""
+    ids = [f"s{i:03d}" for i in range(60)]
+    key_path = write_key(tmp_path / "k.json", make_key(ids, languages=("en",)))
+    path = tmp_path / "r.csv"
+    path.write_text("id,q1.k\n" + "".join(f"{sid},1\n" for sid in ids), encoding="utf-8")
+    out = tmp_path / "out"
+    (out / ".grader-run-killed" / "feedback").mkdir(parents=True)
+    (out / ".grader-run-killed" / "feedback" / "s001.md").write_text("half")
+    calls = {"fsync": 0, "sync": 0}
+    real_fsync, real_sync = os.fsync, os.sync
+
+    def fsync(fd):
+        calls["fsync"] += 1
+        return real_fsync(fd)
+
+    def sync():
+        calls["sync"] += 1
+        return real_sync()
+
+    monkeypatch.setattr(files.os, "fsync", fsync)
+    monkeypatch.setattr(files.os, "sync", sync)
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert calls == {"fsync": 0, "sync": 1}
+    assert sorted(p.name for p in out.iterdir()) == ["feedback", "grades.csv", "manifest.json",
+                                                     "report.json", "summary.md"]
+    assert len(list((out / "feedback").iterdir())) == 60
+    first = snapshot(out)
+    grade_file(key_path, path, out, evaluate=fake_evaluate)  # nothing changed: nothing written
+    assert calls == {"fsync": 0, "sync": 1} and snapshot(out) == first
