@@ -15,9 +15,17 @@ Input
   most students of the key wins. A question column is the question id itself, a header that
   starts with it (``ex1.range: Faixa de K``) or holds it in brackets, a question title of the
   key, or Moodle's ``Response N`` (the N-th question of the key).
-- Delimiter ``,``, ``;`` or tab: the one that splits the header (and the rows after it)
+- Delimiter: the one Excel's ``sep=;`` first line names (that line is then left blank);
+  else ``,``, ``;`` or tab, the one that splits the header (and the rows after it)
   consistently; ``csv.Sniffer`` breaks ties. Encoding: a BOM decides (UTF-8, UTF-16), else
-  strict UTF-8, else Windows-1252 (the superset of Latin-1 that Excel writes), else Latin-1.
+  UTF-16 LE or BE without a BOM when every other byte is zero, else strict UTF-8, else
+  Windows-1252 (the superset of Latin-1 that Excel writes), else Latin-1.
+- A quote left open (``s001,"K > 7,5,1``) swallows no later line: the record is its own line,
+  reported as malformed (``unclosed quote``), and reading starts again at the next line.
+- A cell holding only ``-`` (Moodle's "no response") is a missing answer, like an empty one.
+  Moodle's own columns (names, e-mail, state, dates, time taken, ``Grade/34.00``,
+  ``Avaliar/34,00``) are ignored, not unknown questions.
+- What the reports echo of a student's text is cut to 2,000 characters, with a note.
 - Language (decimal comma, feedback): ``--lang`` when given; otherwise Portuguese when the file
   looks Brazilian (``;`` delimiter, a Latin-1 file, or Portuguese headers) and the key has
   Portuguese; otherwise the key's first language.

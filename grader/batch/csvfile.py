@@ -69,7 +69,7 @@ def _utf16_without_bom(data: bytes) -> str:
     return ""
 
 
-_SEP_LINE = re.compile(r"\A\ufeff?\s*sep=(.)[ \t]*(?=\r\n|\r|\n|\Z)", re.IGNORECASE)
+_SEP_LINE = re.compile(r"\A\ufeff?[ \t]*sep=(.)[ \t]*(?=\r\n|\r|\n|\Z)", re.IGNORECASE)
 
 
 def sep_line(text: str) -> tuple[str, str]:
