@@ -15,9 +15,17 @@ Input
   most students of the key wins. A question column is the question id itself, a header that
   starts with it (``ex1.range: Faixa de K``) or holds it in brackets, a question title of the
   key, or Moodle's ``Response N`` (the N-th question of the key).
-- Delimiter ``,``, ``;`` or tab: the one that splits the header (and the rows after it)
+- Delimiter: the one Excel's ``sep=;`` first line names (that line is then left blank);
+  else ``,``, ``;`` or tab, the one that splits the header (and the rows after it)
   consistently; ``csv.Sniffer`` breaks ties. Encoding: a BOM decides (UTF-8, UTF-16), else
-  strict UTF-8, else Windows-1252 (the superset of Latin-1 that Excel writes), else Latin-1.
+  UTF-16 LE or BE without a BOM when every other byte is zero, else strict UTF-8, else
+  Windows-1252 (the superset of Latin-1 that Excel writes), else Latin-1.
+- A quote left open (``s001,"K > 7,5,1``) swallows no later line: the record is its own line,
+  reported as malformed (``unclosed quote``), and reading starts again at the next line.
+- A cell holding only ``-`` (Moodle's "no response") is a missing answer, like an empty one.
+  Moodle's own columns (names, e-mail, state, dates, time taken, ``Grade/34.00``,
+  ``Avaliar/34,00``) are ignored, not unknown questions.
+- What the reports echo of a student's text is cut to 2,000 characters, with a note.
 - Language (decimal comma, feedback): ``--lang`` when given; otherwise Portuguese when the file
   looks Brazilian (``;`` delimiter, a Latin-1 file, or Portuguese headers) and the key has
   Portuguese; otherwise the key's first language.
@@ -33,10 +41,15 @@ Input
 Output (in ``--out DIR``; default: ``<csv name>-grades/`` next to the CSV)
 ------------------------------------------------------------------------
 ``grades.csv``, ``feedback/<student>.md``, ``summary.md`` and ``report.json``
-(:mod:`grader.batch.reports`). Every file is written atomically (:mod:`grader.files`); a rerun
+(:mod:`grader.batch.reports`). Every file is written whole or not at all: the files that
+changed are written into a new folder inside ``DIR`` (no fsync each), synced once, then renamed
+into place, report.json and the manifest last; a rerun
 gives byte-identical files (the one exception: an answer whose grading time sits right at the
-deadline may time out on one run and not on another). Stale ``.md`` files of earlier runs are
-removed.
+deadline may time out on one run and not on another). ``manifest.json`` lists the files a run
+wrote; a rerun removes only the files the earlier manifest lists that it did not write (a
+student gone from the CSV), never another file; a folder of ``--out`` that is a link leaving
+it (``feedback`` linked to a notes folder) is refused, nothing is written or removed through
+it.
 
 Grading runs ``grader.evaluate(spec, answer, lang=...)`` in a persistent
 :class:`grader.sandbox.Pool` (``--jobs`` workers, ``--timeout`` seconds per answer); a timeout

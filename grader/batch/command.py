@@ -2,13 +2,18 @@
 
 read the key (:mod:`grader.key`) -> read and plan the responses (:mod:`.responses`) -> grade
 in the sandbox pool (:mod:`.run`) -> build the reports (:mod:`.reports`) -> write them
-atomically (:mod:`grader.files`), removing stale feedback files.
+into a new folder, synced once and renamed into place, with a manifest of them, removing only the files an earlier
+run's manifest lists that this run did not write.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
+import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 from grader import key as answer_key
@@ -17,7 +22,6 @@ from grader.batch.errors import GradeInputError
 from grader.batch.plan import grading_tasks
 from grader.batch.responses import read_responses
 from grader.batch.run import run_grading, warm_up, warm_up_specs
-from grader.files import atomic_write
 
 __all__ = ["DEFAULT_JOBS", "DEFAULT_TIMEOUT", "Summary", "grade_file", "grade_command"]
 
@@ -97,6 +101,7 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
     for (sid, qid, _spec, _answer), result in zip(tasks, results):
         cells[(sid, qid)]["result"] = result
     files, report = reports.build(key, responses, cells, len(tasks), timeout, csv_path.name)
+    files[MANIFEST] = _manifest(files)
     _write(out, files)
     totals = report["totals"]
     return Summary(out_dir=str(out), layout=responses.layout.kind,
@@ -108,21 +113,116 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
                    files=sorted(files))
 
 
+MANIFEST = "manifest.json"
+_MANIFEST_FORMAT = "grader-grade-manifest"
+
+
+def _manifest(files: dict[str, bytes]) -> bytes:
+    """The list of the files a run wrote (itself included): what the next run may remove."""
+    names = sorted(set(files) | {MANIFEST})
+    return (json.dumps({"format": _MANIFEST_FORMAT, "version": 1, "files": names},
+                       ensure_ascii=False, indent=1) + "\n").encode("utf-8")
+
+
+def _earlier_files(out: Path) -> list[str]:
+    """The files an earlier run's manifest lists (none when there is no readable manifest)."""
+    path = out / MANIFEST
+    try:
+        if path.is_symlink() or not path.is_file():
+            return []
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    if not isinstance(data, dict) or data.get("format") != _MANIFEST_FORMAT:
+        return []
+    names = data.get("files")
+    return [n for n in names if isinstance(n, str)] if isinstance(names, list) else []
+
+
+def _inside(real_out: Path, path: Path) -> bool:
+    """Whether ``path`` (followed through any link) stays inside the real ``--out`` folder."""
+    try:
+        return path.resolve().is_relative_to(real_out)
+    except (OSError, RuntimeError):
+        return False
+
+
+def _check_no_link_out(out: Path, files) -> None:
+    """Refuse to write when a folder the run writes into is a link leaving ``--out`` (a notes
+    folder linked as ``feedback``): nothing is written or removed through it."""
+    real_out = out.resolve()
+    folders = sorted({Path(f).parent for f in files} - {Path(".")})
+    for folder in folders:
+        path = out / folder
+        if os.path.lexists(path) and not _inside(real_out, path):
+            raise GradeInputError(f"{path}: a link to a folder outside {out}; nothing is "
+                                  "written through it: remove the link or choose another --out")
+
+
+STAGING_PREFIX = ".grader-run-"
+
+
+def _same_bytes(path: Path, data: bytes) -> bool:
+    try:
+        return not path.is_symlink() and path.is_file() and path.stat().st_size == len(data) \
+            and path.read_bytes() == data
+    except OSError:
+        return False
+
+
 def _write(out: Path, files: dict[str, bytes]) -> None:
-    """The feedback files first, then grades.csv, summary.md and report.json (a reader that
-    sees the report sees everything it names); stale feedback files of earlier runs go."""
+    """The run's files, each whole or not at all: those that changed are written into a new
+    folder inside ``out`` without an fsync each, synced once, then renamed into place (the
+    feedback files first, then grades.csv, summary.md, report.json and the manifest: a reader
+    that sees the report sees everything it names). Then the files an earlier run's manifest
+    lists that this run did not write are removed (never another file, and never through a
+    link leaving ``out``)."""
+    stage = None
     try:
         out.mkdir(parents=True, exist_ok=True)
+        _check_no_link_out(out, files)
+        for left in out.glob(STAGING_PREFIX + "*"):   # a run killed while writing
+            if left.is_dir() and not left.is_symlink():
+                shutil.rmtree(left, ignore_errors=True)
+        earlier = _earlier_files(out)
         order = sorted(f for f in files if f.startswith("feedback/")) + \
             ["grades.csv", "summary.md", "report.json"]
-        for name in order:
-            atomic_write(out / name, files[name], if_changed=True)
-        keep = {Path(f).name for f in files if f.startswith("feedback/")}
-        for stale in sorted((out / "feedback").glob("*.md")):
-            if stale.name not in keep:
+        order += sorted(set(files) - set(order) - {MANIFEST}) + [MANIFEST]
+        changed = [name for name in order if not _same_bytes(out / name, files[name])]
+        if changed:
+            stage = Path(tempfile.mkdtemp(dir=out, prefix=STAGING_PREFIX))
+            folders = set()
+            for name in changed:
+                target = stage / name
+                if target.parent not in folders:
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    folders.add(target.parent)
+                with open(target, "wb") as fh:
+                    fh.write(files[name])
+                os.chmod(target, 0o644)
+            os.sync()   # once for the whole run, before any file is renamed into place
+            made = set()
+            for name in changed:
+                dest = out / name
+                if dest.parent not in made:
+                    dest.parent.mkdir(parents=True, exist_ok=True)
+                    made.add(dest.parent)
+                os.replace(stage / name, dest)
+        real_out = out.resolve()
+        for name in sorted(set(earlier) - set(files)):
+            parts = Path(name).parts
+            if not parts or Path(name).is_absolute() or ".." in parts or name.startswith("."):
+                continue
+            stale = out / name
+            if not os.path.lexists(stale) or not _inside(real_out, stale.parent):
+                continue
+            if stale.is_symlink() or stale.is_file():
                 stale.unlink()
     except OSError as exc:
         raise GradeInputError(f"{out}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        if stage is not None:
+            shutil.rmtree(stage, ignore_errors=True)
 
 
 def grade_command(args) -> int:

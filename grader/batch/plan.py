@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from grader.batch.csvfile import Record, strip_cell
+from grader.batch.csvfile import Record, is_blank, strip_cell
 from grader.batch.layout import Layout, Matcher
 from grader.batch.timestamps import is_dayfirst, timestamp
 from grader.key import Key
@@ -103,7 +103,16 @@ def _answered(records: list[Record], layout: Layout, matcher: Matcher, plan: Pla
     answered = []
     for rec in data:
         if rec.error:
-            plan.row(rec, "malformed", detail=f"unreadable CSV record: {rec.error}")
+            sid_raw = rec.fields[layout.student_col] if layout.student_col < len(rec.fields) \
+                else ""
+            known_id, report_id = matcher.student(sid_raw) if sid_raw.strip() else (None, "")
+            detail = f"unreadable CSV record: {rec.error}"
+            plan.row(rec, "malformed", student=report_id or None, detail=detail)
+            if report_id:
+                plan.issue(report_id, f"line {rec.line}: unreadable CSV record "
+                                      f"({rec.error.split(':')[0]}), not graded")
+                if known_id is None:
+                    plan.unknown_student(report_id, rec.line)
             continue
         fields = rec.fields
         if not fields or not any(f.strip() for f in fields):
@@ -133,7 +142,7 @@ def _answered(records: list[Record], layout: Layout, matcher: Matcher, plan: Pla
         if layout.kind == "wide":
             answers = {qid: fields[i] for i, qid in layout.question_cols.items()}
             unknown = {layout.unknown_cols[i]: fields[i] for i in sorted(layout.unknown_cols)
-                       if fields[i].strip()}
+                       if not is_blank(fields[i])}
             answered.append(_Row(rec, report_id, known, answers, unknown, stamp))
             continue
         qtext = fields[layout.question_col]
@@ -240,7 +249,7 @@ def grading_tasks(key: Key, plan: Plan) -> tuple[dict, list]:
             got = given.get(q.id)
             if spec is None:
                 cells[(sid, q.id)] = {"state": "no-key", **(got or {})}
-            elif got is None or not got["answer"].strip():
+            elif got is None or is_blank(got["answer"]):
                 cells[(sid, q.id)] = {"state": "missing", **(got or {})}
             else:
                 cells[(sid, q.id)] = {"state": "graded", **got}

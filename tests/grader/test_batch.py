@@ -338,7 +338,8 @@ def test_summary_is_what_an_instructor_reads(brazilian):
     assert "## Linhas relatadas" in md
     assert re.search(r"… \(150\d\d\d characters\)", md)  # a huge row is shortened here
     full = next(r for r in brazilian["report"]["reported"] if r.get("student") == "s998")
-    assert len(full["contents"]) > 150_000  # and kept whole in report.json
+    # report.json keeps its first 2,000 characters and its length (issue 11: cap the echo)
+    assert full["contents_chars"] > 150_000 and len(full["contents"]) < 2100
 
 
 def test_rerun_is_byte_identical(brazilian, tmp_path):
@@ -715,3 +716,210 @@ def test_cli_grade_end_to_end(tmp_path):
     assert code == 0
     rows = {r["student"]: r for r in read_grades(tmp_path / "moodle-semicolon-latin1-grades")}
     assert rows["s001"]["total"] == "3" and rows["s002"]["total"] == "1"
+
+
+@pytest.mark.parametrize("lang, header", [
+    ("en", ["Surname", "First name", "Email address", "ID number", "State", "Started on",
+            "Completed", "Time taken", "Grade/34.00"]),
+    ("pt", ["Sobrenome", "Nome", "Endereço de email", "Número de identificação", "Estado",
+            "Iniciado em", "Concluído", "Tempo utilizado", "Avaliar/34,00"]),
+])
+def test_moodle_dash_is_blank_and_its_columns_are_not_questions(tmp_path, lang, header):
+    """Moodle writes "-" for a question not answered: missing, never unparsable; its own
+    columns (state, dates, time taken, grade out of N) are no unknown question."""
+    ids = ["s001", "s002"]
+    key = make_key(ids, languages=(lang,))
+    specs = {sid: key["students"][sid]["answers"] for sid in ids}
+    header = list(header)
+    for n, q in enumerate(QIDS, 1):
+        header += [f"Resposta {n}" if lang == "pt" else f"Response {n}"]
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n", delimiter=";" if lang == "pt" else ",")
+    w.writerow(header)
+    for sid in ids:
+        row = ["Silva", sid, f"{sid}@mail.com", sid, "Finalizada" if lang == "pt" else
+               "Finished", "15 março 2024 10:00", "15 março 2024 10:20", "20 minutos", "7,00"]
+        row += [right_answer(specs[sid][q], lang) for q in QIDS[:3]] + ["-", " - "]
+        w.writerow(row)
+    path = tmp_path / "moodle.csv"
+    path.write_text(buf.getvalue(), encoding="utf-8")
+    out = tmp_path / "out"
+    grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    roles = {c["header"]: c["role"] for c in report["input"]["columns"]}
+    assert "unknown-question" not in roles.values(), roles
+    assert not [r for r in report["reported"] if r["status"] == "unknown-question"]
+    for q in report["questions"][3:]:
+        assert q["counts"]["missing"] == 2 and q["counts"]["unparsable"] == 0
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["s001"]["q4.gains"] == "0" and "unparsable" not in rows["s001"]["issues"]
+
+
+@pytest.mark.parametrize("row", ['a,"K > 7,5,1', 'a,1,"K > 7', 'a,"K > 7,5'])
+def test_unclosed_quote_is_reported_and_reading_resumes(tmp_path, row):
+    """An unclosed quote swallows no later line: its record is reported (kept, with its
+    student) and the next line is the next record, also when a later quote closes it."""
+    key = make_key(["a", "b", "c"], languages=("en",))
+    specs = {sid: key["students"][sid]["answers"] for sid in "abc"}
+    right = {sid: right_answer(specs[sid]["q1.k"], "en") for sid in "abc"}
+    text = (f"id,q1.k,q5.stable\n{row}\nb,{right['b']},x\n"
+            f'c,"{right["c"]}",x\n')
+    path = tmp_path / "r.csv"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    s = grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert s.records == 3 and len(report["rows"]) == 3  # the rows after the header
+    bad = next(r for r in report["reported"] if r["line"] == 2)
+    assert bad["status"] == "malformed" and "unclosed quote" in bad["detail"]
+    assert bad["contents"] == row and bad["student"] == "a"
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["b"]["q1.k"] == rows["c"]["q1.k"] == "2"
+    assert "unreadable" in rows["a"]["issues"]
+
+
+@pytest.mark.parametrize("encoding, sep", [
+    ("utf-8", "sep=;\r\n"), ("cp1252", "SEP=;\n"), ("utf-16-le", ""), ("utf-16-be", ""),
+    ("utf-16-le", "sep=;\r\n"),
+])
+def test_excel_sep_line_and_utf16_without_bom(tmp_path, encoding, sep):
+    """Excel's ``sep=;`` first line names the delimiter (the header is the next line, line
+    numbers stay the file's); UTF-16 without a BOM is read as UTF-16."""
+    key = make_key(["s001", "s002"], languages=("pt", "en"))
+    specs = {sid: key["students"][sid]["answers"] for sid in ("s001", "s002")}
+    # every cell holds commas, so only the sep line tells the delimiter
+    lines = ["Matrícula;Observação, ou nota;q1.k;q2.range"]
+    for sid in ("s001", "s002"):
+        lines.append(f"{sid};ok, sim, João;{right_answer(specs[sid]['q1.k'], 'pt')};"
+                     f"\"{right_answer(specs[sid]['q2.range'], 'pt')}\"")
+    text = sep + "\r\n".join(lines) + "\r\n"
+    path = tmp_path / "r.csv"
+    path.write_bytes(text.encode(encoding))
+    out = tmp_path / "out"
+    s = grade_file(write_key(tmp_path / "k.json", key), path, out, evaluate=fake_evaluate)
+    assert s.delimiter == ";" and s.lang == "pt" and s.layout == "wide"
+    assert s.encoding == {"utf-8": "utf-8", "cp1252": "windows-1252"}.get(encoding, encoding)
+    rows = {r["student"]: r for r in read_grades(out)}
+    assert rows["s001"]["total"] == rows["s002"]["total"] == "4"
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    first = 3 if sep else 2
+    assert sorted(r["line"] for r in report["rows"] if r["status"] == "graded") == \
+        [first, first + 1]
+
+
+def test_sep_line_overrides_the_detected_delimiter():
+    from grader.batch.csvfile import detect_delimiter, sep_line
+    text = "Nome, sobrenome;Resposta, texto\nSilva, Ana;1,2\nSouza, Rui;4,5\n"
+    assert detect_delimiter(text) == ","  # what the cells alone suggest
+    assert sep_line("sep=;\r\n" + text) == ("\r\n" + text, ";")
+    assert sep_line("sep=\t\n" + text)[1] == "\t"
+    assert sep_line(text) == (text, "")
+
+
+def test_feedback_linked_out_of_the_out_folder_is_never_touched(tmp_path):
+    """A notes folder linked as ``feedback``: grade refuses to write or delete through the
+    link (run twice, before and after a normal run), and the notes folder is untouched."""
+    notes = tmp_path / "notes"
+    notes.mkdir()
+    (notes / "zz.md").write_text("my notes", encoding="utf-8")
+    (notes / "a.md").write_text("about a", encoding="utf-8")
+    before = snapshot(notes)
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=("en",)))
+    path = tmp_path / "r.csv"
+    path.write_text("id,q1.k\na,1\nzz,2\n", encoding="utf-8")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "feedback").symlink_to(notes, target_is_directory=True)
+    for _ in range(2):
+        with pytest.raises(GradeInputError, match="link to a folder outside"):
+            grade_file(key_path, path, out, evaluate=fake_evaluate)
+        assert snapshot(notes) == before
+    # a normal run wrote feedback/zz.md; the folder is then replaced by the link
+    (out / "feedback").unlink()
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert "feedback/zz.md" in json.loads((out / "manifest.json").read_text())["files"]
+    shutil.rmtree(out / "feedback")
+    (out / "feedback").symlink_to(notes, target_is_directory=True)
+    path.write_text("id,q1.k\na,1\n", encoding="utf-8")
+    for _ in range(2):
+        with pytest.raises(GradeInputError, match="link to a folder outside"):
+            grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert snapshot(notes) == before
+
+
+def test_only_files_of_an_earlier_run_are_removed(tmp_path):
+    """A file of the instructor's in ``feedback`` stays; a student gone from the CSV loses
+    the feedback file an earlier run wrote (the manifest lists it)."""
+    key_path, path, out = graded_once(tmp_path, "id,q1.k\na,1\nzz,2\n")
+    (out / "feedback" / "notes.md").write_text("mine", encoding="utf-8")
+    manifest = json.loads((out / "manifest.json").read_text(encoding="utf-8"))
+    assert "feedback/zz.md" in manifest["files"] and "feedback/notes.md" not in manifest["files"]
+    path.write_text("id,q1.k\na,1\n", encoding="utf-8")
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert sorted(p.name for p in (out / "feedback").iterdir()) == ["a.md", "b.md", "notes.md"]
+    # a manifest edited to name a file outside the folder is not followed
+    outside = tmp_path / "outside.md"
+    outside.write_text("keep", encoding="utf-8")
+    (out / "manifest.json").write_text(json.dumps({
+        "format": "grader-grade-manifest", "version": 1,
+        "files": ["../outside.md", str(outside), "feedback/../../outside.md"]}))
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert outside.read_text(encoding="utf-8") == "keep"
+
+
+@pytest.mark.parametrize("lang, note", [("en", "(cut: the first 2000 of its"),
+                                        ("pt", "(cortada: mostrados os primeiros 2000 de")])
+def test_a_huge_answer_is_not_echoed_whole(tmp_path, lang, note):
+    """A 5 MB answer: the feedback file and report.json keep its first 2,000 characters and
+    say it was cut; the grade is unchanged."""
+    key_path = write_key(tmp_path / "k.json", make_key(["a", "b"], languages=(lang,)))
+    huge = "K > 7" + "9" * (5 * 1024 * 1024)
+    path = tmp_path / "r.csv"
+    path.write_text(f"id,q1.k,zz\na,{huge},{huge}\nb,1,\nnobody,{huge},\n", encoding="utf-8")
+    out = tmp_path / "out"
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    md = (out / "feedback" / "a.md").read_text(encoding="utf-8")
+    assert len(md) < 10_000 and note in md and f"{len(huge)}" in md
+    assert len((out / "feedback" / "nobody.md").read_bytes()) < 10_000
+    report_bytes = (out / "report.json").read_bytes()
+    assert len(report_bytes) < 40_000
+    report = json.loads(report_bytes)
+    a = next(s for s in report["students"] if s["id"] == "a")["answers"]["q1.k"]
+    assert a["answer"] == huge[:2000] and a["answer_cut"] and a["answer_chars"] == len(huge)
+    assert a["category"] == "wrong"
+    assert all(len(f) < 2100 for r in report["rows"] for f in r["fields"])
+    assert len((out / "summary.md").read_bytes()) < 20_000
+
+
+def test_a_run_is_synced_once_and_renamed_into_place(tmp_path, monkeypatch):
+    """No fsync per file (90,005 of them made 100,000 rows take 343 s): the changed files are
+    written into a new folder, synced once, renamed into place; nothing is left of that folder,
+    also after a run killed while writing."""
+    ids = [f"s{i:03d}" for i in range(60)]
+    key_path = write_key(tmp_path / "k.json", make_key(ids, languages=("en",)))
+    path = tmp_path / "r.csv"
+    path.write_text("id,q1.k\n" + "".join(f"{sid},1\n" for sid in ids), encoding="utf-8")
+    out = tmp_path / "out"
+    (out / ".grader-run-killed" / "feedback").mkdir(parents=True)
+    (out / ".grader-run-killed" / "feedback" / "s001.md").write_text("half")
+    calls = {"fsync": 0, "sync": 0}
+    real_fsync, real_sync = os.fsync, os.sync
+
+    def fsync(fd):
+        calls["fsync"] += 1
+        return real_fsync(fd)
+
+    def sync():
+        calls["sync"] += 1
+        return real_sync()
+
+    monkeypatch.setattr(files.os, "fsync", fsync)
+    monkeypatch.setattr(files.os, "sync", sync)
+    grade_file(key_path, path, out, evaluate=fake_evaluate)
+    assert calls == {"fsync": 0, "sync": 1}
+    assert sorted(p.name for p in out.iterdir()) == ["feedback", "grades.csv", "manifest.json",
+                                                     "report.json", "summary.md"]
+    assert len(list((out / "feedback").iterdir())) == 60
+    first = snapshot(out)
+    grade_file(key_path, path, out, evaluate=fake_evaluate)  # nothing changed: nothing written
+    assert calls == {"fsync": 0, "sync": 1} and snapshot(out) == first
