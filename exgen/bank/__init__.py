@@ -973,20 +973,15 @@ def _languages(doc: Doc, data: dict) -> tuple[str, ...]:
 
 
 def _kind_module(doc: Doc, path: tuple, name: str):
-    from exgen import kinds
+    from exgen.kinds import registry
 
     try:
-        return kinds.get_kind(name)
+        return registry.get_kind(name)
     except KeyError:
-        known = sorted(kinds.KIND_MODULES)
+        known = sorted(registry.kinds())
         raise doc.error(
             path, f"unknown kind '{name}' (expected one of: {', '.join(known)}){_did_you_mean(name, known)}"
         ) from None
-    except ModuleNotFoundError as exc:
-        module = kinds.KIND_MODULES.get(name, "")
-        if exc.name and module.startswith(exc.name):
-            raise doc.error(path, f"kind '{name}' is not available (module {module} is missing)") from None
-        raise
 
 
 def _setup_expressions(kind, setup: dict):

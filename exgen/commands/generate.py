@@ -197,11 +197,10 @@ def _split_list(value) -> list[str]:
 _WORKER: dict[str, Any] = {}
 
 
-def _init_worker(recipe: SetRecipe, kind_modules: dict) -> None:
-    from exgen import kinds
+def _init_worker(recipe: SetRecipe, kinds: dict) -> None:
+    from exgen.kinds import registry
 
-    kinds.KIND_MODULES.clear()
-    kinds.KIND_MODULES.update(kind_modules)
+    registry.install(kinds)
     _WORKER["recipe"] = recipe
     _WORKER["helpers"] = {}
 
@@ -241,17 +240,15 @@ class _Builder:
     """Builds tries in this process (jobs=1) or in a pool of workers; results in task order."""
 
     def __init__(self, recipe: SetRecipe, jobs: int):
-        from exgen import kinds
+        from exgen.kinds import registry
 
         self.recipe = recipe
         self.jobs = jobs
         self.helpers: dict = {}
         self.pool = None
-        for entry in recipe.entries:  # imported once here: forked workers inherit them
-            kinds.get_kind(entry.exercise.kind)
         if jobs > 1:
             self.pool = ProcessPoolExecutor(
-                max_workers=jobs, initializer=_init_worker, initargs=(recipe, dict(kinds.KIND_MODULES))
+                max_workers=jobs, initializer=_init_worker, initargs=(recipe, registry.kinds())
             )
 
     def build(self, tasks: list[tuple[int, dict]], done=None) -> tuple[list[Built], bool]:
@@ -696,16 +693,10 @@ def list_data(paths: Sequence[str | os.PathLike] = ()) -> dict:
     """Kinds (with descriptions), banks with their exercises, and sets.
 
     ``paths``: banks or sets to list (default: every shipped bank and set)."""
-    from exgen import kinds
+    from exgen.kinds import registry
 
     kind_rows = []
-    for name in sorted(kinds.KIND_MODULES):
-        try:
-            module = kinds.get_kind(name)
-        except ImportError as exc:
-            kind_rows.append({"name": name, "description": {}, "questions": [], "available": False,
-                              "problem": f"not available ({exc})"})
-            continue
+    for name, module in sorted(registry.kinds().items()):
         kind_rows.append({
             "name": name,
             "description": dict(getattr(module, "DESCRIPTION", {}) or {}),

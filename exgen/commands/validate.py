@@ -209,11 +209,10 @@ def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int, k
 _WORKER: dict[str, Any] = {}
 
 
-def _init_worker(exercises, kind_modules):
-    from exgen import kinds
+def _init_worker(exercises, kinds):
+    from exgen.kinds import registry
 
-    kinds.KIND_MODULES.clear()
-    kinds.KIND_MODULES.update(kind_modules)
+    registry.install(kinds)
     _WORKER["exercises"] = exercises
 
 
@@ -273,11 +272,11 @@ def validate(
                     by_target.setdefault(i, []).append(_sample_chunk(ex, set_id, seed, s, t, keep))
                     bar.update(t - s)
         else:
-            from exgen import kinds
+            from exgen.kinds import registry
 
             payload = [(ex, set_id) for ex, set_id, _, _ in targets]
             pool = ProcessPoolExecutor(max_workers=jobs, initializer=_init_worker,
-                                       initargs=(payload, dict(kinds.KIND_MODULES)))
+                                       initargs=(payload, registry.kinds()))
             try:
                 futures = [pool.submit(_worker, i, blocks, seed, keep) for i in range(len(targets))]
                 for i, fut in enumerate(futures):

@@ -625,7 +625,8 @@ def build_try(ex: Exercise, raw: dict, helpers: "ContextHelpers | None" = None,
               control_oracles: bool = True) -> Built:
     """Build the variant of drawn values `raw` and apply the generic filters. A bank error
     (UserError) is raised; every other failure is returned in `Built.error`."""
-    from exgen.kinds import BuildContext, OracleDisagreement, Reject, get_kind
+    from exgen.kinds import BuildContext, OracleDisagreement, Reject
+    from exgen.kinds.registry import get_kind
     from exgen.model.variant import Variant
 
     kind = get_kind(ex.kind)

@@ -1,14 +1,17 @@
-"""Helpers the kinds' tests share: grading every expected value and known mistake of a
-variant, checking its texts in both languages, rendering it, drawing one variant of a bank
-written inline, and picking the distinct variants of a validation run per exercise."""
+"""Helpers the kinds' tests share: the Variants of the suite's validation run of a shipped bank
+(module fixtures), grading every expected value and known mistake of a variant, checking its
+texts in both languages, rendering it, drawing one variant of an exercise written inline."""
 
 from __future__ import annotations
 
 import textwrap
 from pathlib import Path
 
+import pytest
+
 import grader
 from grader.answers import classify
+from repo_paths import BANKS
 from shipped import kept_variants
 from exgen import bank
 from exgen.render import markdown
@@ -78,12 +81,54 @@ def render_all(variants) -> None:
         assert markdown.render_solutions(pset, sheet, lang)
 
 
-def one_variant(tmp_path: Path, exercise_yaml: str):
+def kept(bank_name: str):
+    """The module fixture ``drawn``: exercise id -> the Variants of the first KEPT samples of
+    `exgen validate --samples 500` of a shipped bank (tests/conftest.py; tests/exgen/bank/
+    test_validate_banks.py asserts its report)."""
+
+    @pytest.fixture(scope="module")
+    def drawn(validated):
+        return kept_variants(validated(bank_name))
+
+    return drawn
+
+
+def distinct(bank_name: str):
+    """The module fixture ``drawn``: exercise id -> (exercise, the distinct Variants among
+    those samples)."""
+
+    @pytest.fixture(scope="module")
+    def drawn(validated):
+        return distinct_by_exercise(bank.load_bank(BANKS / f"{bank_name}.yaml"), validated(bank_name))
+
+    return drawn
+
+
+def exercise_ids(bank_name: str) -> list[str]:
+    """The exercise ids of a shipped bank (to parametrize tests)."""
+    return [ex.id for ex in bank.load_bank(BANKS / f"{bank_name}.yaml").exercises]
+
+
+def exercise_yaml(kind: str, setup: str, questions: str, filters: str | None = None,
+                  statement: str = '{pt: "x", en: "x"}', params: str | None = None) -> str:
+    """The YAML of one exercise of `kind` (setup, questions, filters, params: flow mappings as
+    text), for one_exercise and one_variant."""
+    lines = ["- id: e", f"  kind: {kind}", "  title: {pt: T, en: T}", f"  setup: {setup}"]
+    lines += [f"  {key}: {value}" for key, value in (("params", params), ("filters", filters)) if value]
+    return "\n".join(lines + [f"  questions: {questions}", f"  statement: {statement}"])
+
+
+def one_exercise(tmp_path: Path, exercise_yaml: str):
+    """The exercise of a bank written inline (its YAML, indented as an item of `exercises`)."""
     text = "bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(exercise_yaml).strip("\n"), "  ") + "\n"
     path = tmp_path / "t.yaml"
     path.write_text(text, encoding="utf-8")
-    b = bank.load_bank(path)
-    return draw_variant(b.exercises[0], course_seed="t", set_id="t", student_id="s").variant
+    return bank.load_bank(path).exercises[0]
+
+
+def one_variant(tmp_path: Path, exercise_yaml: str):
+    """A student's Variant of the exercise of a bank written inline."""
+    return draw_variant(one_exercise(tmp_path, exercise_yaml), course_seed="t", set_id="t", student_id="s").variant
 
 
 def by_id(variant):

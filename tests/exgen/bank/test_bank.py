@@ -16,7 +16,9 @@ from pathlib import Path
 import pytest
 import sympy
 
-from exgen import bank, kinds
+import toykind
+from exgen import bank
+from exgen.kinds import registry
 from exgen.model.errors import UserError
 from repo_paths import ROOT, DATA
 
@@ -28,10 +30,10 @@ BAD_FILES = sorted(BAD.glob("*.yaml"))
 
 
 @pytest.fixture
-def toy(monkeypatch):
+def toy():
     """Only the test kind is registered: messages listing kinds stay stable."""
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind"})
-    return kinds.KIND_MODULES
+    with registry.installed({"toy": toykind.KIND}) as registered:
+        yield registered
 
 
 def expected_message(path: Path) -> str:
@@ -111,7 +113,7 @@ def test_python_m_exgen_cli_validate(stem):
 def test_cli_entry_point_with_the_test_kind():
     code = (
         "import sys; sys.path.insert(0, sys.argv[1]);"
-        "import exgen.kinds as k; k.KIND_MODULES.clear(); k.KIND_MODULES['toy'] = 'toykind';"
+        "import toykind; from exgen.kinds import registry; registry.install({'toy': toykind.KIND});"
         "from exgen.cli import main; sys.exit(main(['validate', sys.argv[2]]))"
     )
     for stem in SUBPROCESS_TOY:
@@ -213,8 +215,7 @@ def test_dependent_ranges_and_exclusions_compile(toy, tmp_path):
     assert ex.max_variants is None
 
 
-def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind", "routh": "exgen.kinds.nonexistent_module"})
+def test_unknown_kind_lists_the_registered_ones(toy, monkeypatch, tmp_path):
     write_bank(tmp_path, """\
         bank: k
         exercises:
@@ -228,7 +229,7 @@ def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
     with pytest.raises(UserError) as info:
         bank.load_bank("b.yaml")
     assert str(info.value) == (
-        "b.yaml:4:11: exercises[0].kind: kind 'routh' is not available (module exgen.kinds.nonexistent_module is missing)"
+        "b.yaml:4:11: exercises[0].kind: unknown kind 'routh' (expected one of: toy)"
     )
 
 
@@ -237,9 +238,7 @@ def test_kind_without_context_gets_only_a_syntax_check(monkeypatch, tmp_path):
 
     mod = types.ModuleType("ctxless")
     mod.SETUP_SCHEMA = {"type": "object"}
-    sys.modules["ctxless"] = mod
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"ctxless": "ctxless"})
-    try:
+    with registry.installed({"ctxless": mod}):
         p = write_bank(tmp_path, """\
             bank: k
             exercises:
@@ -250,8 +249,6 @@ def test_kind_without_context_gets_only_a_syntax_check(monkeypatch, tmp_path):
                 statement: {pt: "{{ whatever }}", en: "{{ whatever }}"}
             """)
         assert bank.load_bank(p).exercises[0].spec.questions == {"anything": {"points": 1.0}}
-    finally:
-        del sys.modules["ctxless"]
 
 
 def test_template_loops_and_sandbox(toy, tmp_path, monkeypatch):
@@ -318,9 +315,7 @@ def test_kind_setup_variables_and_expression_opt_out(monkeypatch, tmp_path):
     }
     mod.QUESTIONS = {"range": {}}
     mod.CONTEXT = {}
-    sys.modules["varkind"] = mod
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"var": "varkind"})
-    try:
+    with registry.installed({"var": mod}):
         p = write_bank(tmp_path, """\
             bank: v
             exercises:
@@ -337,8 +332,6 @@ def test_kind_setup_variables_and_expression_opt_out(monkeypatch, tmp_path):
                      .replace("a s^2", "2 s^2"))
         with pytest.raises(UserError, match="'K' is a variable of kind var's setup"):
             bank.load_bank(p)
-    finally:
-        del sys.modules["varkind"]
 
 
 # ----------------------------------------------------------------------------- sets

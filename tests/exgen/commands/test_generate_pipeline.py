@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from exgen.commands import generate as gen
-from exgen import kinds
+import toykind
+from exgen.kinds import registry
 from exgen.model.errors import UserError
 from exgen.commands.validate import validate, validate_command
 from repo_paths import DATA as _DATA
@@ -19,8 +20,9 @@ TOYSET = BANKS / "sets" / "toyset.yaml"
 
 
 @pytest.fixture(autouse=True)
-def toy(monkeypatch):
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind"})
+def toy():
+    with registry.installed({"toy": toykind.KIND}):
+        yield
 
 
 def tree(root: Path) -> dict[str, bytes]:

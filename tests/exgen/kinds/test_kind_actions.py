@@ -4,13 +4,11 @@ type and order up, e_ss = wn^2/K_I; PD on 1/(s^2 + s): type and order unchanged,
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 import grader
-from shipped import KEPT, kept_variants
-from kindcheck import by_id, check_grading, check_texts, one_variant, render_all
+from shipped import KEPT
+from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
 from exgen import bank
 from exgen.model.errors import UserError
 from repo_paths import ROOT
@@ -22,11 +20,7 @@ SEEDS = KEPT
 # ---------------------------------------------------------------------------- the shipped bank
 
 
-@pytest.fixture(scope="module")
-def drawn(validated):
-    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
-    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
-    return kept_variants(validated("actions"))
+drawn = kept("actions")
 
 
 def test_bank_covers_every_controller(drawn):
@@ -77,14 +71,8 @@ def test_numeric_loops_are_stable_and_types_are_right(drawn):
 
 
 def _symbolic(tmp_path, controller, plant, questions):
-    return one_variant(tmp_path, f"""
-    - id: notes
-      kind: actions
-      title: {{pt: Notas, en: Notes}}
-      setup: {{controller: {controller}, plant: "{plant}"}}
-      questions: {questions}
-      statement: {{pt: "$P = {{{{ plant }}}}$, ${{{{ controller }}}}$", en: "$P = {{{{ plant }}}}$"}}
-    """)
+    return one_variant(tmp_path, exercise_yaml("actions", f'{{controller: {controller}, plant: "{plant}"}}', questions,
+                                               statement='{pt: "$P = {{ plant }}$, ${{ controller }}$", en: "$P = {{ plant }}$"}'))
 
 
 NOTES_PLANT = "1/(s^2 + 2 zeta omega_n s + omega_n^2)"
@@ -142,15 +130,10 @@ def test_notes_pd(tmp_path):
 
 
 def test_numeric_pi_zero_and_error(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: pi
-      kind: actions
-      title: {pt: PI, en: PI}
-      setup: {controller: PI, plant: "1/(s^2 + 2 s + 4)", KP: 6, KI: 3}
-      filters: {stable_nominal: true}
-      questions: {zeros: 1, ess_ramp: 1, ess_step: 1, type: 1}
-      statement: {pt: "$P = {{ plant }}$ com ${{ gains }}$", en: "$P = {{ plant }}$ with ${{ gains }}$"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml(
+        "actions", '{controller: PI, plant: "1/(s^2 + 2 s + 4)", KP: 6, KI: 3}',
+        "{zeros: 1, ess_ramp: 1, ess_step: 1, type: 1}", filters="{stable_nominal: true}",
+        statement='{pt: "$P = {{ plant }}$ com ${{ gains }}$", en: "$P = {{ plant }}$ with ${{ gains }}$"}'))
     a = by_id(v)
     assert a["zeros"]["expected"] == "-1/2"
     assert a["ess_ramp"]["expected"] == "4/3"                # wn^2/K_I
@@ -164,26 +147,13 @@ def test_unstable_numeric_loop_is_rejected(tmp_path):
     from exgen.sampling import Unsatisfiable
 
     with pytest.raises(Unsatisfiable, match="stable_nominal"):
-        one_variant(tmp_path, """
-        - id: pid
-          kind: actions
-          title: {pt: X, en: X}
-          setup: {controller: PI, plant: "1/(s^2 + s + 1)", KP: 1, KI: 10}
-          filters: {stable_nominal: true}
-          questions: {order: 1}
-          statement: {pt: "x", en: "x"}
-        """)
+        one_variant(tmp_path, exercise_yaml("actions", '{controller: PI, plant: "1/(s^2 + s + 1)", KP: 1, KI: 10}',
+                                            "{order: 1}", filters="{stable_nominal: true}"))
 
 
 def test_p_on_a_type0_plant_cannot_follow_a_ramp(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: p
-      kind: actions
-      title: {pt: P, en: P}
-      setup: {controller: P, plant: "2/(s^2 + 3 s + 2)", KP: 4}
-      questions: {ess_ramp: 1, ess_step: 1}
-      statement: {pt: "x", en: "x"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("actions", '{controller: P, plant: "2/(s^2 + 3 s + 2)", KP: 4}',
+                                            "{ess_ramp: 1, ess_step: 1}"))
     a = by_id(v)
     assert a["ess_ramp"]["expected"] == "oo"
     assert grader.evaluate(a["ess_ramp"], "infinito", lang="pt").correct

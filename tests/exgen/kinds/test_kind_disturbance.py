@@ -3,13 +3,11 @@ bank over many seeds, and the course notes' four examples as fixed cases."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 import grader
-from shipped import KEPT, kept_variants
-from kindcheck import by_id, check_grading, check_texts, one_variant, render_all
+from shipped import KEPT
+from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
 from exgen import bank
 from repo_paths import ROOT
 
@@ -20,11 +18,7 @@ SEEDS = KEPT
 # ---------------------------------------------------------------------------- the shipped bank
 
 
-@pytest.fixture(scope="module")
-def drawn(validated):
-    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
-    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
-    return kept_variants(validated("disturbance"))
+drawn = kept("disturbance")
 
 
 def test_bank_has_the_four_notes_examples(drawn):
@@ -86,14 +80,10 @@ def test_figures_show_the_disturbances_one_after_the_other(drawn):
 
 
 def _notes(tmp_path, controller, questions, extra=""):
-    return one_variant(tmp_path, f"""
-    - id: ex
-      kind: disturbance
-      title: {{pt: Exemplo, en: Example}}
-      setup: {{controller: {controller}, plant: "K_0/(T s + 1)"{extra}}}
-      questions: {questions}
-      statement: {{pt: "$P(s) = {{{{ plant }}}}$, ${{{{ controller }}}}$", en: "$P(s) = {{{{ plant }}}}$"}}
-    """)
+    """The answer specs, by question, of a notes' example on K_0/(T s + 1)."""
+    return by_id(one_variant(tmp_path, exercise_yaml(
+        "disturbance", f'{{controller: {controller}, plant: "K_0/(T s + 1)"{extra}}}', questions,
+        statement='{pt: "$P(s) = {{ plant }}$, ${{ controller }}$", en: "$P(s) = {{ plant }}$"}')))
 
 
 # juxtaposition binds tighter than "/" in the grader's syntax: a/(b) c is a/(b c), so write the "*"
@@ -101,9 +91,8 @@ P_YSS = "K_0/(1 + K_0 K_P)*d_u + K_0 K_P/(1 + K_0 K_P)*(r - d_n) + 1/(1 + K_0 K_
 
 
 def test_notes_example_1_p(tmp_path):
-    v = _notes(tmp_path, "P", "{y_ss: 1, tf_du: 1, tf_r: 1, tf_dy: 1, tf_dn: 1, rejects_du: 1, rejects_dn: 1, "
+    a = _notes(tmp_path, "P", "{y_ss: 1, tf_du: 1, tf_r: 1, tf_dy: 1, tf_dn: 1, rejects_du: 1, rejects_dn: 1, "
                               "large_gain: 1, large_gain_approx: 1}")
-    a = by_id(v)
     assert grader.evaluate(a["y_ss"], P_YSS).correct
     assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 K_P)").correct
     assert grader.evaluate(a["tf_r"], "K_0 K_P/(T s + 1 + K_0 K_P)").correct
@@ -120,8 +109,7 @@ def test_notes_example_1_p(tmp_path):
 
 
 def test_notes_example_2_pi(tmp_path):
-    v = _notes(tmp_path, "PI", "{y_ss: 1, tf_du: 1, tf_dy: 1, rejected: 1, rejects_dn: 1}")
-    a = by_id(v)
+    a = _notes(tmp_path, "PI", "{y_ss: 1, tf_du: 1, tf_dy: 1, rejected: 1, rejects_dn: 1}")
     assert grader.evaluate(a["y_ss"], "r - d_n").correct
     assert grader.evaluate(a["tf_du"], "K_0 s/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
     assert grader.evaluate(a["tf_dy"], "s (T s + 1)/(T s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
@@ -132,8 +120,7 @@ def test_notes_example_2_pi(tmp_path):
 
 
 def test_notes_example_3_pd(tmp_path):
-    v = _notes(tmp_path, "PD", "{y_ss: 1, tf_du: 1, rejects_du: 1, rejected: 1}")
-    a = by_id(v)
+    a = _notes(tmp_path, "PD", "{y_ss: 1, tf_du: 1, rejects_du: 1, rejected: 1}")
     assert grader.evaluate(a["y_ss"], P_YSS).correct  # the same as with P
     assert grader.evaluate(a["tf_du"], "K_0/(T s + 1 + K_0 (K_P + K_D s))").correct
     assert a["rejects_du"]["expected"] == "no"
@@ -143,8 +130,7 @@ def test_notes_example_3_pd(tmp_path):
 
 
 def test_notes_example_4_pid(tmp_path):
-    v = _notes(tmp_path, "PID", "{y_ss: 1, tf_du: 1, characteristic: 1, rejected: 1}")
-    a = by_id(v)
+    a = _notes(tmp_path, "PID", "{y_ss: 1, tf_du: 1, characteristic: 1, rejected: 1}")
     assert grader.evaluate(a["y_ss"], "r - d_n").correct
     assert grader.evaluate(a["tf_du"], "K_0 s/((K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I)").correct
     assert grader.evaluate(a["characteristic"], "(K_0 K_D + T) s^2 + (K_0 K_P + 1) s + K_0 K_I").correct
@@ -152,15 +138,9 @@ def test_notes_example_4_pid(tmp_path):
 
 
 def test_numeric_p_example(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: p
-      kind: disturbance
-      title: {pt: P, en: P}
-      setup: {controller: P, plant: "2/(s + 1)", KP: 4, r: 1, du: 1, dy: 1, dn: 0}
-      filters: {stable_nominal: true}
-      questions: {y_ss: 1, rejected: 1}
-      statement: {pt: "${{ amplitudes }}$", en: "${{ amplitudes }}$"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("disturbance", '{controller: P, plant: "2/(s + 1)", KP: 4, r: 1, du: 1, dy: 1, dn: 0}',
+                                            "{y_ss: 1, rejected: 1}", filters="{stable_nominal: true}",
+                                            statement='{pt: "${{ amplitudes }}$", en: "${{ amplitudes }}$"}'))
     a = by_id(v)
     assert a["y_ss"]["expected"] == "11/9"  # 2/9 + 8/9 + 1/9
     assert grader.evaluate(a["y_ss"], "1,2222", lang="pt").correct
@@ -172,12 +152,5 @@ def test_unstable_numeric_loop_is_rejected(tmp_path):
     from exgen.sampling import Unsatisfiable
 
     with pytest.raises(Unsatisfiable, match="stable_nominal"):
-        one_variant(tmp_path, """
-        - id: u
-          kind: disturbance
-          title: {pt: U, en: U}
-          setup: {controller: P, plant: "2/(s + 1)", KP: -1}
-          filters: {stable_nominal: true}
-          questions: {y_ss: 1}
-          statement: {pt: "x", en: "x"}
-        """)
+        one_variant(tmp_path, exercise_yaml("disturbance", '{controller: P, plant: "2/(s + 1)", KP: -1}', "{y_ss: 1}",
+                                            filters="{stable_nominal: true}"))

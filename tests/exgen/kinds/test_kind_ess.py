@@ -4,18 +4,17 @@ sensor example as a fixed case; the oracle is never silent."""
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
-
 import pytest
 import sympy
 
 import grader
 from shipped import KEPT
-from kindcheck import answer, distinct_by_exercise, grade
+from kindcheck import answer, distinct, exercise_ids, exercise_yaml, grade, one_exercise, one_variant
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
-from exgen.kinds import ess as kind
+from exgen.kinds.base import BUILDS
+from exgen.kinds.ess import KIND as kind
 from exgen.render import latex as latex_render
 from exgen.render import markdown, richtext
 from exgen.sampling import ContextHelpers, GenerationError, draw_variant
@@ -32,15 +31,7 @@ def ess_bank():
     return bank.load_bank(BANK)
 
 
-@pytest.fixture(scope="module")
-def drawn(ess_bank, validated):
-    """exercise id -> (exercise, distinct variants among the first SEEDS samples of
-    `exgen validate --samples 500` of the bank; tests/test_validate_banks.py asserts its report)."""
-    return distinct_by_exercise(ess_bank, validated("ess"))
-
-
-def exercise_ids():
-    return [ex.id for ex in bank.load_bank(BANK).exercises]
+drawn = distinct("ess")
 
 
 def ctx_for(ess_bank, exercise_id, spec_changes=None, **params):
@@ -51,7 +42,7 @@ def ctx_for(ess_bank, exercise_id, spec_changes=None, **params):
 
 
 def build_with(ess_bank, exercise_id, spec_changes=None, **params):
-    return kind.build.__wrapped__(ctx_for(ess_bank, exercise_id, spec_changes, **params))
+    return kind.compose(ctx_for(ess_bank, exercise_id, spec_changes, **params))
 
 
 # ------------------------------------------------------------------------------ the bank
@@ -66,7 +57,7 @@ def test_bank_covers_what_the_issue_asks(ess_bank):
     assert (notes["G"], notes["H"], notes["input"]) == ("k/(s + a)", "(s + a)/(s (s + b))", "ramp")
 
 
-@pytest.mark.parametrize("exercise_id", exercise_ids())
+@pytest.mark.parametrize("exercise_id", exercise_ids("ess"))
 def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     assert len(variants) >= 10, "too few distinct variants"
@@ -95,7 +86,7 @@ def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercis
     assert expected_notes <= notes_seen
 
 
-@pytest.mark.parametrize("exercise_id", exercise_ids())
+@pytest.mark.parametrize("exercise_id", exercise_ids("ess"))
 def test_oracle_ran_and_texts_exist_in_both_languages(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     for v in variants:
@@ -144,7 +135,7 @@ def test_the_whole_bank_renders_in_both_languages(drawn, tmp_path):
 def test_same_draw_same_variant(ess_bank):
     ex = ess_bank.exercise("ess_sensor_step")
     a = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
-    kind.build.cache.clear()
+    BUILDS.clear()
     b = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
     assert a == b
 
@@ -253,56 +244,34 @@ def test_an_oracle_disagreement_raises_and_stops_generation(ess_bank, monkeypatc
     monkeypatch.setattr(oracle, "oracle_ess", off)
     with pytest.raises(OracleDisagreement, match="Kv"):
         build_with(ess_bank, "ess_sensor_ramp", k=5, a=1, b=50)
-    kind.build.cache.clear()
+    BUILDS.clear()
     with pytest.raises(GenerationError, match="oracle disagrees"):
         draw_variant(ess_bank.exercise("ess_sensor_ramp"), course_seed="o", set_id="s", student_id="x")
-    kind.build.cache.clear()
+    BUILDS.clear()
 
 
 def test_sensor_questions_need_a_sensor(tmp_path):
-    path = tmp_path / "b.yaml"
-    path.write_text("""\
-bank: b
-exercises:
-  - id: e
-    kind: ess
-    title: {pt: T, en: T}
-    setup: {G: "1/(s (s + 1))", input: ramp}
-    questions: {prefilter: 1}
-    statement: {pt: "$G = {{ G }}$", en: "$G = {{ G }}$"}
-""")
-    ex = bank.load_bank(path).exercises[0]
+    text = exercise_yaml("ess", '{G: "1/(s (s + 1))", input: ramp}', "{prefilter: 1}",
+                         statement='{pt: "$G = {{ G }}$", en: "$G = {{ G }}$"}')
     with pytest.raises(UserError, match="needs a sensor"):
-        draw_variant(ex, course_seed="c", set_id="s", student_id="x")
-    path.write_text(path.read_text().replace("input: ramp", "input: rampa"))
+        one_variant(tmp_path, text)
     with pytest.raises(UserError, match="step, ramp or parabola"):
-        bank.load_bank(path)
+        one_exercise(tmp_path, text.replace("input: ramp", "input: rampa"))
 
 
 def test_a_prefilter_given_in_the_setup(tmp_path):
-    path = tmp_path / "f.yaml"
-    path.write_text("""\
-bank: f
-exercises:
-  - id: e
-    kind: ess
-    title: {pt: T, en: T}
-    params:
-      k: {int: [2, 9]}
-    setup: {G: "k/(s + 1)", H: "(s + 1)/(s (s + 50))", F: "(s + 1)/(s (s + 50))", input: [ramp, step]}
-    questions: {y_ss: 1, e_y_ss: 1, e_ss: 1, e_ss_step: 1}
-    statement: {pt: "$F = {{ F }}$, {{ inputs }}", en: "$F = {{ F }}$, {{ inputs }}"}
-""")
-    ex = bank.load_bank(path).exercises[0]
+    text = exercise_yaml("ess", '{G: "k/(s + 1)", H: "(s + 1)/(s (s + 50))", F: "(s + 1)/(s (s + 50))", input: [ramp, step]}',
+                         "{y_ss: 1, e_y_ss: 1, e_ss: 1, e_ss_step: 1}", params="{k: {int: [2, 9]}}",
+                         statement='{pt: "$F = {{ F }}$, {{ inputs }}", en: "$F = {{ F }}$, {{ inputs }}"}')
+    ex = one_exercise(tmp_path, text)
     ctx = BuildContext(exercise=ex.spec, params={"k": sympy.Integer(4)}, languages=LANGS, helpers=ContextHelpers(ex))
-    v = kind.build.__wrapped__(ctx)
+    v = kind.compose(ctx)
     assert v.statement["pt"].endswith("rampa unitária e degrau unitário")
     # F = H: e^ = e, so e^_ss = 1/Kv = 50/4 for the ramp, and y grows with it
     assert [answer(v, q)["expected"] for q in ("y_ss", "e_y_ss", "e_ss", "e_ss_step")] == ["oo", "25/2", "25/2", "0"]
     # an unstable prefilter leaves y without a limit: the draw is rejected
-    path.write_text(path.read_text().replace('F: "(s + 1)/(s (s + 50))"', 'F: "1/(s - 1)"'))
-    ex = bank.load_bank(path).exercises[0]
+    ex = one_exercise(tmp_path, text.replace('F: "(s + 1)/(s (s + 50))"', 'F: "1/(s - 1)"'))
     ctx = BuildContext(exercise=ex.spec, params={"k": sympy.Integer(4)}, languages=LANGS, helpers=ContextHelpers(ex))
     with pytest.raises(Reject) as info:
-        kind.build.__wrapped__(ctx)
+        kind.compose(ctx)
     assert info.value.filter_name == "prefilter"

@@ -3,14 +3,11 @@ course notes' results as fixed cases (K_P = wn^2, K_D = 2 zeta wn - 1, zero -K_P
 
 from __future__ import annotations
 
-import textwrap
-from pathlib import Path
-
 import pytest
 
 import grader
-from shipped import KEPT, kept_variants
-from kindcheck import by_id, check_grading, check_texts, one_variant, render_all
+from shipped import KEPT
+from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.sampling import draw_variant
@@ -23,11 +20,7 @@ SEEDS = KEPT
 # ---------------------------------------------------------------------------- the shipped bank
 
 
-@pytest.fixture(scope="module")
-def drawn(validated):
-    """The Variants of the first SEEDS samples of `exgen validate --samples 500` of the bank
-    (tests/conftest.py; tests/test_validate_banks.py asserts its report)."""
-    return kept_variants(validated("pd"))
+drawn = kept("pd")
 
 
 def test_bank_has_every_design_family(drawn):
@@ -123,14 +116,8 @@ def test_notes_gain_formulas(tmp_path):
 
 
 def test_notes_numeric_design(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: n
-      kind: pd
-      title: {pt: N, en: N}
-      setup: {plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2", wn: 4}
-      questions: {gains: 2, zero: 1, alpha: 1, poles: 1, settling_time: 1}
-      statement: {pt: "x", en: "x"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2", wn: 4}',
+                                            "{gains: 2, zero: 1, alpha: 1, poles: 1, settling_time: 1}"))
     a = by_id(v)
     assert a["gains"]["expected"] == {"K_P": "16", "K_D": "3"}
     assert grader.evaluate(a["gains"], "K_D = 3; K_P = 16", lang="pt").correct
@@ -142,14 +129,8 @@ def test_notes_numeric_design(tmp_path):
 
 
 def test_gains_given_on_the_notes_plant(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: g
-      kind: pd
-      title: {pt: G, en: G}
-      setup: {plant: "1/(s^2 + s)", given: gains, KP: 9, KD: 2}
-      questions: {zeta: 1, wn: 1, zero: 1}
-      statement: {pt: "x", en: "x"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: gains, KP: 9, KD: 2}',
+                                            "{zeta: 1, wn: 1, zero: 1}"))
     a = by_id(v)
     assert a["wn"]["expected"] == "3"           # sqrt(K_P)
     assert a["zeta"]["expected"] == "1/2"       # (1 + K_D)/(2 sqrt(K_P))
@@ -159,14 +140,8 @@ def test_gains_given_on_the_notes_plant(tmp_path):
 
 
 def test_specs_are_exact_with_log_pi_sqrt(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: sp
-      kind: pd
-      title: {pt: S, en: S}
-      setup: {plant: "1/(s^2 + s)", given: overshoot_peak_time, overshoot: 10, peak_time: 1}
-      questions: {zeta: 1, wn: 1, gains: 2}
-      statement: {pt: "x", en: "x"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: overshoot_peak_time, overshoot: 10, peak_time: 1}',
+                                            "{zeta: 1, wn: 1, gains: 2}"))
     a = by_id(v)
     assert "log" in a["zeta"]["expected"] and "pi" in a["zeta"]["expected"]
     assert a["zeta"]["rtol"] == 1e-2
@@ -179,14 +154,8 @@ def test_specs_are_exact_with_log_pi_sqrt(tmp_path):
 
 
 def test_settling_time_spec_and_its_mistake(tmp_path):
-    v = one_variant(tmp_path, """
-    - id: st
-      kind: pd
-      title: {pt: S, en: S}
-      setup: {plant: "1/(s^2 + s)", given: overshoot_settling_time, overshoot: 20, settling_time: 2}
-      questions: {wn: 1}
-      statement: {pt: "x", en: "x"}
-    """)
+    v = one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: overshoot_settling_time, overshoot: 20, settling_time: 2}',
+                                            "{wn: 1}"))
     a = by_id(v)
     assert grader.evaluate(a["wn"], "2").note == "mistake:ts-4-over-wn"  # 4/ts
     import math
@@ -198,27 +167,10 @@ def test_settling_time_spec_and_its_mistake(tmp_path):
 
 def test_question_not_available_in_a_mode_is_a_bank_error(tmp_path):
     with pytest.raises(UserError, match="cannot be asked"):
-        one_variant(tmp_path, """
-        - id: bad
-          kind: pd
-          title: {pt: B, en: B}
-          setup: {plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2", wn: 4}
-          questions: {zeta: 1}
-          statement: {pt: "x", en: "x"}
-        """)
+        one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2", wn: 4}',
+                                            "{zeta: 1}"))
 
 
 def test_missing_setup_key_for_the_mode_is_reported_at_load(tmp_path):
-    path = tmp_path / "b.yaml"
-    path.write_text(textwrap.dedent("""
-    bank: b
-    exercises:
-      - id: x
-        kind: pd
-        title: {pt: X, en: X}
-        setup: {plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2"}
-        questions: {gains: 1}
-        statement: {pt: "x", en: "x"}
-    """), encoding="utf-8")
     with pytest.raises(UserError, match="missing required key 'wn'"):
-        bank.load_bank(path)
+        one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: zeta_wn, zeta: "1/2"}', "{gains: 1}"))

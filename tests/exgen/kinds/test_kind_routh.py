@@ -3,18 +3,17 @@ notes' examples as fixed cases; the oracle is never silent."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 import sympy
 
 import grader
 from shipped import KEPT
-from kindcheck import answer, distinct_by_exercise, grade
+from kindcheck import answer, distinct, exercise_ids, exercise_yaml, grade, one_variant
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
-from exgen.kinds import routh as kind
+from exgen.kinds.base import BUILDS
+from exgen.kinds.routh import KIND as kind
 from exgen.render import latex as latex_render
 from exgen.render import markdown
 from exgen.render import richtext
@@ -38,15 +37,7 @@ def routh_bank():
     return bank.load_bank(BANK)
 
 
-@pytest.fixture(scope="module")
-def drawn(routh_bank, validated):
-    """exercise id -> (exercise, distinct variants among the first SEEDS samples of
-    `exgen validate --samples 500` of the bank; tests/test_validate_banks.py asserts its report)."""
-    return distinct_by_exercise(routh_bank, validated("routh"))
-
-
-def exercise_ids():
-    return [ex.id for ex in bank.load_bank(BANK).exercises]
+drawn = distinct("routh")
 
 
 def build_with(routh_bank, exercise_id, **params):
@@ -54,7 +45,7 @@ def build_with(routh_bank, exercise_id, **params):
     ex = routh_bank.exercise(exercise_id)
     ctx = BuildContext(exercise=ex.spec, params={k: sympy.sympify(v) for k, v in params.items()},
                        languages=ex.spec.languages, helpers=ContextHelpers(ex))
-    return kind.build.__wrapped__(ctx)
+    return kind.compose(ctx)
 
 
 # ------------------------------------------------------------------------------ the bank
@@ -72,7 +63,7 @@ def test_bank_covers_what_the_issue_asks(routh_bank):
     assert routh_bank.exercise("routh_loop").spec.setup["G"] == "(s + a)/(s (s - b) (s + c))"
 
 
-@pytest.mark.parametrize("exercise_id", exercise_ids())
+@pytest.mark.parametrize("exercise_id", exercise_ids("routh"))
 def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     assert len(variants) >= 10, "too few distinct variants"
@@ -102,7 +93,7 @@ def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercis
         assert {"mistake:zero-means-axis", "mistake:epsilon-sign-ignored"} <= notes_seen
 
 
-@pytest.mark.parametrize("exercise_id", exercise_ids())
+@pytest.mark.parametrize("exercise_id", exercise_ids("routh"))
 def test_oracle_ran_and_texts_exist_in_both_languages(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     numeric = "poly" in ex.spec.setup and "K" not in ex.spec.setup["poly"]
@@ -170,7 +161,7 @@ def test_figures_draw(drawn, tmp_path):
 def test_same_draw_same_variant(routh_bank):
     ex = routh_bank.exercise("routh_union")
     a = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
-    kind.build.cache.clear()
+    BUILDS.clear()
     b = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
     assert a == b
     assert build_with(routh_bank, "routh_case_I", a=2, b=3, c=5) == build_with(routh_bank, "routh_case_I", a=2, b=3, c=5)
@@ -259,10 +250,10 @@ def test_an_oracle_disagreement_raises_and_stops_generation(routh_bank, monkeypa
     monkeypatch.setattr(oracle, "check_stability_set", wrong)
     with pytest.raises(OracleDisagreement):
         build_with(routh_bank, "routh_loop", a=1, b=1, c=6)
-    kind.build.cache.clear()
+    BUILDS.clear()
     with pytest.raises(GenerationError, match="oracle disagrees"):
         draw_variant(routh_bank.exercise("routh_loop"), course_seed="o", set_id="s", student_id="x")
-    kind.build.cache.clear()
+    BUILDS.clear()
 
 
 def test_a_wrong_numeric_root_count_raises(routh_bank, monkeypatch):
@@ -277,7 +268,7 @@ def test_a_wrong_numeric_root_count_raises(routh_bank, monkeypatch):
     monkeypatch.setattr(oracle, "count_roots_numeric", off_by_one)
     with pytest.raises(OracleDisagreement):
         build_with(routh_bank, "routh_zero_row", a=2, b=1)
-    kind.build.cache.clear()
+    BUILDS.clear()
 
 
 def test_filters_reject_and_misused_questions_are_user_errors(routh_bank, tmp_path):
@@ -290,35 +281,13 @@ def test_filters_reject_and_misused_questions_are_user_errors(routh_bank, tmp_pa
         spec = replace(spec, filters={"critical_gain": True})
         ctx = BuildContext(exercise=spec, params={"a": sympy.Integer(2), "c": sympy.Integer(3), "r": sympy.Integer(2),
                                                   "q": sympy.Integer(3)}, languages=LANGS, helpers=ContextHelpers(ex))
-        kind.build.__wrapped__(ctx)
+        kind.compose(ctx)
     assert info.value.filter_name == "critical_gain"
-    path = tmp_path / "b.yaml"
-    path.write_text("""\
-bank: b
-exercises:
-  - id: e
-    kind: routh
-    title: {pt: T, en: T}
-    setup: {G: "1/(s (s + 1) (s + 2))"}
-    questions: {rhp: 1}
-    statement: {pt: "$G = {{ G }}$", en: "$G = {{ G }}$"}
-""")
-    ex = bank.load_bank(path).exercises[0]
     with pytest.raises(UserError, match="numeric polynomial"):
-        draw_variant(ex, course_seed="c", set_id="s", student_id="x")
+        one_variant(tmp_path, exercise_yaml("routh", '{G: "1/(s (s + 1) (s + 2))"}', "{rhp: 1}",
+                                            statement='{pt: "$G = {{ G }}$", en: "$G = {{ G }}$"}'))
 
 
 def test_setup_needs_G_or_poly(tmp_path):
-    path = tmp_path / "b.yaml"
-    path.write_text("""\
-bank: b
-exercises:
-  - id: e
-    kind: routh
-    title: {pt: T, en: T}
-    setup: {G: "1/(s+1)", poly: "s + 1"}
-    questions: {range: 1}
-    statement: {pt: x, en: x}
-""")
     with pytest.raises(UserError, match="exactly one of G"):
-        bank.load_bank(path)
+        one_variant(tmp_path, exercise_yaml("routh", '{G: "1/(s+1)", poly: "s + 1"}', "{range: 1}"))

@@ -12,16 +12,18 @@ from pathlib import Path
 import pytest
 import sympy
 
-from exgen import bank, kinds, sampling
+import toykind
+from exgen import bank, sampling
 from exgen.model.errors import UserError
-from exgen.kinds import BuildContext
+from exgen.kinds import BuildContext, registry
 from repo_paths import ROOT, DATA
 
 
 
 @pytest.fixture
-def toy(monkeypatch):
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind"})
+def toy():
+    with registry.installed({"toy": toykind.KIND}):
+        yield
 
 
 @pytest.fixture
