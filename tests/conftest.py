@@ -27,7 +27,7 @@ def validated():
 
     def run(bank: str) -> Report:
         if not runs:
-            # all banks in one call: its 35 exercises keep both workers busy (the report does
+            # all banks in one call: their exercises keep both workers busy (the report does
             # not depend on jobs: tests/test_generate_pipeline.py)
             runs["all"] = validate([BANKS / f"{name}.yaml" for name in SHIPPED], samples=VALIDATE_SAMPLES,
                                    jobs=min(2, os.cpu_count() or 1), progress=False, keep=KEPT)

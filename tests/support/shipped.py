@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-SHIPPED = ("routh", "ess", "pd", "actions", "disturbance")
+from repo_paths import BANKS
+
+SHIPPED = tuple(p.stem for p in sorted(BANKS.glob("*.yaml")))  # every bank of banks/: a new one is validated too
 VALIDATE_SAMPLES = 500
 KEPT = 200  # Variants per exercise handed to the kinds' tests
 
