@@ -1,6 +1,7 @@
 """Helpers the kinds' tests share: the Variants of the suite's validation run of a shipped bank
-(module fixtures), grading every expected value and known mistake of a variant, checking its
-texts in both languages, rendering it, drawing one variant of an exercise written inline."""
+(module fixtures ``kept`` and ``distinct``), grading every expected value and known mistake of a
+variant, checking its texts in both languages, rendering it, and exercises written inline
+(``exercise_yaml``, ``one_exercise``, ``one_variant``)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,8 @@ from grader.answers import classify
 from repo_paths import BANKS
 from shipped import kept_variants
 from exgen import bank
-from exgen.render import markdown
+from exgen.kinds.base import BUILDS
+from exgen.render import markdown, richtext
 from exgen.sampling import draw_variant
 from exgen.model.variant import ProblemSet, Student, StudentSheet
 
@@ -73,6 +75,51 @@ def check_texts(variants, languages=("pt", "en")) -> None:
         assert all(s.figure is None or s.figure in names for s in v.steps)
 
 
+def graded_mistakes(ex, variants, to_text=str, languages=("pt", "en")) -> list:
+    """Grade every answer spec of the variants: the expected value graded right (in every
+    language for the first 25 variants, then in Portuguese), every listed mistake (feedback in
+    every language) graded as itself in Portuguese. Returns (mistake, verdict) of each mistake."""
+    graded = []
+    for i, v in enumerate(variants):
+        assert [q.id for q in v.questions] == list(ex.spec.questions)
+        for q in v.questions:
+            spec = q.answer
+            grader.validate_spec(spec)
+            for lang in (languages if i < 25 else ("pt",)):
+                verdict = grader.evaluate(spec, to_text(spec["expected"]), lang)
+                assert verdict.correct, (ex.id, v.params, q.id, verdict)
+            for m in spec.get("mistakes", []):
+                assert set(m["feedback"]) == set(languages) and all(m["feedback"].values())
+                verdict = grader.evaluate(spec, to_text(m["expected"]), "pt")
+                assert not verdict.correct and verdict.note == m["note"], (ex.id, v.params, q.id, m, verdict)
+                graded.append((m, verdict))
+    return graded
+
+
+def check_rich_texts(variant, languages=("pt", "en")) -> None:
+    """Every text of a Variant is there in every language, with no template or None left, and
+    converts to Markdown and to LaTeX."""
+    v = variant
+    for textmap in [v.statement, v.title] + [q.prompt for q in v.questions] + [q.solution for q in v.questions] \
+            + [s.title for s in v.steps] + [s.body for s in v.steps] + [f.caption for f in v.figures]:
+        assert set(textmap) == set(languages)
+        for lang in languages:
+            assert textmap[lang].strip() and "{{" not in textmap[lang] and "None" not in textmap[lang]
+            richtext.to_markdown(textmap[lang])
+            richtext.to_latex(textmap[lang])
+
+
+def check_drawn(variants, oracle_ran) -> None:
+    """What every kind's test asks of the Variants drawn from its bank: texts in both languages,
+    every expected value graded right and every known mistake as itself (some of each), the
+    oracle ran on each (``oracle_ran(check)`` holds for one of its OracleChecks), and they render."""
+    check_texts(variants)
+    n_expected, n_mistakes = check_grading(variants)
+    assert n_expected > 0 and n_mistakes > 0
+    assert all(any(oracle_ran(c) for c in v.checks) for v in variants)
+    render_all(variants[:5])
+
+
 def render_all(variants) -> None:
     sheet = StudentSheet(Student("s001"), tuple(variants))
     pset = ProblemSet(id="t", title={"pt": "t", "en": "t"}, languages=("pt", "en"), sheets=(sheet,))
@@ -118,17 +165,24 @@ def exercise_yaml(kind: str, setup: str, questions: str, filters: str | None = N
     return "\n".join(lines + [f"  questions: {questions}", f"  statement: {statement}"])
 
 
-def one_exercise(tmp_path: Path, exercise_yaml: str):
-    """The exercise of a bank written inline (its YAML, indented as an item of `exercises`)."""
-    text = "bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(exercise_yaml).strip("\n"), "  ") + "\n"
+def one_exercise(tmp_path: Path, text: str):
+    """The exercise of a bank written inline (its YAML, an item of `exercises`)."""
     path = tmp_path / "t.yaml"
-    path.write_text(text, encoding="utf-8")
+    path.write_text("bank: t\nexercises:\n" + textwrap.indent(textwrap.dedent(text).strip("\n"), "  ") + "\n",
+                    encoding="utf-8")
     return bank.load_bank(path).exercises[0]
 
 
-def one_variant(tmp_path: Path, exercise_yaml: str):
+def one_variant(tmp_path: Path, text: str):
     """A student's Variant of the exercise of a bank written inline."""
-    return draw_variant(one_exercise(tmp_path, exercise_yaml), course_seed="t", set_id="t", student_id="s").variant
+    return draw_variant(one_exercise(tmp_path, text), course_seed="t", set_id="t", student_id="s").variant
+
+
+def drawn_twice(ex) -> tuple:
+    """A student's Variant of `ex`, drawn twice with the build cache emptied in between."""
+    first = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
+    BUILDS.clear()
+    return first, draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
 
 
 def by_id(variant):

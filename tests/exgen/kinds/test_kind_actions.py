@@ -7,14 +7,13 @@ from __future__ import annotations
 import pytest
 
 import grader
-from shipped import KEPT
-from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
+from shipped import KEPT as SEEDS
+from kindcheck import by_id, check_drawn, exercise_yaml, kept, one_variant
 from exgen import bank
 from exgen.model.errors import UserError
-from repo_paths import ROOT
+from repo_paths import BANKS
 
-BANK = ROOT / "banks" / "actions.yaml"
-SEEDS = KEPT
+BANK = BANKS / "actions.yaml"
 
 
 # ---------------------------------------------------------------------------- the shipped bank
@@ -37,11 +36,7 @@ def test_bank_covers_every_controller(drawn):
 def test_exercise_over_many_seeds(drawn, exercise):
     variants = drawn[exercise]
     assert len(variants) == SEEDS
-    check_texts(variants)
-    n_expected, n_mistakes = check_grading(variants)
-    assert n_expected > 0 and n_mistakes > 0
-    assert all(any(c.name == "closed-loop" and "python-control" in c.detail for c in v.checks) for v in variants)
-    render_all(variants[:5])
+    check_drawn(variants, lambda c: c.name == "closed-loop" and "python-control" in c.detail)
 
 
 def test_numeric_variants_have_ramp_and_pole_zero_figures(drawn):

@@ -6,13 +6,12 @@ from __future__ import annotations
 import pytest
 
 import grader
-from shipped import KEPT
-from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
+from shipped import KEPT as SEEDS
+from kindcheck import by_id, check_drawn, exercise_yaml, kept, one_variant
 from exgen import bank
-from repo_paths import ROOT
+from repo_paths import BANKS
 
-BANK = ROOT / "banks" / "disturbance.yaml"
-SEEDS = KEPT
+BANK = BANKS / "disturbance.yaml"
 
 
 # ---------------------------------------------------------------------------- the shipped bank
@@ -35,11 +34,7 @@ def test_bank_has_the_four_notes_examples(drawn):
                                       "p-symbolic-large-gain", "pd-large-gain", "pi-symbolic-gains"])
 def test_exercise_over_many_seeds(drawn, exercise):
     variants = drawn[exercise]
-    check_texts(variants)
-    n_expected, n_mistakes = check_grading(variants)
-    assert n_expected > 0 and n_mistakes > 0
-    assert all(any(c.name == "dcgain" for c in v.checks) for v in variants)
-    render_all(variants[:5])
+    check_drawn(variants, lambda c: c.name == "dcgain")
 
 
 def test_integral_action_rejects_load_and_output_steps(drawn):

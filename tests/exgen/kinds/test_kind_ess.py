@@ -4,19 +4,20 @@ sensor example as a fixed case; the oracle is never silent."""
 from __future__ import annotations
 
 from dataclasses import replace
+
 import pytest
 import sympy
 
-import grader
 from shipped import KEPT
-from kindcheck import answer, distinct, exercise_ids, exercise_yaml, grade, one_exercise, one_variant
+from kindcheck import (answer, check_rich_texts, distinct, drawn_twice, exercise_ids, exercise_yaml, grade,
+                       graded_mistakes, one_exercise, one_variant)
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
 from exgen.kinds.base import BUILDS
 from exgen.kinds.ess import KIND as kind
 from exgen.render import latex as latex_render
-from exgen.render import markdown, richtext
+from exgen.render import markdown
 from exgen.sampling import ContextHelpers, GenerationError, draw_variant
 from exgen.model.variant import ProblemSet, Student, StudentSheet
 from repo_paths import ROOT
@@ -61,20 +62,7 @@ def test_bank_covers_what_the_issue_asks(ess_bank):
 def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     assert len(variants) >= 10, "too few distinct variants"
-    notes_seen = set()
-    for i, v in enumerate(variants):
-        assert [q.id for q in v.questions] == list(ex.spec.questions)
-        for q in v.questions:
-            spec = q.answer
-            grader.validate_spec(spec)
-            for lang in (LANGS if i < 25 else ("pt",)):
-                verdict = grader.evaluate(spec, str(spec["expected"]), lang)
-                assert verdict.correct, (exercise_id, v.params, q.id, verdict)
-            for m in spec.get("mistakes", []):
-                assert set(m["feedback"]) == set(LANGS) and all(m["feedback"].values())
-                verdict = grader.evaluate(spec, str(m["expected"]), "pt")
-                assert not verdict.correct and verdict.note == m["note"], (exercise_id, v.params, q.id, m, verdict)
-                notes_seen.add(m["note"])
+    notes_seen = {m["note"] for m, _verdict in graded_mistakes(ex, variants, str, LANGS)}
     expected_notes = {
         "ess_unity": {"mistake:1/Kp", "mistake:1/Kv-for-step", "mistake:1/(1+Kp)-for-ramp", "mistake:1/Kv-for-parabola"},
         "ess_sensor_ramp": {"mistake:type-of-G", "mistake:z-for-y", "mistake:z-error-for-y", "mistake:no-prefilter",
@@ -91,13 +79,7 @@ def test_oracle_ran_and_texts_exist_in_both_languages(drawn, exercise_id):
     ex, variants = drawn[exercise_id]
     for v in variants:
         assert any(c.name == "dcgain" for c in v.checks)
-        for textmap in [v.statement, v.title] + [q.prompt for q in v.questions] + [q.solution for q in v.questions] \
-                + [s.title for s in v.steps] + [s.body for s in v.steps] + [f.caption for f in v.figures]:
-            assert set(textmap) == set(LANGS)
-            for lang in LANGS:
-                assert textmap[lang].strip() and "{{" not in textmap[lang] and "None" not in textmap[lang]
-                richtext.to_markdown(textmap[lang])
-                richtext.to_latex(textmap[lang])
+        check_rich_texts(v, LANGS)
         assert {s.figure for s in v.steps if s.figure} == {f.name for f in v.figures}
         for f in v.figures:
             assert f.kind == "response"
@@ -133,10 +115,7 @@ def test_the_whole_bank_renders_in_both_languages(drawn, tmp_path):
 
 
 def test_same_draw_same_variant(ess_bank):
-    ex = ess_bank.exercise("ess_sensor_step")
-    a = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
-    BUILDS.clear()
-    b = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
+    a, b = drawn_twice(ess_bank.exercise("ess_sensor_step"))
     assert a == b
 
 

@@ -6,15 +6,14 @@ from __future__ import annotations
 import pytest
 
 import grader
-from shipped import KEPT
-from kindcheck import by_id, check_grading, check_texts, exercise_yaml, kept, one_variant, render_all
+from shipped import KEPT as SEEDS
+from kindcheck import by_id, check_drawn, exercise_yaml, kept, one_variant
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.sampling import draw_variant
-from repo_paths import ROOT
+from repo_paths import BANKS
 
-BANK = ROOT / "banks" / "pd.yaml"
-SEEDS = KEPT
+BANK = BANKS / "pd.yaml"
 
 
 # ---------------------------------------------------------------------------- the shipped bank
@@ -35,11 +34,7 @@ def test_bank_has_every_design_family(drawn):
 def test_exercise_over_many_seeds(drawn, exercise):
     variants = drawn[exercise]
     assert len(variants) == SEEDS
-    check_texts(variants)
-    n_expected, n_mistakes = check_grading(variants)
-    assert n_expected > 0 and n_mistakes > 0
-    assert all(any(c.name == "closed-loop-poles" for c in v.checks) for v in variants)
-    render_all(variants[:5])
+    check_drawn(variants, lambda c: c.name == "closed-loop-poles")
 
 
 def test_specs_variants_run_the_simulation_oracle(drawn):

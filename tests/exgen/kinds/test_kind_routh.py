@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 import sympy
 
-import grader
 from shipped import KEPT
-from kindcheck import answer, distinct, exercise_ids, exercise_yaml, grade, one_variant
+from kindcheck import (answer, check_rich_texts, distinct, drawn_twice, exercise_ids, exercise_yaml, grade,
+                       graded_mistakes, one_variant)
 from exgen import bank
 from exgen.model.errors import UserError
 from exgen.kinds import BuildContext, OracleDisagreement, Reject
@@ -16,7 +16,6 @@ from exgen.kinds.base import BUILDS
 from exgen.kinds.routh import KIND as kind
 from exgen.render import latex as latex_render
 from exgen.render import markdown
-from exgen.render import richtext
 from exgen.sampling import ContextHelpers, GenerationError, draw_variant
 from exgen.model.variant import ProblemSet, Student, StudentSheet
 from repo_paths import ROOT
@@ -68,21 +67,10 @@ def test_every_answer_is_graded_right_and_every_mistake_as_itself(drawn, exercis
     ex, variants = drawn[exercise_id]
     assert len(variants) >= 10, "too few distinct variants"
     notes_seen = set()
-    for i, v in enumerate(variants):
-        assert [q.id for q in v.questions] == list(ex.spec.questions)
-        for q in v.questions:
-            spec = q.answer
-            grader.validate_spec(spec)
-            for lang in (LANGS if i < 25 else ("pt",)):
-                verdict = grader.evaluate(spec, expected_text(spec["expected"]), lang)
-                assert verdict.correct, (exercise_id, v.params, q.id, verdict)
-            for m in spec.get("mistakes", []):
-                assert m["note"].startswith("mistake:")
-                assert set(m["feedback"]) == set(LANGS) and all(m["feedback"].values())
-                verdict = grader.evaluate(spec, expected_text(m["expected"]), "pt")
-                assert not verdict.correct and verdict.note == m["note"], (exercise_id, v.params, q.id, m, verdict)
-                assert verdict.feedback == m["feedback"]["pt"]
-                notes_seen.add(m["note"])
+    for m, verdict in graded_mistakes(ex, variants, expected_text, LANGS):
+        assert m["note"].startswith("mistake:")
+        assert verdict.feedback == m["feedback"]["pt"]
+        notes_seen.add(m["note"])
     if exercise_id in ("routh_loop", "routh_sensor_bounded", "routh_three_poles", "routh_union"):
         assert "mistake:positive-coefficients" in notes_seen
     if exercise_id == "routh_isolated":
@@ -102,13 +90,7 @@ def test_oracle_ran_and_texts_exist_in_both_languages(drawn, exercise_id):
         assert names >= ({"roots"} if numeric else {"stability-set", "routh-table"})
         if "critical_gain" in ex.spec.questions:
             assert "critical-gain" in names
-        for textmap in [v.statement, v.title] + [q.prompt for q in v.questions] + [q.solution for q in v.questions] \
-                + [s.title for s in v.steps] + [s.body for s in v.steps] + [f.caption for f in v.figures]:
-            assert set(textmap) == set(LANGS)
-            for lang in LANGS:
-                assert textmap[lang].strip() and "{{" not in textmap[lang] and "None" not in textmap[lang]
-                richtext.to_markdown(textmap[lang])
-                richtext.to_latex(textmap[lang])
+        check_rich_texts(v, LANGS)
         # every figure is shown at a step of the solution (none leaks onto the problem sheet)
         step_figures = {s.figure for s in v.steps if s.figure}
         assert step_figures == {f.name for f in v.figures}
@@ -159,10 +141,7 @@ def test_figures_draw(drawn, tmp_path):
 
 
 def test_same_draw_same_variant(routh_bank):
-    ex = routh_bank.exercise("routh_union")
-    a = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
-    BUILDS.clear()
-    b = draw_variant(ex, course_seed="c", set_id="s", student_id="x").variant
+    a, b = drawn_twice(routh_bank.exercise("routh_union"))
     assert a == b
     assert build_with(routh_bank, "routh_case_I", a=2, b=3, c=5) == build_with(routh_bank, "routh_case_I", a=2, b=3, c=5)
 
