@@ -15,6 +15,7 @@ from exgen.kinds.base import Kind
 from exgen.kinds.actions import KIND as actions  # noqa: F401 (registered below)
 from exgen.kinds.disturbance import KIND as disturbance  # noqa: F401 (registered below)
 from exgen.kinds.ess import KIND as ess  # noqa: F401 (registered below)
+from exgen.kinds.first_order import KIND as first_order  # noqa: F401 (registered below)
 from exgen.kinds.pd import KIND as pd  # noqa: F401 (registered below)
 from exgen.kinds.routh import KIND as routh  # noqa: F401 (registered below)
 
