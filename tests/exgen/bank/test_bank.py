@@ -17,7 +17,9 @@ from pathlib import Path
 import pytest
 import sympy
 
-from exgen import bank, kinds
+import toykind
+from exgen import bank
+from exgen.kinds import registry
 from exgen.model.errors import UserError
 from repo_paths import ROOT, DATA
 
@@ -29,26 +31,30 @@ BAD_FILES = sorted(BAD.glob("*.yaml"))
 
 
 @pytest.fixture
-def toy(monkeypatch):
+def toy():
     """Only the test kind is registered: messages listing kinds stay stable."""
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind"})
-    return kinds.KIND_MODULES
+    with registry.installed({"toy": toykind.KIND}) as registered:
+        yield registered
 
 
 @pytest.fixture
-def fake_kind(monkeypatch):
+def fake_kind():
     """``fake_kind(name, **attributes)``: the only kind registered is a module holding just
-    these attributes (SETUP_SCHEMA, QUESTIONS, CONTEXT...)."""
+    these attributes (SETUP_SCHEMA, QUESTIONS, CONTEXT...); the shipped kinds come back after
+    the test."""
+
+    restore: list[dict] = []
 
     def register(name: str, **attributes) -> types.ModuleType:
         module = types.ModuleType(f"fake_kind_{name}")
         for key, value in attributes.items():
             setattr(module, key, value)
-        monkeypatch.setitem(sys.modules, module.__name__, module)
-        monkeypatch.setattr(kinds, "KIND_MODULES", {name: module.__name__})
+        restore.append(registry.install({name: module}))
         return module
 
-    return register
+    yield register
+    if restore:
+        registry.install(restore[0])
 
 
 def expected_message(path: Path) -> str:
@@ -128,7 +134,7 @@ def test_python_m_exgen_cli_validate(stem):
 def test_cli_entry_point_with_the_test_kind():
     code = (
         "import sys; sys.path.insert(0, sys.argv[1]);"
-        "import exgen.kinds as k; k.KIND_MODULES.clear(); k.KIND_MODULES['toy'] = 'toykind';"
+        "import toykind; from exgen.kinds import registry; registry.install({'toy': toykind.KIND});"
         "from exgen.cli import main; sys.exit(main(['validate', sys.argv[2]]))"
     )
     for stem in SUBPROCESS_TOY:
@@ -230,8 +236,7 @@ def test_dependent_ranges_and_exclusions_compile(toy, tmp_path):
     assert ex.max_variants is None
 
 
-def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
-    monkeypatch.setattr(kinds, "KIND_MODULES", {"toy": "toykind", "routh": "exgen.kinds.nonexistent_module"})
+def test_unknown_kind_lists_the_registered_ones(toy, monkeypatch, tmp_path):
     write_bank(tmp_path, """\
         bank: k
         exercises:
@@ -245,7 +250,7 @@ def test_unknown_kind_lists_the_registered_ones(monkeypatch, tmp_path):
     with pytest.raises(UserError) as info:
         bank.load_bank("b.yaml")
     assert str(info.value) == (
-        "b.yaml:4:11: exercises[0].kind: kind 'routh' is not available (module exgen.kinds.nonexistent_module is missing)"
+        "b.yaml:4:11: exercises[0].kind: unknown kind 'routh' (expected one of: toy)"
     )
 
 
