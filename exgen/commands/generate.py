@@ -681,7 +681,6 @@ def list_data(paths: Sequence[str | os.PathLike] = ()) -> dict:
             "name": name,
             "description": dict(getattr(module, "DESCRIPTION", {}) or {}),
             "questions": sorted(getattr(module, "QUESTIONS", {}) or {}),
-            "available": True,
         })
     if paths:
         files = [Path(p) for p in paths]
@@ -728,9 +727,6 @@ def _pick(text: dict, lang: str) -> str:
 def list_text(data: dict, lang: str = "en") -> str:
     lines = ["kinds:"]
     for k in data["kinds"]:
-        if not k["available"]:
-            lines.append(f"  {k['name']:<12} {k['problem']}")
-            continue
         lines.append(f"  {k['name']:<12} {_pick(k['description'], lang)}")
         if k["questions"]:
             lines.append(f"  {'':<12} questions: {', '.join(k['questions'])}")

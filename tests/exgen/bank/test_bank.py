@@ -21,12 +21,11 @@ import toykind
 from exgen import bank
 from exgen.kinds import registry
 from exgen.model.errors import UserError
-from repo_paths import ROOT, DATA
+from repo_paths import DATA, ROOT
 
 TESTS = ROOT / "tests"
-DATA = TESTS / "data"
 BAD = DATA / "bad_banks"
-REPO = TESTS.parent
+REPO = ROOT
 BAD_FILES = sorted(BAD.glob("*.yaml"))
 
 
@@ -464,12 +463,7 @@ def test_readme_whole_banks_load_and_pass_validation(tmp_path):
     for i, body in enumerate(blocks):
         p = tmp_path / f"readme{i}.yaml"
         p.write_text(body, encoding="utf-8")
-        try:
-            bank.load_bank(p)
-        except UserError as exc:
-            if "is not available" in str(exc):
-                pytest.skip(f"a kind of the README is not written yet: {exc}")
-            raise
+        bank.load_bank(p)
         report = validate([p], samples=20)
         assert report.ok, report.text()
 
