@@ -13,7 +13,7 @@ from grader import parse as P
 from grader.answers.base import ok, wrong
 import grader.answers.rounding as R
 from grader.answers.number import Num, NumbersOnly, number_text, num_equal, num_exact, num_match, to_num
-from grader.answers.reading import exact_number, human, semicolon_list, words
+from grader.answers.reading import exact_number, semicolon_list, words
 from grader.spec import NUMERIC_KEYS, Schema
 
 __all__ = ["List"]
