@@ -15,7 +15,6 @@ import re
 import signal
 import shutil
 from dataclasses import dataclass
-from pathlib import Path
 
 import pytest
 

@@ -32,7 +32,7 @@ import datetime as dt
 
 import pytest
 
-from moodle_rules import MOODLE_COMMIT, MOODLE_RELEASE, cloze, grade_import, numerical, responses_report, shortanswer, xml_format
+from moodle_rules import MOODLE_COMMIT, MOODLE_RELEASE, cloze, grade_import, responses_report, shortanswer, xml_format
 from moodle_rules.multichoice import LAYOUT_DROPDOWN, LAYOUT_HORIZONTAL, LAYOUT_VERTICAL
 from moodle_rules.numerical import (GRADEDPARTIAL, GRADEDRIGHT, GRADEDWRONG, UNITGRADED, UNITGRADEDOUTOFMARK,
                                     UNITGRADEDOUTOFMAX, UNITINPUT, UNITOPTIONAL, UNITSELECT, AnswerProcessor,

@@ -7,7 +7,6 @@ import pickle
 import random
 import textwrap
 from collections import Counter
-from pathlib import Path
 
 import pytest
 import sympy
