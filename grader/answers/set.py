@@ -83,7 +83,7 @@ class Set(AnswerType):
         realset = P.parse_set(text, variable=p.variable, names=p.names, aliases=p.aliases, lang=lang)
         try:
             return _to_set(realset)
-        except (NotFinite, ValueError):  # an end such as sin(oo): not a real number
+        except NotFinite:  # an end too large for a float (K > 10^400)
             raise Unreadable("endpoint-not-real") from None
 
     def _same_x(self, a: End, b: End, p) -> bool:
