@@ -220,8 +220,9 @@ _HUMAN_OPS = {"<": "<", "<=": "≤", ">": ">", ">=": "≥", "=": "=", "!=": "≠
 def format_human(value, lang: str = "en", variable: str | None = None) -> str:
     """A value as a student reads it, on one line: decimals with a decimal comma in Portuguese
     (``7,5``), ``∞``, ``√``, ``j``, Greek letters; sets as ``K ∈ (7,5; ∞)`` when ``variable``
-    is given; lists, assignments and tables separated by ``;`` in Portuguese, ``,`` in English;
-    booleans as sim/não, yes/no."""
+    is given; lists and assignments separated by ``;`` in Portuguese, ``,`` in English; tables
+    in the table syntax of both languages (rows ``; ``, entries ``, ``, or `` | `` when an entry
+    shows a decimal comma); booleans as sim/não, yes/no."""
     lang = "pt" if str(lang).lower().startswith("pt") else "en"
     sep = "; " if lang == "pt" else ", "
     if value is None:
@@ -240,9 +241,16 @@ def format_human(value, lang: str = "en", variable: str | None = None) -> str:
         return sep.join(f"{_human_name(k)} = {_human_expr(v, lang)}" for k, v in value.items())
     if isinstance(value, (list, tuple)):
         if value and all(isinstance(r, (list, tuple)) for r in value):
-            return " | ".join(sep.join(_human_expr(v, lang) for v in row) for row in value)
+            return human_table([[_human_expr(v, lang) for v in row] for row in value])
         return sep.join(_human_expr(v, lang) for v in value)
     return _human_expr(value, lang)
+
+
+def human_table(rows: list[list[str]]) -> str:
+    """Shown entries as a table in the one table syntax: rows separated by ``; ``, entries by
+    ``, `` (by `` | `` when an entry has a comma, a Portuguese decimal): one reading each."""
+    sep = " | " if any("," in cell for row in rows for cell in row) else ", "
+    return "; ".join(sep.join(row) for row in rows)
 
 
 def _human_name(name: str) -> str:

@@ -22,6 +22,7 @@ from grader.answers.functions import POINTS, TRIES
 from grader.answers.numeric import NotFinite, close, value_at
 from grader.answers.reading import exact_number, human, spec_names, symbols_of
 from grader.spec import DEFAULT_PRECISION, TEXT_OR_ROWS, Schema, one_of
+from grader.text import human_table
 
 __all__ = ["Table"]
 
@@ -90,6 +91,7 @@ class Table(AnswerType):
                     partial={"rows": 0.5})
     notes = ("wrong-rows", "wrong-row-count", "wrong-signs")
     spread = True
+    asks_precision = True
 
     def setup(self, p):
         p.opts["compare"] = p.spec.get("compare", "rows")
@@ -296,9 +298,7 @@ class Table(AnswerType):
     def show(self, value, p, lang):
         """Rows separated by ``; ``, entries by ``, `` (by `` | `` when a shown entry has a
         decimal comma): the table syntax of both languages, read back with one reading."""
-        rows = [[human(e, lang) for e in row] for row in value.rows]
-        sep = " | " if any("," in cell for row in rows for cell in row) else ", "
-        return "; ".join(sep.join(row) for row in rows)
+        return human_table([[human(e, lang) for e in row] for row in value.rows])
 
     def numbers(self, spec):
         expected = spec.get("expected")

@@ -690,7 +690,8 @@ HUMAN = [
     ({"K_P": Integer(9), "K_D": Integer(2)}, "en", None, "K_P = 9, K_D = 2"),
     (True, "pt", None, "sim"),
     (False, "en", None, "no"),
-    ([[Integer(1), Integer(3)], [Integer(2)]], "en", None, "1, 3 | 2"),
+    ([[Integer(1), Integer(3)], [Integer(2)]], "en", None, "1, 3; 2"),
+    ([[Integer(1), R(1, 2)], [Integer(2)]], "pt", None, "1 | 0,5; 2"),
     (Relation(K, ">=", R(1, 2)), "pt", None, "K ≥ 0,5"),
 ]
 
