@@ -135,8 +135,8 @@ ask:
         en: 'The frequency asked for is in rad/s (ω), not in Hz (ω/2π).'
   table_in_K:
     prompt:
-      pt: 'Complete a tabela de Routh em função de $K$ (uma linha por potência de $s$, da mais alta à mais baixa; linhas separadas por ponto e vírgula ou por quebras de linha).'
-      en: 'Complete the Routh table as a function of $K$ (one row per power of $s$, highest first; rows separated by semicolons or line breaks).'
+      pt: 'Complete a tabela de Routh em função de $K$ (uma linha por potência de $s$, da mais alta à mais baixa; linhas separadas por ponto e vírgula ou por quebras de linha, entradas por vírgulas).'
+      en: 'Complete the Routh table as a function of $K$ (one row per power of $s$, highest first; rows separated by semicolons or line breaks, entries by commas).'
   rhp:
     prompt:
       pt: 'Quantas raízes têm parte real positiva (semiplano direito)?'
@@ -210,11 +210,11 @@ ask:
         en: 'Only the first element of the row is zero, not the whole row: that is special case I (replace it by ε).'
   table:
     prompt:
-      pt: 'Complete a tabela de Routh (uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por ponto e vírgula ou quebras de linha; escreva $\varepsilon$ como eps e, para uma linha de zeros, a linha que a substitui).'
-      en: 'Complete the Routh table (one row per power of $s$, highest first, rows separated by semicolons or line breaks; write $\varepsilon$ as eps and, for a row of zeros, the row that replaces it).'
+      pt: 'Complete a tabela de Routh (uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por ponto e vírgula ou quebras de linha, entradas por vírgulas; escreva $\varepsilon$ como eps e, para uma linha de zeros, a linha que a substitui).'
+      en: 'Complete the Routh table (one row per power of $s$, highest first, rows separated by semicolons or line breaks, entries by commas; write $\varepsilon$ as eps and, for a row of zeros, the row that replaces it).'
     prompt_signs:
-      pt: 'Complete a tabela de Routh (uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por ponto e vírgula ou quebras de linha; escreva $\varepsilon$ como eps e, para uma linha de zeros, a linha que a substitui; basta a primeira coluna).'
-      en: 'Complete the Routh table (one row per power of $s$, highest first, rows separated by semicolons or line breaks; write $\varepsilon$ as eps and, for a row of zeros, the row that replaces it; the first column is enough).'
+      pt: 'Complete a tabela de Routh (uma linha por potência de $s$, da mais alta à mais baixa, linhas separadas por ponto e vírgula ou quebras de linha, entradas por vírgulas; escreva $\varepsilon$ como eps e, para uma linha de zeros, a linha que a substitui; basta a primeira coluna).'
+      en: 'Complete the Routh table (one row per power of $s$, highest first, rows separated by semicolons or line breaks, entries by commas; write $\varepsilon$ as eps and, for a row of zeros, the row that replaces it; the first column is enough).'
     mistakes:
       zero-row-as-epsilon:
         pt: 'A linha s^1 é inteira nula (caso especial II): use a derivada do polinômio auxiliar da linha acima, não ε.'

@@ -10,6 +10,7 @@ import re
 from pathlib import Path
 
 from exgen.model.variant import Figure, ProblemSet, Student, Text, Variant
+from grader.answers import prompt_precision
 from grader.files import atomic_write
 
 # Words the renderers put around the data, per language ("en" is the fallback).
@@ -78,6 +79,14 @@ def pick(text: Text | None, lang: str) -> str:
     if "en" in text:
         return text["en"]
     return text[sorted(text)[0]]
+
+
+def prompt_of(question, lang: str) -> str:
+    """A question's prompt in ``lang`` (rich text), with the precision a numeric answer is
+    wanted in ("(give 3 significant figures)"), as every sheet and notebook states it."""
+    text = pick(question.prompt, lang)
+    wanted = prompt_precision(question.answer, lang)
+    return f"{text} {wanted}" if wanted else text
 
 
 def format_points(points: float, lang: str) -> str:

@@ -16,7 +16,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from exgen.render import plots
-from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
+from exgen.render.common import (atomic_write_text, format_points, label, languages, pick, prompt_of,
                                  question_id, question_letter, safe_stem, statement_figures,
                                  student_title)
 from exgen.render.needs import Needs
@@ -137,7 +137,7 @@ def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[s
 
 
 def _question(variant: Variant, q, index: int, lang: str) -> str:
-    prompt = to_latex(pick(q.prompt, lang))
+    prompt = to_latex(prompt_of(q, lang))
     tail = (r"{\small(" + escape_latex(format_points(q.points, lang)) + r" $\cdot$ \texttt{"
             + escape_latex(question_id(variant, q)) + "})}")
     return r"\textbf{(" + question_letter(index) + ")} " + prompt + " " + tail

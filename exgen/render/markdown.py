@@ -12,7 +12,7 @@ import re
 from pathlib import Path
 
 from exgen.render import plots
-from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
+from exgen.render.common import (atomic_write_text, format_points, label, languages, pick, prompt_of,
                                  question_id, question_letter, safe_stem, statement_figures,
                                  student_title)
 from exgen.render.needs import Needs
@@ -118,7 +118,7 @@ def _statement(sheet, variant: Variant, number: int, lang: str, langs) -> list[s
 def question_markdown(question, index: int, lang: str) -> str:
     """`**(a)** prompt`: a question's letter and prompt (a prompt that opens with a list or
     display math goes on the lines below); each sheet adds its own tail."""
-    return _prefixed(f"**({question_letter(index)})**", to_markdown(pick(question.prompt, lang)))
+    return _prefixed(f"**({question_letter(index)})**", to_markdown(prompt_of(question, lang)))
 
 
 class _Markdown:

@@ -23,6 +23,7 @@ from exgen.render.common import (
     label,
     languages,
     pick,
+    prompt_of,
     question_id,
     question_letter,
     safe_stem,
@@ -105,7 +106,7 @@ def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None
             cells.append(cell)
             for index, q in enumerate(variant.questions):
                 qid = question_id(variant, q)
-                prompt = to_markdown(pick(q.prompt, lang))
+                prompt = to_markdown(prompt_of(q, lang))
                 head = f"**({question_letter(index)})**"
                 text = f"{head}\n\n{prompt}" if prompt.startswith(("- ", "$$")) else f"{head} {prompt}"
                 text += f" *({format_points(q.points, lang)})*"

@@ -16,11 +16,12 @@ number: the same spec gives the same points on every run and machine.
     classify(spec, text, lang) -> (correct, note)
     preview(spec, text, lang) -> Preview        # what was understood, without grading
     answer_type(name) -> AnswerType             # what renderers and exgen ask
+    prompt_precision(spec, lang) -> str         # "(give 3 significant figures)" or ""
 """
 
 from grader.answers.base import AnswerType, Prepared
 from grader.answers.grading import Preview, classify, grade, prepare, preview, validate_spec
-from grader.answers.registry import TYPES, answer_type
+from grader.answers.registry import TYPES, answer_type, prompt_precision
 
 __all__ = ["grade", "classify", "preview", "Preview", "prepare", "Prepared", "validate_spec",
-           "AnswerType", "TYPES", "answer_type"]
+           "AnswerType", "TYPES", "answer_type", "prompt_precision"]

@@ -31,6 +31,7 @@ class Assignments(AnswerType):
     schema = Schema(expected=TEXT_OR_NAMES, keys=NUMERIC_KEYS, partial={"each": 1.0})
     notes = ("wrong-value", "missing-value", "extra-value", "not-exact")
     spread = True
+    asks_precision = True
 
     def expected_value(self, raw, p):
         if isinstance(raw, str):

@@ -166,6 +166,7 @@ class AnswerType:
     default_variable: str | None = None
     notes: tuple[str, ...] = ()
     spread = False  # numbers() span a range worth reporting (exgen validate's lowest..highest)
+    asks_precision = False  # typed as decimals, read with the precision rule (grader.answers.rounding)
 
     @functools.cached_property
     def texts(self) -> M.Catalogue:

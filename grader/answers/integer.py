@@ -19,6 +19,7 @@ class Integer(Number):
     schema = Schema(expected=TEXT_OR_INTEGER, keys=NUMERIC_KEYS)
     notes = ("not-integer", "wrong-sign")
     integral = True
+    asks_precision = False  # a count: 2.0 roots is 2
 
     def expected_value(self, raw, p):
         value = super().expected_value(raw, p)

@@ -106,6 +106,7 @@ class NumbersOnly(AnswerType):
     name, in English: a name is an error) and from the student's (no name, the spec's aliases,
     in the student's language)."""
 
+    asks_precision = True
     what = ""  # what a key's value that cannot be read is not: "a list of numbers"
 
     def numbers_in(self, text: str, names, aliases, lang: str):
@@ -131,6 +132,7 @@ class Number(AnswerType):
     schema = Schema(expected=TEXT_OR_NUMBER, keys=NUMERIC_KEYS, partial={"approximate": 0.0})
     notes = ("wrong-sign", "not-exact", "too-few-digits", "wrong-unit", "ambiguous",
              "decimal-comma")
+    asks_precision = True
     spread = True
     imaginary = False  # "2j" is read (a complex answer)
     integral = False  # compared exactly, and a Moodle field with no tolerance

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+from grader.answers import asking
 from grader.answers.assignments import Assignments
 from grader.answers.base import AnswerType
 from grader.answers.choice import Choice
@@ -20,7 +21,7 @@ from grader.answers.table import Table
 from grader.answers.tf import TF
 from grader.answers.yesno import YesNo
 
-__all__ = ["TYPES", "SCHEMAS", "answer_type"]
+__all__ = ["TYPES", "SCHEMAS", "answer_type", "prompt_precision"]
 
 TYPES: dict[str, AnswerType] = {t.name: t for t in (
     Number(),
@@ -47,3 +48,12 @@ def answer_type(name: str) -> AnswerType:
         return TYPES[name]
     except KeyError:
         raise KeyError(f"unknown answer type {name!r} (one of {', '.join(TYPES)})") from None
+
+
+def prompt_precision(spec: dict, lang: str) -> str:
+    """What a sheet's prompt adds to say the precision wanted ("(give 3 significant figures)")
+    when the answer is typed as decimals and the spec does not set its own rtol; else ""."""
+    kind = TYPES.get(spec.get("type", ""))
+    if kind is None or not kind.asks_precision or "rtol" in spec:
+        return ""
+    return asking.precision_hint(spec, lang)

@@ -70,6 +70,7 @@ class Set(AnswerType):
              "union-missing-part", "extra-part", "not-a-range", "not-exact")
     default_variable = "K"
     spread = True
+    asks_precision = True
 
     def expected_value(self, raw, p):
         names = spec_names(p) or {p.variable}

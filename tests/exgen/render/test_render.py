@@ -15,6 +15,7 @@ from exgen.render import RENDERERS, key, latex, markdown, pdf, plots, richtext
 from exgen.model.variant import (
     Figure,
     ProblemSet,
+    Question,
     Student,
     StudentSheet,
     Variant,
@@ -513,3 +514,26 @@ def test_a_background_drawn_again_is_the_same_pixels():
         many.close()
         one.close()
     assert kept == redrawn and kept[:4] == kept[4:]
+
+
+def test_numeric_prompts_state_the_precision_they_want():
+    """Issue 11: every prompt of an answer typed as decimals says how many significant figures
+    it wants (3 by default, or the spec's own); counts, choices and specs with their own rtol
+    say nothing."""
+    from exgen.render.common import prompt_of
+    from exgen.render.markdown import question_markdown
+
+    def question(answer):
+        return Question(id="q", prompt={"pt": "Quanto vale $K^*$?", "en": "What is $K^*$?"},
+                        answer=answer, points=1, solution={"pt": "", "en": ""})
+
+    number = question({"type": "number", "expected": "15/2"})
+    assert prompt_of(number, "en") == "What is $K^*$? (give 3 significant figures)"
+    assert question_markdown(number, 0, "pt") == (
+        "**(a)** Quanto vale $K^*$? (dê 3 algarismos significativos)")
+    four = question({"type": "set", "expected": "(0, 15/2)", "variable": "K", "precision": 4})
+    assert prompt_of(four, "en").endswith("(give 4 significant figures)")
+    for answer in ({"type": "integer", "expected": "2"},
+                   {"type": "choice", "expected": "a", "options": {"a": "A", "b": "B"}},
+                   {"type": "number", "expected": "15/2", "rtol": 1e-3}):
+        assert prompt_of(question(answer), "en") == "What is $K^*$?"
