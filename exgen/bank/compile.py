@@ -283,6 +283,8 @@ def compile_exercise(doc: Doc, bank_id: str, langs, index: int, raw: dict, shown
             entry = {"points": float(q.get("points", 1))}
             if "prompt" in q:
                 entry["prompt"] = {lang: q["prompt"][lang] for lang in langs}
+            if q.get("same_for_all"):
+                entry["same_for_all"] = True  # the answer is the same for everyone by design
         else:
             entry = {"points": float(q)}
         questions[qid] = entry

@@ -82,8 +82,9 @@ def bank_schema(langs) -> dict:
     }
     question = {
         "type": ["object", "number"],
-        "x-expected-type": "points (a number) or a mapping {points: ..., prompt: ...}",
-        "properties": {"points": {"type": "number", "minimum": 0}, "prompt": text},
+        "x-expected-type": "points (a number) or a mapping {points: ..., prompt: ..., same_for_all: ...}",
+        "properties": {"points": {"type": "number", "minimum": 0}, "prompt": text,
+                       "same_for_all": {"type": "boolean", "x-expected": "true or false"}},
         "additionalProperties": False,
     }
     qids = {"type": "array", "items": _QID, "x-expected": "a list of question ids"}

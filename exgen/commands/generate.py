@@ -38,6 +38,7 @@ from exgen.bank import (
 )
 from exgen.model.errors import UserError
 from exgen.sampling import Built, ContextHelpers, Distinctness, DistinctDraws, Draw, build_try, seed_fingerprint
+from exgen.sampling.diversity import AnswerDiversity, answer_fingerprint, tally
 from exgen.model.variant import ProblemSet, Student, StudentSheet
 
 DEFAULT_FORMATS = ("md", "json")
@@ -397,6 +398,7 @@ class Summary:
     formats: tuple[str, ...]
     files: dict[str, list[Path]] = field(default_factory=dict)  # format -> paths
     distinct: list[Distinctness] = field(default_factory=list)
+    answers: list[AnswerDiversity] = field(default_factory=list)  # per question, set order
     notes: list[str] = field(default_factory=list)
     fingerprint: str = ""
     student_ids: frozenset = frozenset()
@@ -445,6 +447,10 @@ class Summary:
             lines += [f"warning: {m}" for m in dupes]
         else:
             lines.append("variants: no two students share a variant of any exercise")
+        if self.answers:
+            lines.append(f"answers over the {self.students} students (distinct, share of the most common):")
+            lines += [f"  {d.text()}" for d in self.answers]
+            lines += [f"warning: {d.warning()}" for d in self.answers if d.warning()]
         lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines) + "\n"
 
@@ -456,6 +462,16 @@ class Summary:
             except ValueError:
                 return Path(path).as_posix()
         return display_path(path)
+
+
+def answer_diversity(recipe: SetRecipe, pset: ProblemSet) -> list[AnswerDiversity]:
+    """Each question's distinct expected answers over the students drawn (issue 12)."""
+    out = []
+    for i, entry in enumerate(recipe.entries):
+        answers = [{q.id: answer_fingerprint(q.answer) for q in sheet.variants[i].questions}
+                   for sheet in pset.sheets]
+        out += tally(entry.exercise.spec, answers)
+    return out
 
 
 def _renderers(formats: Sequence[str]):
@@ -543,6 +559,7 @@ def generate(
         languages=pset.languages,
         formats=fmts,
         distinct=reports,
+        answers=answer_diversity(recipe, pset),
         notes=notes,
         fingerprint=pset.course_seed_fingerprint,
         student_ids=frozenset(s.id for s in roster),

@@ -4,17 +4,19 @@ Each exercise is sampled N times (sample i is the draw of student ``sample00000+
 fixed validation seed, so a report is reproducible); every accepted draw was solved exactly
 and checked by the kind's oracles. Per exercise it reports the acceptance rate (accepted
 draws / tries), the distinct variants, oracle failures (must be 0), errors raised by the kind,
-the rejection reasons, and the spread of each question's answers (distinct answers; min/max
-of the numbers in numeric answers).
+the rejection reasons, and the spread of each question's answers (distinct answers, the share
+of the most common one; min/max of the numbers in numeric answers).
 
 A problem fails the run (exit 1): an oracle disagreement, an error in a kind, an exercise with
-no acceptable draw. Warnings do not: an acceptance rate under 5 %, a single distinct variant.
+no acceptable draw. Warnings do not: an acceptance rate under 5 %, a single distinct variant,
+one answer for more than half the samples of a question the bank does not mark
+``same_for_all: true`` (exgen.sampling.diversity).
 """
 
 from __future__ import annotations
 
-import json
 import sys
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +25,7 @@ from typing import Any, Sequence
 from exgen.bank import Bank, Exercise, SetRecipe, load_any, shipped_banks
 from exgen.model.errors import UserError
 from exgen.sampling import DrawStats, Unsatisfiable, canonical, draw_variant, value_text
+from exgen.sampling.diversity import AnswerDiversity, answer_fingerprint, from_counts
 from exgen.sampling.filters import _numbers
 from grader.answers import TYPES
 
@@ -42,6 +45,7 @@ class QuestionSpread:
     distinct: int = 0
     low: str | None = None  # exact, grader syntax
     high: str | None = None
+    diversity: AnswerDiversity | None = None  # the share of the most common answer
 
 
 @dataclass
@@ -86,6 +90,7 @@ class ExerciseReport:
             out.append(f"low acceptance rate ({100 * self.acceptance:.1f}%): loosen the constraints or filters")
         if self.accepted > 1 and self.distinct == 1:
             out.append("a single distinct variant: every student gets the same exercise")
+        out += [s.diversity.warning() for s in self.spreads if s.diversity and s.diversity.warning()]
         return out
 
 
@@ -133,7 +138,12 @@ class Report:
                 lines.append("  rejected: none")
             for s in e.spreads:
                 rng = f", {s.low} .. {s.high}" if s.low is not None else ""
-                lines.append(f"  {s.id} ({s.type}): {s.distinct} distinct answer{'s' if s.distinct != 1 else ''}{rng}")
+                top = ""
+                if s.diversity:
+                    top = f", most common {s.diversity.top_share:.0%}" + (
+                        " (same for all, by the bank)" if s.diversity.same_for_all else "")
+                lines.append(f"  {s.id} ({s.type}): {s.distinct} distinct answer{'s' if s.distinct != 1 else ''}"
+                             f"{top}{rng}")
             for p in e.problems:
                 lines.append(f"  PROBLEM: {p}")
             for ex in e.oracle_examples:
@@ -192,7 +202,7 @@ def _sample_chunk(ex: Exercise, set_id: str, seed: str, start: int, stop: int, k
             variants.append(d.variant)
         for q in d.variant.questions:
             a = answers.setdefault(q.id, {"type": q.answer.get("type", ""), "expected": [], "low": None, "high": None})
-            a["expected"].append(json.dumps(q.answer.get("expected"), sort_keys=True, ensure_ascii=False))
+            a["expected"].append(answer_fingerprint(q.answer))
             if a["type"] in NUMERIC_TYPES:
                 try:
                     nums = [v for v in _numbers(q.answer) if v.is_real and v.is_finite]
@@ -307,7 +317,7 @@ def validate(
             unsat = unsat or res["unsat"]
             for qid, a in res["answers"].items():
                 if qid not in answers:
-                    answers[qid] = {"type": a["type"], "expected": set(), "low": None, "high": None}
+                    answers[qid] = {"type": a["type"], "expected": Counter(), "low": None, "high": None}
                     order.append(qid)
                 agg = answers[qid]
                 agg["expected"].update(a["expected"])
@@ -315,6 +325,7 @@ def validate(
                     agg["low"] = a["low"]
                 if a["high"] is not None and (agg["high"] is None or a["high"][0] > agg["high"][0]):
                     agg["high"] = a["high"]
+        diversity = {d.question: d for d in from_counts(ex.spec, {q: answers[q]["expected"] for q in order})}
         spreads = [
             QuestionSpread(
                 id=q,
@@ -322,6 +333,7 @@ def validate(
                 distinct=len(answers[q]["expected"]),
                 low=answers[q]["low"][1] if answers[q]["low"] else None,
                 high=answers[q]["high"][1] if answers[q]["high"] else None,
+                diversity=diversity.get(q),
             )
             for q in order
         ]

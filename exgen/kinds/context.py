@@ -36,7 +36,8 @@ class ExerciseSpec:
     constraints: tuple[str, ...]
     setup: dict[str, Any]  # kind-specific, validated against the kind's SETUP_SCHEMA
     filters: dict[str, Any]
-    questions: dict[str, dict[str, Any]]  # question id -> {"points": float, "prompt"?: Text}
+    questions: dict[str, dict[str, Any]]  # question id -> {"points": float, "prompt"?: Text,
+    #                                        "same_for_all"?: True}
     statement: Text  # Jinja2 templates, one per language
     languages: tuple[str, ...]
     source: str = ""  # "banks/routh.yaml"
