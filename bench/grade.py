@@ -16,7 +16,11 @@ What it does:
 3. runs the naive approach (``sympify`` both texts, ``simplify(a - b) == 0``) on a stratified
    sample of the non-hostile answers, in the same kind of pool and with the same number of
    workers, and the grader again on that same sample: throughput of each, latency, and the
-   agreement of the two verdicts.
+   agreement of the two verdicts;
+4. grades the labelled corpus of student answers (tests/data/corpus: written and labelled by
+   people who had not read the grader) in the same pool and prints its agreement with the
+   labels per answer type (an answer not graded right -- unreadable, asked to be rewritten,
+   an internal error, a timeout -- counts as not accepted).
 
 The naive approach calls ``eval`` (through ``sympify``). It runs here ONLY on text this script
 generated itself, never on student input, and never on the hostile part of the corpus.
@@ -241,6 +245,51 @@ def naive_timed(task):
     return result, time.perf_counter() - start
 
 
+def corpus_verdict(task):
+    from grader import SpecError
+    from grader.compare import evaluate
+
+    spec, answer, lang = task
+    try:
+        verdict = evaluate(spec, answer, lang)
+    except SpecError:  # a spec the grader cannot use: not accepted
+        return False, "spec-error"
+    return verdict.correct, verdict.note
+
+
+def labelled_corpus() -> list[dict]:
+    """The labelled items of tests/data/corpus, each with its category."""
+    import yaml
+
+    items = []
+    for path in sorted((ROOT / "tests" / "data" / "corpus").glob("*.yaml")):
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        items += [dict(item, category=doc["category"]) for item in doc["items"]]
+    return items
+
+
+def corpus_agreement(pool, timeout) -> list[str]:
+    """Lines reporting the labelled corpus's agreement per answer type."""
+    items = labelled_corpus()
+    out, _ = run(pool, corpus_verdict,
+                 [(dict(it["spec"]), it["answer"], it["lang"]) for it in items], timeout)
+    per: dict[str, list[int]] = {}
+    wrong_accepted = 0
+    for it, verdict in zip(items, out):
+        correct = isinstance(verdict, tuple) and verdict[0]  # a timeout is not accepted
+        row = per.setdefault(it["spec"]["type"], [0, 0])
+        row[0] += int(correct == it["accept"])
+        row[1] += 1
+        wrong_accepted += int(correct and not it["accept"])
+    agree, total = sum(a for a, _ in per.values()), sum(n for _, n in per.values())
+    lines = [f"labelled corpus (tests/data/corpus): {total} answers, agreement with the labels "
+             f"{agree / max(1, total):.1%}, wrong answers accepted {wrong_accepted} "
+             "(target >= 97%, 0)", "",
+             "| type | answers | agreement |", "|---|---:|---:|"]
+    lines += [f"| {kind} | {n} | {a / n:.1%} |" for kind, (a, n) in sorted(per.items())]
+    return lines
+
+
 def noop(x):
     return x
 
@@ -316,6 +365,7 @@ def main(argv=None) -> int:
     with Pool(workers=args.jobs, timeout=args.timeout, preload=("grader.answers",)) as pool:
         run(pool, grade_timed, tasks[:60], args.timeout)  # warm caches of each worker a bit
         ours, wall = run(pool, grade_timed, tasks, args.timeout)
+        labelled = corpus_agreement(pool, args.timeout)
 
     ours_lat = {t: [] for t in TYPES}
     hostile_lat, timeouts, errors = [], 0, 0
@@ -445,6 +495,7 @@ def main(argv=None) -> int:
     lines.append(f"target p99 < 20 ms per symbolic answer: {'met' if p99 < 20 else 'NOT met'} "
                  f"({p99:.1f} ms); target >= 5x the naive throughput: "
                  f"{'met' if ratio >= 5 else 'NOT met'} ({ratio:.1f}x on the sample)")
+    lines += [""] + labelled
     text = "\n".join(lines)
     print(text)
     if args.readme:
@@ -485,7 +536,13 @@ How to read the figures:
 - the machine here has 2 cores shared with other jobs; the load average is printed with the
   figures, and a loaded machine inflates every wall-clock latency (p99 most).
 
-Targets (issue 4): p99 under 20 ms per symbolic answer; at least 5x the naive throughput.
+The last table grades the labelled corpus of tests/data/corpus (written from how students write
+on paper, in Moodle and in notebooks, and labelled by people who had not read the grader) and
+gives its agreement with the labels per answer type; tests/grader/test_corpus.py asserts the
+same targets.
+
+Targets (issues 4 and 11): p99 under 20 ms per symbolic answer; at least 5x the naive
+throughput; at least 97% agreement with the labelled corpus and no wrong answer accepted.
 """
     replace_figures("grade", section, text)
 

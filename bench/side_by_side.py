@@ -28,6 +28,10 @@ REPO = Path(__file__).resolve().parent.parent
 
 # script -> [(figure, regex with one number group, "time" or "rate")]
 FIGURES = {
+    "batch.py": [
+        ("grader grade wall s", r"^grader grade: ([\d.]+) s wall", "time"),
+        ("grader grade CPU s", r"^grader grade: [\d.]+ s wall, ([\d.]+) s CPU", "time"),
+    ],
     "grade.py": [
         ("answers/s over the corpus", r"^grader: ([\d.]+) answers/s over the corpus", "rate"),
         ("p50 ms, all symbolic", r"^\| \*\*all symbolic\*\* \| \d+ \| ([\d.]+) \|", "time"),

@@ -10,7 +10,7 @@ import math
 from grader import messages
 from grader.sandbox import Pool, Timeout, WorkerError
 
-__all__ = ["MEMORY_MB", "run_grading", "warm_up", "warm_up_specs", "verdict_dict"]
+__all__ = ["MEMORY_MB", "run_grading", "unique_tasks", "warm_up", "warm_up_specs", "verdict_dict"]
 
 MEMORY_MB = 512
 
@@ -89,11 +89,29 @@ def _could_not_grade(note: str, lang: str, detail: str = "") -> dict:
             "understood": "", **({"detail": detail} if detail else {})}
 
 
+def unique_tasks(tasks: list) -> tuple[list, list[int]]:
+    """The distinct (spec, answer) pairs of ``tasks`` (entry id, question id, spec, answer), in
+    first-seen order, and for each task the index of its pair: grading is deterministic, so a
+    pair many students share (the same spec of a count or a choice, the same typed value) is
+    graded once."""
+    first: dict[str, int] = {}
+    pairs, index = [], []
+    for (_sid, _qid, spec, answer) in tasks:
+        ident = json.dumps([spec, answer], sort_keys=True, ensure_ascii=False, default=repr)
+        if ident not in first:
+            first[ident] = len(pairs)
+            pairs.append((spec, answer))
+        index.append(first[ident])
+    return pairs, index
+
+
 def run_grading(tasks: list, evaluate, lang: str, jobs: int, timeout: float, pool=None,
                 preload=()) -> list[dict]:
     """The verdict dict of each (entry id, question id, spec, answer) task, in order: in
-    ``pool`` when given, else in a pool of ``jobs`` workers made for this run."""
-    payload = [(evaluate, spec, answer, lang) for (_sid, _qid, spec, answer) in tasks]
+    ``pool`` when given, else in a pool of ``jobs`` workers made for this run; each distinct
+    (spec, answer) pair once."""
+    pairs, index = unique_tasks(tasks)
+    payload = [(evaluate, spec, answer, lang) for spec, answer in pairs]
     if not payload:
         return []
     if pool is not None:
@@ -102,15 +120,15 @@ def run_grading(tasks: list, evaluate, lang: str, jobs: int, timeout: float, poo
         with Pool(workers=max(1, min(jobs, len(payload))), timeout=timeout,
                   memory_mb=MEMORY_MB, preload=preload) as own:
             outcomes = own.map(_grade_task, payload, errors="return")
-    results = []
+    verdicts = []
     for outcome in outcomes:
         if isinstance(outcome, Timeout):
-            results.append(_could_not_grade("timeout", lang))
+            verdicts.append(_could_not_grade("timeout", lang))
         elif isinstance(outcome, WorkerError):
-            results.append(_could_not_grade("worker-error", lang, str(outcome)))
+            verdicts.append(_could_not_grade("worker-error", lang, str(outcome)))
         elif isinstance(outcome, BaseException):
-            results.append(_could_not_grade("error", lang,
-                                            f"{type(outcome).__name__}: {outcome}"))
+            verdicts.append(_could_not_grade("error", lang,
+                                             f"{type(outcome).__name__}: {outcome}"))
         else:
-            results.append(outcome)
-    return results
+            verdicts.append(outcome)
+    return [dict(verdicts[i]) for i in index]
