@@ -70,6 +70,10 @@ def _build_parser() -> argparse.ArgumentParser:
     g.add_argument("--lang", choices=M.LANGS, help="language of the feedback")
     g.add_argument("--jobs", type=int, help="worker processes")
     g.add_argument("--timeout", type=float, help="seconds per answer")
+    g.add_argument("--roster", metavar="ROSTER.csv",
+                   help="Moodle report: the course's users (email, ID number or username)")
+    g.add_argument("--grade-max", type=float, metavar="X",
+                   help="Moodle report: the maximum of the quiz's grade item")
     return parser
 
 

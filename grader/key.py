@@ -3,9 +3,11 @@
 exgen writes a key (``exgen generate --format json`` -> ``DIR/key.json``), ``grader grade`` and
 ``grader check --key`` read it; docs/contracts.md ("Answer key file") describes the format.
 A key holds a format version, the set, its languages, the table of questions and the entries:
-each entry is one set of answer specs under an id that responses carry back. Version 1 (the
-one written and read today) holds student entries, under ``"students"``; pre-generated
-variants (for Moodle) are entries of kind ``"variant"``, for a later version.
+each entry is one set of answer specs under an id that responses carry back. Version 1 holds
+student entries, under ``"students"``; version 2 (written today; version 1 is still read) may
+also hold, under ``"variants"``, the pre-generated variants of a Moodle export: entries of kind
+``"variant"`` with the exercise they belong to and, per question, the Moodle fields it is asked
+in (their weights and the spec each field's response is regraded with).
 
 Writing is deterministic: sorted keys, indent 1, UTF-8 (``ensure_ascii=False``), a trailing
 newline; the same key, the same bytes.
@@ -21,11 +23,12 @@ from typing import Any, Literal
 
 from grader.files import FileError, atomic_write, read_bytes
 
-__all__ = ["FORMAT", "VERSION", "KeyFileError", "Question", "Entry", "Key", "read", "loads",
+__all__ = ["FORMAT", "VERSION", "READABLE", "KeyFileError", "Question", "Entry", "Key", "read", "loads",
            "dumps", "write", "json_number"]
 
 FORMAT = "exgen-key"
-VERSION = 1
+VERSION = 2
+READABLE = (1, 2)
 
 
 class KeyFileError(ValueError):
@@ -56,8 +59,10 @@ class Question:
 @dataclass(frozen=True)
 class Entry:
     """One set of answers: a student's (``kind="student"``, with a name and the variant key
-    drawn for each exercise) or a pre-generated variant's (``kind="variant"``). ``answers``
-    maps a question id to its answer spec (docs/contracts.md)."""
+    drawn for each exercise) or a pre-generated variant's (``kind="variant"``, with its
+    ``exercise`` and ``fields``: question id -> the Moodle fields, in order, each
+    ``{"weight": int, "spec": answer spec}``). ``answers`` maps a question id to its answer
+    spec (docs/contracts.md)."""
 
     id: str
     answers: dict[str, dict[str, Any]]
@@ -65,6 +70,8 @@ class Entry:
     name: str = ""
     email: str = ""
     variants: dict[str, str] = field(default_factory=dict)
+    exercise: str = ""
+    fields: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -87,6 +94,10 @@ class Key:
 
     def entry(self, entry_id: str) -> Entry | None:
         return self.entries.get(entry_id)
+
+    def of_kind(self, kind: str) -> dict[str, Entry]:
+        """The entries of one kind (``"student"`` or ``"variant"``), by id."""
+        return {i: e for i, e in self.entries.items() if e.kind == kind}
 
 
 # --------------------------------------------------------------------------------------------
@@ -117,19 +128,28 @@ def loads(text: str, where: str = "key") -> Key:
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise KeyFileError(f'{where}: not an exgen answer key (expected "format": "{FORMAT}"); '
                            "not an answer key the grader reads")
-    if data.get("version") != VERSION:
-        raise KeyFileError(f"{where}: unsupported key version {data.get('version')!r} "
-                           f"(this grader reads version {VERSION})")
+    version = data.get("version")
+    if version not in READABLE:
+        raise KeyFileError(f"{where}: unsupported key version {version!r} "
+                           f"(this grader reads versions {', '.join(map(str, READABLE))})")
     languages = data.get("languages", ["en"])
     if (not isinstance(languages, list) or not languages
             or not all(isinstance(x, str) for x in languages)):
         raise KeyFileError(f'{where}: "languages" must be a non-empty list of strings')
     questions = _questions(data.get("questions"), languages, where)
-    entries = _students(data.get("students"), {q.id for q in questions}, where)
+    qids = {q.id for q in questions}
+    if version == 1 or "variants" not in data:
+        entries = _students(data.get("students"), qids, where)
+    else:
+        entries = _students(data["students"], qids, where) if data.get("students") else {}
+        for vid, entry in _variants(data["variants"], qids, where).items():
+            if vid in entries:
+                raise KeyFileError(f"{where}: id {vid!r} is both a student and a variant")
+            entries[vid] = entry
     set_name = data.get("set", "")
     return Key(set=set_name if isinstance(set_name, str) else str(set_name),
                languages=tuple(languages), questions=questions, entries=entries,
-               version=VERSION, source=where)
+               version=version, source=where)
 
 
 def _is_number(value) -> bool:
@@ -166,25 +186,55 @@ def _students(raw, qids: set, where: str) -> dict[str, Entry]:
         raise KeyFileError(f'{where}: "students" must be a non-empty object id -> student')
     entries = {}
     for sid, st in raw.items():
-        if not sid.strip():
-            raise KeyFileError(f"{where}: a student has an empty id")
-        if not isinstance(st, dict) or not isinstance(st.get("answers"), dict):
-            raise KeyFileError(f'{where}: student {sid!r} has no "answers" object')
-        for qid, spec in st["answers"].items():
-            if qid not in qids:
-                raise KeyFileError(f"{where}: student {sid!r}: answer for unknown question "
-                                   f"{qid!r}")
-            if not isinstance(spec, dict) or not isinstance(spec.get("type"), str) \
-                    or "expected" not in spec:
-                raise KeyFileError(f'{where}: student {sid!r}, question {qid!r}: an answer '
-                                   'spec needs "type" and "expected"')
-            if "points" in spec and (not _is_number(spec["points"]) or spec["points"] < 0):
-                raise KeyFileError(f"{where}: student {sid!r}, question {qid!r}: points must "
-                                   "be a number >= 0")
+        _answers(st, sid, "student", qids, where)
         variants = st.get("variants")
         entries[sid] = Entry(sid, st["answers"], "student", _text(st.get("name")),
                              _text(st.get("email")),
                              variants if isinstance(variants, dict) else {})
+    return entries
+
+
+def _answers(raw, eid: str, kind: str, qids: set, where: str) -> None:
+    """The checks every entry's answers pass."""
+    if not eid.strip():
+        raise KeyFileError(f"{where}: a {kind} has an empty id")
+    if not isinstance(raw, dict) or not isinstance(raw.get("answers"), dict):
+        raise KeyFileError(f'{where}: {kind} {eid!r} has no "answers" object')
+    for qid, spec in raw["answers"].items():
+        if qid not in qids:
+            raise KeyFileError(f"{where}: {kind} {eid!r}: answer for unknown question {qid!r}")
+        _spec(spec, f"{kind} {eid!r}, question {qid!r}", where)
+
+
+def _spec(spec, what: str, where: str) -> None:
+    if not isinstance(spec, dict) or not isinstance(spec.get("type"), str) \
+            or "expected" not in spec:
+        raise KeyFileError(f'{where}: {what}: an answer spec needs "type" and "expected"')
+    if "points" in spec and (not _is_number(spec["points"]) or spec["points"] < 0):
+        raise KeyFileError(f"{where}: {what}: points must be a number >= 0")
+
+
+def _variants(raw, qids: set, where: str) -> dict[str, Entry]:
+    if not isinstance(raw, dict) or not raw:
+        raise KeyFileError(f'{where}: "variants" must be a non-empty object id -> variant')
+    entries = {}
+    for vid, var in raw.items():
+        _answers(var, vid, "variant", qids, where)
+        fields = var.get("fields")
+        if not isinstance(fields, dict) or set(fields) != set(var["answers"]):
+            raise KeyFileError(f'{where}: variant {vid!r}: "fields" must list the fields of '
+                               "each of its questions")
+        for qid, items in fields.items():
+            if not isinstance(items, list) or not items:
+                raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}: no fields")
+            for i, item in enumerate(items, 1):
+                weight = item.get("weight") if isinstance(item, dict) else None
+                if not isinstance(weight, int) or isinstance(weight, bool) or weight < 1:
+                    raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}, field {i}: "
+                                       "the weight must be a whole number >= 1")
+                _spec(item.get("spec"), f"variant {vid!r}, question {qid!r}, field {i}", where)
+        entries[vid] = Entry(vid, var["answers"], "variant", exercise=_text(var.get("exercise")),
+                             fields=fields)
     return entries
 
 
@@ -203,16 +253,18 @@ def json_number(value: float) -> int | float:
 
 
 def _plain(key: Key) -> dict[str, Any]:
-    students = {}
+    students, variants = {}, {}
     for entry in key.entries.values():
-        if entry.kind != "student":
-            raise ValueError(f"key format version {VERSION} holds students only, not the "
-                             f"{entry.kind} entry {entry.id!r}")
+        if entry.kind == "variant":
+            variants[entry.id] = {"exercise": entry.exercise, "answers": entry.answers,
+                                  "fields": entry.fields}
+            continue
         students[entry.id] = {"name": entry.name, "variants": entry.variants,
                               "answers": entry.answers}
         if entry.email:
             students[entry.id]["email"] = entry.email
-    return {
+    extra = {"variants": variants} if variants else {}
+    return extra | {
         "format": FORMAT,
         "version": VERSION,
         "set": key.set,

@@ -558,6 +558,8 @@ def generate(
         started = time.perf_counter()
         if needs[fmt].variants:
             written = module.write(variants_pset, out)
+        elif needs[fmt].with_variants and variants_pset is not None:
+            written = module.write(pset, out, variants=variants_pset)
         elif needs[fmt].jobs and jobs > 1:
             written = module.write(pset, out, jobs=jobs)
         elif jobs > 1 and not needs[fmt].whole_set and len(pset.sheets) > 1:

@@ -1,19 +1,28 @@
-"""Moodle XML (`DIR/moodle/<lang>.xml`): per exercise a question category holding one question
+r"""Moodle XML (`DIR/moodle/<lang>.xml`): per exercise a question category holding one question
 per pre-generated variant, as R/exams does for Moodle.
 
 Each sheet of the ProblemSet is one variant (the pipeline draws `--variants N` pseudo-students
 v001..vNNN for this format). A question is a Cloze ("multianswer") question: the statement,
 then per part the answer's fields, as its answer type asks it (``grader.answers``: the type's
 ``moodle`` gives texts and NUMERICAL, SHORTANSWER or MULTICHOICE fields, several for one answer
-when need be — a stability range as its bounds, named gains one field each). A type asked as
-text (transfer functions, polynomials, expressions, lists, tables) is compared as a string by
-Moodle, so such parts are better graded with `grader grade` from an exported response CSV —
-the question text says so.
+when need be: an interval as its brackets and bounds, a polynomial or a transfer function as its
+coefficients, a table as its entries, named gains one field each). An answer with no faithful
+decomposition (a symbolic expression) is one text field that the question says is left for the
+regrade with ``grader grade``.
 
-Known wrong answers become wrong-answer alternatives with their feedback, where Moodle's field
-type can express them (NUMERICAL and SHORTANSWER). The general feedback is the worked solution,
-with the figures embedded as base64 PNG files (`@@PLUGINFILE@@/name.png`).
-Math is written for Moodle's MathJax filter: `\\( ... \\)` inline, `\\[ ... \\]` display.
+Weights (:func:`weights`): whole numbers, one factor for the whole exercise, so that each key
+question's fields weigh in proportion to its points. The variant id ``[exgen <exercise>-<key>]``
+opens the question text: the quiz Responses report carries it back in its "Question N" column
+(the question summary), which is how ``grader grade`` finds the variant an attempt drew.
+
+Cloze syntax as Moodle's parser reads it (question/type/multianswer/questiontype.php): an
+answer or feedback ends at an unescaped ``~``, ``#`` or ``}``; after ``html_entity_decode`` only
+``\}`` and ``\#`` lose their backslash, so those two are escaped, every other character is
+written as HTML entities decode it back, and ``~`` (which cannot be escaped) is written as
+``∼``. Known wrong answers become wrong-answer alternatives with their feedback where the field
+type can express them. Math is written for Moodle's MathJax filter: ``\( ... \)`` inline,
+``\[ ... \]`` display. The general feedback is the worked solution, with the figures embedded
+as base64 PNG files (``@@PLUGINFILE@@/name.png``).
 """
 
 from __future__ import annotations
@@ -21,6 +30,7 @@ from __future__ import annotations
 import base64
 import html
 import re
+from fractions import Fraction
 from pathlib import Path
 
 from exgen.render import plots
@@ -30,10 +40,10 @@ from exgen.render.richtext import Node, parse_blocks, parse_inline
 from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
 from grader.answers import answer_type, asking
 
-# Characters with a meaning inside a Cloze field: escaped with a backslash in answers/feedback.
 NEEDS = Needs(whole_set=True, variants=True)
 
-_CLOZE_SPECIAL = re.compile(r"([}#~/\"\\=])")
+# the factor of an exercise's weights is looked for up to this (points are small fractions)
+MAX_FACTOR = 1000
 
 
 # ---------------------------------------------------------------------------- rich text -> HTML
@@ -84,43 +94,125 @@ def table_html(table: Table, lang: str) -> str:
 # ---------------------------------------------------------------------------- answer fields
 
 
-def _cloze_text(text: str) -> str:
-    return _CLOZE_SPECIAL.sub(r"\\\1", text)
+def variant_id(variant: Variant) -> str:
+    """The id of a variant in the key and in Moodle (its question's idnumber)."""
+    return f"{variant.exercise}-{variant.key}"
+
+
+def variant_marker(variant: Variant) -> str:
+    """The text that opens a variant's question, read back from the Responses report."""
+    return f"[exgen {variant_id(variant)}]"
+
+
+def _cloze_escape(text: str) -> str:
+    r"""Text inside a Cloze answer or feedback: HTML entities for what the HTML editor and
+    ``html_entity_decode`` read, ``\}`` and ``\#`` for the two escapes Moodle undoes, and
+    ``~`` (an unescapable separator) as ``∼``."""
+    text = html.escape(text.replace("~", "∼"), quote=False)
+    return text.replace("}", "\\}").replace("#", "\\#")
+
+
+def _feedback(text: str) -> str:
+    r"""A field's feedback: the key's rich text as HTML (math in ``\( \)``), written so that
+    Moodle's decoding gives that HTML back."""
+    return _cloze_escape(_inline_html(text)) if text else ""
 
 
 def _num(x: float) -> str:
     return repr(round(x, 12)) if x != int(x) or abs(x) > 1e15 else str(int(x))
 
 
-def _cloze(field, weight: int) -> str:
-    """One answer field in Cloze syntax, worth ``weight``."""
+def _alternatives(field) -> list[str]:
     if isinstance(field, asking.Numerical):
         alts = [f"%100%{_num(field.value)}:{_num(field.tolerance)}"]
-        alts += [f"%0%{_num(w)}:{_num(tol)}#{_cloze_text(fb)}" for w, tol, fb in field.wrong]
-        return "{" + f"{weight}:NUMERICAL:" + "~".join(alts) + "}"
+        return alts + [f"%0%{_num(w)}:{_num(tol)}#{_feedback(fb)}" for w, tol, fb in field.wrong]
     if isinstance(field, asking.ShortAnswer):
-        alts = [f"%100%{_cloze_text(r)}" for r in field.right]
-        alts += [f"%0%{_cloze_text(w)}#{_cloze_text(fb)}" for w, fb in field.wrong]
-        return "{" + f"{weight}:SHORTANSWER:" + "~".join(alts) + "}"
-    alts = [("%100%" if right else "%0%") + _cloze_text(text) + (f"#{_cloze_text(fb)}" if fb else "")
-            for text, right, fb in field.options]
-    return "{" + f"{weight}:MULTICHOICE:" + "~".join(alts) + "}"
+        alts = [f"%100%{_cloze_escape(r)}" for r in field.right]
+        return alts + [f"%0%{_cloze_escape(w)}#{_feedback(fb)}" for w, fb in field.wrong]
+    return [("%100%" if right else "%0%") + _cloze_escape(_inline_html(text))
+            + (f"#{_feedback(fb)}" if fb else "") for text, right, fb in field.options]
 
 
-def _part(part, weight: int) -> str:
+def cloze_field(field, weight: int) -> str:
+    """One answer field in Cloze syntax, worth ``weight``."""
+    if isinstance(field, asking.Numerical):
+        kind = "NUMERICAL"
+    elif isinstance(field, asking.ShortAnswer):
+        kind = "SHORTANSWER"
+    else:
+        kind = "MULTICHOICE_V" if field.vertical else "MULTICHOICE"
+    return "{" + f"{weight}:{kind}:" + "~".join(_alternatives(field)) + "}"
+
+
+def weights(points, field_counts) -> list[list[int]]:
+    """Whole-number weights for the fields of an exercise's questions: question q (worth
+    ``points[q]``, with ``field_counts[q]`` fields) gets ``F·points[q]`` in all, split as evenly
+    as whole numbers allow, with the smallest factor F that makes every total whole and at
+    least one per field."""
+    exact = [Fraction(p).limit_denominator(1000) for p in points]
+    if any(p <= 0 for p in exact):
+        raise ValueError("a question worth no points cannot be weighted in Moodle")
+    for factor in range(1, MAX_FACTOR + 1):
+        totals = [factor * p for p in exact]
+        if all(t.denominator == 1 and t >= n for t, n in zip(totals, field_counts)):
+            out = []
+            for t, n in zip(totals, field_counts):
+                base, extra = divmod(int(t), n)
+                out.append([base + (1 if i < extra else 0) for i in range(n)])
+            return out
+    raise ValueError(f"no whole weights up to a factor of {MAX_FACTOR} for points {points}")
+
+
+def asked_questions(variant: Variant, lang: str) -> list[tuple[object, asking.Asked, list[int]]]:
+    """Each question of the variant with how it is asked in ``lang`` and its fields' weights."""
+    asked = [answer_type(q.answer.get("type")).moodle(q.answer, lang) for q in variant.questions]
+    w = weights([q.points for q in variant.questions], [len(a.fields) for a in asked])
+    return list(zip(variant.questions, asked, w))
+
+
+def shown_text(text: str) -> str:
+    """The plain text Moodle reports for a choice whose text is ``text`` (the option's HTML
+    through html_to_text: tags dropped, entities decoded, math left in ``\\( \\)``)."""
+    return html.unescape(re.sub(r"<[^>]*>", "", _inline_html(text))).strip()
+
+
+def regrade_fields(variant: Variant, langs) -> dict[str, list[dict]]:
+    """Question id -> its Moodle fields, in order: the weight and the spec that regrades the
+    field's response; a choice's options carry the text Moodle reports in each language."""
+    out: dict[str, list[dict]] = {}
+    per_lang = {lang: asked_questions(variant, lang) for lang in langs}
+    first = per_lang[langs[0]]
+    for index, (q, asked, field_weights) in enumerate(first):
+        items = []
+        for k, (fld, weight) in enumerate(zip(asked.fields, field_weights)):
+            spec = dict(fld.regrade)
+            if isinstance(fld, asking.MultiChoice) and spec.get("type") == "choice" \
+                    and all("label" in o for o in spec["options"]):
+                spec["options"] = [
+                    {"id": o["id"], "label": {lang: shown_text(per_lang[lang][index][1].fields[k].options[i][0])
+                                              for lang in langs}}
+                    for i, o in enumerate(spec["options"])]
+            items.append({"weight": weight, "spec": spec})
+        for lang in langs[1:]:
+            if len(per_lang[lang][index][1].fields) != len(items):
+                raise ValueError(f"{variant_id(variant)}: question {q.id} has a different number "
+                                 f"of Moodle fields in {lang} and in {langs[0]}")
+        out[q.id] = items
+    return out
+
+
+def _part(part) -> str:
     if isinstance(part, str):
         return html.escape(part, quote=False)
-    if isinstance(part, asking.Math):
-        return f"\\({html.escape(part.tex)}\\)"
-    return _cloze(part, weight)
+    return f"\\({html.escape(part.tex, quote=False)}\\)"
 
 
-def answer_fields(spec: dict, points: float, lang: str) -> tuple[str, bool]:
-    """The Cloze fields for one answer spec (as its answer type asks it), and whether they
-    grade it faithfully."""
-    asked = answer_type(spec.get("type")).moodle(spec, lang)
-    weight = max(1, round(float(points)))
-    return "".join(_part(part, weight) for part in asked.parts), asked.faithful
+def answer_fields(asked: asking.Asked, field_weights: list[int]) -> str:
+    """The Cloze text of one answer: its texts and math, and its fields with their weights."""
+    weights_left = iter(field_weights)
+    return "".join(cloze_field(p, next(weights_left))
+                   if isinstance(p, (asking.Numerical, asking.ShortAnswer, asking.MultiChoice))
+                   else _part(p) for p in asked.parts)
 
 
 # ---------------------------------------------------------------------------- questions
@@ -145,22 +237,15 @@ def _question_xml(pset: ProblemSet, sheet: StudentSheet, variant: Variant, index
         return f'<p><img src="@@PLUGINFILE@@/{fname}" alt="{html.escape(name)}"></p>'
 
     used_in_steps = {s.figure for s in variant.steps if s.figure}
-    body = [rich_to_html(pick(variant.statement, lang))]
+    body = [f"<p><small>{html.escape(variant_marker(variant))}</small></p>",
+            rich_to_html(pick(variant.statement, lang))]
     for table in variant.tables:
         body.append(table_html(table, lang))
     body += [image(f.name) for f in variant.figures if f.name not in used_in_steps]
     body.append("<ol type=\"a\">")
-    faithful = True
-    for q_index, q in enumerate(variant.questions):
-        fields, exact = answer_fields(q.answer, q.points, lang)
-        faithful &= exact
-        body.append(f"<li>{rich_to_html(pick(q.prompt, lang))}<p>{fields}</p></li>")
+    for q, asked, field_weights in asked_questions(variant, lang):
+        body.append(f"<li>{rich_to_html(pick(q.prompt, lang))}<p>{answer_fields(asked, field_weights)}</p></li>")
     body.append("</ol>")
-    if not faithful:
-        body.append("<p><em>" + {
-            "pt": "Algumas respostas são comparadas como texto pelo Moodle; a correção completa é feita com <code>grader grade</code>.",
-            "en": "Some answers are compared as text by Moodle; full grading is done with <code>grader grade</code>.",
-        }.get(lang, "Some answers are compared as text by Moodle.") + "</em></p>")
 
     general = [f"<h4>{html.escape(label(lang, 'answers'))}</h4>", "<ol type=\"a\">"]
     general += [f"<li>{rich_to_html(pick(q.solution, lang))}</li>" for q in variant.questions]
@@ -197,7 +282,7 @@ def _question_xml(pset: ProblemSet, sheet: StudentSheet, variant: Variant, index
         + "</generalfeedback>\n"
         "    <penalty>0.3333333</penalty>\n"
         "    <hidden>0</hidden>\n"
-        f"    <idnumber>{html.escape(variant.exercise)}-{variant.key}</idnumber>\n"
+        f"    <idnumber>{html.escape(variant_id(variant))}</idnumber>\n"
         "  </question>\n"
     )
 
@@ -244,4 +329,5 @@ def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
     return written
 
 
-__all__ = ["write", "build", "answer_fields", "rich_to_html"]
+__all__ = ["write", "build", "answer_fields", "asked_questions", "cloze_field", "weights",
+           "variant_id", "variant_marker", "regrade_fields", "shown_text", "rich_to_html"]

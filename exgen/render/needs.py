@@ -18,6 +18,9 @@ class Needs:
     figures: bool = False
     # renders pre-generated variants (pseudo-students v001.., --variants) instead of the roster
     variants: bool = False
+    # write(pset, out_dir, variants=...) is also given the pre-generated variants when a format
+    # that renders them is asked for too (the key of a Moodle export)
+    with_variants: bool = False
     # write(pset, out_dir, jobs=N) works in parallel itself
     jobs: bool = False
     # called before anything is drawn or written; raises UserError when the format cannot be made

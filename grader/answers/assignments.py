@@ -105,15 +105,20 @@ class Assignments(AnswerType):
     # --- Moodle: one field per name, in alphabetical order -----------------------------------
 
     def moodle(self, spec, lang):
+        """One number field per name, in alphabetical order; values that are not numbers
+        (symbolic gains) have no faithful field: the whole answer is left for the regrade."""
         expected = spec.get("expected")
         if not isinstance(expected, dict):
             return asking.as_text(spec, lang)
+        values = {name: exact_number(str(expected[name]), imaginary=True) for name in expected}
+        if not all(v.is_number and v.is_real for v in values.values()):
+            text = separator(lang).join(f"{n} = {expected[n]}" for n in sorted(expected))
+            return asking.for_regrade(spec, text, lang)
         parts: list = []
         for name in sorted(expected):
             if parts:
                 parts.append("; ")
-            value = exact_number(str(expected[name]), imaginary=True)
-            parts += [asking.Math(name), " = ", *asking.numerical(spec, value)]
+            parts += [asking.Math(name), " = ", *asking.numerical(spec, values[name], lang=lang)]
         return asking.Asked(tuple(parts), True)
 
     def from_fields(self, spec, responses, lang):

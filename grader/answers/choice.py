@@ -265,4 +265,4 @@ class Choice(AnswerType):
             options.append((text, oid == spec.get("expected"), ""))
         if not options:
             return asking.as_text(spec, lang)
-        return asking.Asked((asking.MultiChoice(tuple(options)),), True)
+        return asking.Asked((asking.choice_field(options, lang),), True)

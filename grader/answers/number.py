@@ -212,17 +212,18 @@ class Number(AnswerType):
         if not isinstance(expected, str):
             return asking.as_text(spec, lang)
         value = exact_number(expected, imaginary=True)
-        mistakes = asking.mistake_texts(spec, lang)
-        if value in (sp.oo, -sp.oo) or not value.is_real:
-            return asking.Asked((asking.text_field([expected], mistakes),), True)
+        if value in (sp.oo, -sp.oo):
+            return asking.Asked((asking.infinity_field(value, spec),), True)
+        if not value.is_real:
+            return asking.as_text(spec, lang)
         numeric = []
-        for text, feedback in mistakes:
+        for m in spec.get("mistakes", ()) or ():
             try:
-                w = exact_number(text, imaginary=True)
+                w = exact_number(m.get("expected"), imaginary=True)
             except Exception:  # a mistake Moodle cannot express numerically
                 continue
             if w.is_real and w not in (sp.oo, -sp.oo):
-                numeric.append((w, feedback))
+                numeric.append((w, m.get("feedback")))
         return asking.Asked(asking.numerical(spec, value, self.integral, numeric, lang), True)
 
     def literal(self, spec, lang):

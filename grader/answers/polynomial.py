@@ -11,10 +11,12 @@ import functools
 
 import sympy as sp
 
+from grader.answers import asking
 from grader.answers.base import SpecValue, ok, wrong
 from grader.answers.expression import Expr, Expression
 from grader.answers.functions import Compared, compare_functions, exact_zero, vectors_close
 from grader.answers.number import num_equal, to_num
+from grader.answers.reading import exact_number
 from grader.answers.numeric import close, value_at
 from grader.spec import Schema, boolean
 
@@ -95,3 +97,21 @@ class Polynomial(Expression):
                 return wrong("wrong-sign", "wrong-sign", p.weight("constant"))
             return wrong("constant-factor", "constant-factor", p.weight("constant"))
         return wrong()
+
+
+    def moodle(self, spec, lang):
+        """One number field per coefficient, from the highest power down; with
+        ``up_to_constant`` normalized to a leading coefficient of 1. Coefficients that hold
+        other names leave the whole polynomial for the regrade."""
+        var = spec.get("variable") or self.default_variable
+        expected = spec.get("expected")
+        if not isinstance(expected, str):
+            return asking.as_text(spec, lang)
+        coeffs = asking.exact_coefficients(sp.expand(exact_number(expected, imaginary=True)), var)
+        if coeffs is None:
+            return asking.as_text(spec, lang)
+        monic = bool(spec.get("up_to_constant"))
+        if monic:
+            coeffs = [c / coeffs[0] for c in coeffs]
+        hint = self.texts.text("moodle-hint-monic" if monic else "moodle-hint", lang, var=var)
+        return asking.Asked((*asking.polynomial_parts(spec, coeffs, var, monic), " " + hint), True)

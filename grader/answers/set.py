@@ -28,7 +28,7 @@ from grader.spec import NUMERIC_KEYS, Schema
 
 __all__ = ["Set", "SetValue", "End"]
 
-INFINITY_WORDS = ("oo", "inf", "∞", "infinity", "infinito")
+INFINITY_WORDS = asking.INFINITY_WORDS
 _EMPTY_FIELD = ("EmptySet", "{}", "∅")
 
 
@@ -196,42 +196,51 @@ class Set(AnswerType):
             return "{" + separator(lang).join(pyvalues.text_of(x, lang) for x in items) + "}"
         return pyvalues.text_of(value, lang)
 
-    # --- Moodle: the bounds of each interval, one field each ---------------------------------
+    # --- Moodle: each interval as its brackets and bounds, one field each --------------------
 
     def moodle(self, spec, lang):
+        """Per interval: its opening bracket (open or closed), its lower and upper bounds (a
+        number, or an infinity typed as the grader reads it) and its closing bracket."""
         expected = spec.get("expected")
         if not isinstance(expected, str):
             return asking.as_text(spec, lang)
         spans = list(P.parse_set(expected, variable=spec.get("variable")))
         if not spans:
-            return asking.Asked((asking.ShortAnswer(_EMPTY_FIELD),), False)
+            return asking.for_regrade(spec, _EMPTY_FIELD[0], lang)
         var = spec.get("variable") or "K"
-        parts: list = []
-        for span in spans:
-            if parts:
-                parts.append(f" {self.texts.text('or', lang)} ")
-            parts += [asking.Math(var), f" {self.texts.text('from', lang)} ",
-                      *self._bound(spec, span.lo), f" {self.texts.text('to', lang)} ",
-                      *self._bound(spec, span.hi)]
-        faithful = all(not span.lo_closed and not span.hi_closed for span in spans)
-        return asking.Asked(tuple(parts), faithful)
+        parts: list = [asking.Math(var), " ∈ "]
+        for i, span in enumerate(spans):
+            if i:
+                parts.append(" ∪ ")
+            parts += [_bracket("(", "[", span.lo_closed), *self._bound(spec, span.lo), ", ",
+                      *self._bound(spec, span.hi), _bracket(")", "]", span.hi_closed)]
+        parts.append(" " + self.texts.text("moodle-hint", lang))
+        return asking.Asked(tuple(parts), True)
 
     @staticmethod
     def _bound(spec, value) -> tuple:
         if value in (sp.oo, -sp.oo):
-            sign = "-" if value == -sp.oo else ""
-            words = [sign + w for w in INFINITY_WORDS] + \
-                ([f"+{w}" for w in INFINITY_WORDS] if not sign else [])
-            return (asking.ShortAnswer(tuple(words)),)
+            return (asking.infinity_field(value, spec),)
         return asking.numerical(spec, value)
 
     def from_fields(self, spec, responses, lang):
-        """The bounds typed in the fields as open intervals: ``(lo, hi) U (lo, hi)``."""
+        """The brackets and bounds typed in the fields as the set they write."""
         if len(responses) == 1:  # the empty set's one field
             return responses[0]
-        bounds = [_infinity(r) for r in responses]
         sep = separator(lang)
-        return " U ".join(f"({lo}{sep}{hi})" for lo, hi in zip(bounds[::2], bounds[1::2]))
+        spans = []
+        for i in range(0, len(responses) - 3, 4):
+            left, lo, hi, right = responses[i:i + 4]
+            spans.append(f"{left.strip()}{_infinity(lo)}{sep}{_infinity(hi)}{right.strip()}")
+        return " U ".join(spans)
+
+
+def _bracket(open_text: str, closed_text: str, closed: bool):
+    """An interval's bracket: open or closed, as plain text (no math) in a drop-down."""
+    return asking.MultiChoice(((open_text, not closed, ""), (closed_text, closed, "")),
+                              {"type": "choice", "expected": closed_text if closed else open_text,
+                               "options": [{"id": open_text}, {"id": closed_text}]},
+                              vertical=False)
 
 
 def _infinity(response: str) -> str:

@@ -307,11 +307,27 @@ class Table(AnswerType):
         return []
 
     def moodle(self, spec, lang):
-        """One text field whose right answer is the expected table in the table syntax, on one
-        line (``1, K - 6; 5, K; …``); Moodle compares strings, so this is not faithful."""
-        text = self.typed_text(spec, lang).replace("\n", "; ")
-        return asking.Asked((asking.text_field((text,), asking.mistake_texts(spec, lang)),),
-                            False)
+        """Compared by rows, a table of numbers is one number field per entry, each row as the
+        algorithm gives it (no row multiplied by a constant). Entries that hold names, or a
+        table compared by its signs only, leave the table for the regrade, typed in the table
+        syntax on one line (``1, K - 6; 5, K; …``)."""
+        expected = spec.get("expected")
+        rows = None
+        if isinstance(expected, list) and spec.get("compare", "rows") == "rows":
+            rows = [[exact_number(str(x)) for x in row] for row in expected]
+            if not all(x.is_number and x.is_real for row in rows for x in row):
+                rows = None
+        if rows is None:
+            return asking.for_regrade(spec, self.typed_text(spec, lang).replace("\n", "; "), lang)
+        parts: list = []
+        for i, row in enumerate(rows, 1):
+            if parts:
+                parts.append("; ")
+            parts.append(self.texts.text("moodle-row", lang, n=i) + ": ")
+            for j, x in enumerate(row):
+                parts += ([", "] if j else []) + [*asking.numerical(spec, x)]
+        parts.append(" " + self.texts.text("moodle-hint", lang))
+        return asking.Asked(tuple(parts), True)
 
     def python_text(self, value, lang):
         """Every sequence a table, one row per line, entries separated by ``, `` (by `` | ``

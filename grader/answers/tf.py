@@ -14,8 +14,10 @@ import sympy as sp
 from sympy.polys.fields import sfield
 from sympy.polys.rings import sring
 
+from grader.answers import asking
 from grader.answers.base import Outcome, wrong
 from grader.answers.expression import Expression
+from grader.answers.reading import exact_number
 from grader.answers.functions import Compared, compare_functions, ratio_outcome, vectors_close
 from grader.answers.numeric import NotFinite, value_at
 from grader.spec import Schema, one_of
@@ -139,3 +141,24 @@ class TF(Expression):
         if deg_v < deg_t and forbid:
             return wrong("missing-pole-zero", "missing-pole-zero", p.weight("cancellation"))
         return self._accept(value, target, p, cmp)
+
+
+    def moodle(self, spec, lang):
+        """The numerator's and the denominator's coefficients, one number field each, with no
+        common factor and the denominator's leading coefficient 1 (written, not asked).
+        Coefficients that hold other names leave the whole function for the regrade."""
+        var = spec.get("variable") or self.default_variable
+        expected = spec.get("expected")
+        if not isinstance(expected, str):
+            return asking.as_text(spec, lang)
+        num, den = sp.fraction(sp.cancel(sp.together(exact_number(expected, imaginary=True))))
+        num_c = asking.exact_coefficients(sp.expand(num), var)
+        den_c = asking.exact_coefficients(sp.expand(den), var)
+        if num_c is None or den_c is None:
+            return asking.as_text(spec, lang)
+        lead = den_c[0]
+        num_c, den_c = [c / lead for c in num_c], [c / lead for c in den_c]
+        hint = self.texts.text("moodle-hint", lang, var=var)
+        return asking.Asked(("(", *asking.polynomial_parts(spec, num_c, var), ") / (",
+                             *asking.polynomial_parts(spec, den_c, var, lead_given=True), ") ",
+                             hint), True)

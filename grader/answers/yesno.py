@@ -110,8 +110,9 @@ class YesNo(AnswerType):
 
     def moodle(self, spec, lang):
         truth = self._truth(spec)
-        return asking.Asked((asking.MultiChoice(((M.text("yes", lang), truth, ""),
-                                                 (M.text("no", lang), not truth, ""))),), True)
+        field = asking.MultiChoice(((M.text("yes", lang), truth, ""), (M.text("no", lang), not truth, "")),
+                                   {"type": "yesno", "expected": "yes" if truth else "no"})
+        return asking.Asked((field,), True)
 
     def literal(self, spec, lang):
         return "True" if self._truth(spec) else "False"

@@ -17,7 +17,7 @@ import tempfile
 from pathlib import Path
 
 from grader import key as answer_key
-from grader.batch import reports
+from grader.batch import moodle, reports
 from grader.batch.errors import GradeInputError
 from grader.batch.plan import grading_tasks
 from grader.batch.responses import read_responses
@@ -58,7 +58,10 @@ def _validate_specs(key: answer_key.Key) -> None:
     from grader.compare import validate_spec
 
     for sid in sorted(key.entries):
-        for qid, spec in key.entries[sid].answers.items():
+        entry = key.entries[sid]
+        specs = [(qid, spec) for qid, spec in entry.answers.items()]
+        specs += [(qid, f["spec"]) for qid, fields in entry.fields.items() for f in fields]
+        for qid, spec in specs:
             try:
                 validate_spec(spec)
             except Exception as exc:  # SpecError, one line
@@ -231,7 +234,9 @@ def grade_command(args) -> int:
         summary = grade_file(args.key, args.responses, getattr(args, "out", None),
                              lang=getattr(args, "lang", None),
                              jobs=getattr(args, "jobs", None) or DEFAULT_JOBS,
-                             timeout=getattr(args, "timeout", None) or DEFAULT_TIMEOUT)
+                             timeout=getattr(args, "timeout", None) or DEFAULT_TIMEOUT,
+                             roster=getattr(args, "roster", None),
+                             grade_max=getattr(args, "grade_max", None))
     except GradeInputError as exc:
         print(f"grader: error: {exc}", file=sys.stderr)
         return 2

@@ -51,16 +51,10 @@ side-lower:
 side-upper:
   en: upper
   pt: superior
-# a range asked in Moodle as its bounds: "K from [a] to [b] or ..."
-from:
-  en: from
-  pt: de
-to:
-  en: to
-  pt: até
-or:
-  en: or
-  pt: ou
+# a range asked in Moodle as its intervals: brackets (choices) and bounds (fields)
+moodle-hint:
+  en: '(for each interval pick its brackets, ( ) open or [ ] closed, and type its bounds: a decimal number, or oo or ∞ for an infinite one, -oo or -∞ below)'
+  pt: '(em cada intervalo escolha os colchetes, ( ) aberto ou [ ] fechado, e digite os extremos: um número decimal, ou oo ou ∞ para um infinito, -oo ou -∞ abaixo)'
 endpoint-not-real:
   en: "an end of the interval is not a finite real number"
   pt: "um extremo do intervalo não é um número real finito"

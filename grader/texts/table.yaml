@@ -16,3 +16,10 @@ wrong-signs:
 wrong-row-count-one:
   en: 'Not correct: the table has 1 row; {total} were expected.'
   pt: 'Incorreto: a tabela tem 1 linha; eram esperadas {total}.'
+# how the answer is asked in a Moodle Cloze question
+moodle-row:
+  en: 'row {n}'
+  pt: 'linha {n}'
+moodle-hint:
+  en: '(each entry as the algorithm gives it, no row multiplied by a constant; decimal numbers with 3 significant figures)'
+  pt: '(cada entrada como o algoritmo a dá, sem multiplicar nenhuma linha por uma constante; números decimais com 3 algarismos significativos)'

@@ -69,6 +69,15 @@ percent-sign:
 precision-hint:
   en: '(give {digits} significant figures)'
   pt: '(dê {digits} algarismos significativos)'
+moodle-decimal-hint:
+  en: '(a decimal number such as 0.125, not a fraction; {digits} significant figures)'
+  pt: '(um número decimal, como 0,125, não uma fração; {digits} algarismos significativos)'
+moodle-integer-hint:
+  en: '(an integer)'
+  pt: '(um número inteiro)'
+moodle-regrade-hint:
+  en: '(type it as the grader reads it, e.g. (2*K + 1)/(s^2 + 3*s); Moodle only compares the text: the grade of this field comes from the regrade with grader grade)'
+  pt: '(digite como o grader lê, p. ex. (2*K + 1)/(s^2 + 3*s); o Moodle só compara o texto: a nota deste campo vem da recorreção com grader grade)'
 decimal-comma:
   en: 'in English the decimal separator is a point, not a comma (or answer in Portuguese).'
   pt: 'em inglês o separador decimal é o ponto, não a vírgula (ou responda em português).'
