@@ -1,7 +1,7 @@
 """The answer key of a problem set (`DIR/key.json`): a `grader.key.Key` with an entry per
 student, written by `grader.key` (the one writer of the format, docs/contracts.md). When the
 Moodle export is made too (``--format moodle,json``), the key also holds an entry per
-pre-generated variant (``exgen.render.moodle``: its id, its fields and their weights), so that
+pre-generated variant (``exgen.render.cloze``: its id, its fields and their weights), so that
 ``grader grade`` can regrade the quiz's Responses report.
 
 Every answer spec of every student is there (their mistakes carry feedback in every language
@@ -13,11 +13,11 @@ from __future__ import annotations
 import copy
 from pathlib import Path
 
-from grader import key as answer_key
-from exgen.render import moodle
-from exgen.render.common import languages, pick, question_id
 from exgen.model.variant import ProblemSet
+from exgen.render import cloze
+from exgen.render.common import languages, pick, question_id
 from exgen.render.needs import Needs
+from grader import key as answer_key
 
 NEEDS = Needs(whole_set=True, with_variants=True)
 
@@ -53,11 +53,11 @@ def build(pset: ProblemSet, variants: ProblemSet | None = None) -> answer_key.Ke
             variants={v.exercise: v.key for v in sheet.variants})
     for sheet in variants.sheets if variants is not None else ():
         for variant in sheet.variants:
-            vid = moodle.variant_id(variant)
+            vid = cloze.variant_id(variant)
             if vid in entries:  # the same draw for two pseudo-students
                 continue
             fields = {question_id(variant, q): f
-                      for q, f in zip(variant.questions, moodle.regrade_fields(variant, langs).values())}
+                      for q, f in zip(variant.questions, cloze.regrade_fields(variant, langs).values())}
             entries[vid] = answer_key.Entry(id=vid, answers=_answers(variant, langs, questions),
                                             kind="variant", exercise=variant.exercise,
                                             fields=fields)

@@ -2,9 +2,8 @@
 
 An answer type's ``moodle(spec, lang)`` returns an :class:`Asked`: the parts of the answer's
 line in the question, in order — plain text, inline math, and fields. One answer may need
-several fields (a stability range as its bounds, named gains as one number each); the type's
-``from_fields(spec, responses, lang)`` turns the fields' responses, in the same order, back
-into ONE answer text for ``grader grade`` to regrade. A field says what Moodle can grade by
+several fields (an interval as its brackets and bounds, named gains as one number each, a
+polynomial as its coefficients). A field says what Moodle can grade by
 itself (its right answers and the known wrong ones with their feedback, already in ``lang``);
 ``Asked.faithful`` says whether Moodle's grading of the fields is the grader's. The renderer
 (exgen.render.moodle) only writes the parts in Cloze syntax.
@@ -109,29 +108,29 @@ _NUMBER_SETTINGS = ("precision", "rtol", "atol", "unit")
 
 def number_spec(spec: dict, value, integer: bool = False, mistakes=()) -> dict:
     """The spec that regrades one number of ``spec`` (its precision, tolerances and unit) whose
-    exact value is ``value``; ``mistakes``: (exact value, feedback in the key's form)."""
+    exact value is ``value``; ``mistakes``: (exact value, the key's mistake entry)."""
     sub = {k: spec[k] for k in _NUMBER_SETTINGS if k in spec}
     sub.update(type="integer" if integer else "number", expected=sympy.sstr(value))
     if mistakes:
-        sub["mistakes"] = [{"expected": sympy.sstr(w), "feedback": fb, "score": 0.0}
-                           for w, fb in mistakes]
+        sub["mistakes"] = [{**m, "expected": sympy.sstr(w)} for w, m in mistakes]
     return sub
 
 
 def numerical(spec: dict, value, integer: bool = False, mistakes=(), lang: str | None = None) -> tuple:
     """The parts of one numeric field for the exact ``value`` (and its unit, if the spec has
-    one). ``mistakes``: (exact value, feedback as the key gives it); those Moodle could not
+    one). ``mistakes``: (exact value, the key's mistake entry); those Moodle could not
     tell from the right answer (within twice its tolerance) are left out. With ``lang``, the
     prompt after the field says what to type: an integer, or a decimal number and the
     precision wanted ("(a decimal number, 3 significant figures)")."""
     x = _float(value)
     tol = tolerance(spec, x, integer)
     wrong, kept = [], []
-    for w_value, feedback in mistakes:
+    for w_value, mistake in mistakes:
         w = _float(w_value)
         if abs(w - x) > 2 * tol:
-            wrong.append((w, tolerance(spec, w, integer), M.pick(feedback, lang or "en", "")))
-            kept.append((w_value, feedback))
+            wrong.append((w, tolerance(spec, w, integer),
+                          M.pick(mistake.get("feedback"), lang or "en", "")))
+            kept.append((w_value, mistake))
     field = Numerical(x, tol, tuple(wrong), number_spec(spec, value, integer, kept))
     unit = spec.get("unit")
     parts = (field, f" {unit}") if unit else (field,)

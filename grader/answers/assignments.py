@@ -121,6 +121,3 @@ class Assignments(AnswerType):
             parts += [asking.Math(name), " = ", *asking.numerical(spec, values[name], lang=lang)]
         return asking.Asked(tuple(parts), True)
 
-    def from_fields(self, spec, responses, lang):
-        names = sorted(spec["expected"])
-        return separator(lang).join(f"{n} = {r}" for n, r in zip(names, responses))

@@ -14,8 +14,8 @@ An answer type (one module of ``grader/answers``, one instance in the registry) 
 - its numbers (what exgen's filters and validation read): ``numbers``, ``coefficients``,
   ``spread``;
 - how it is asked in each medium (``grader.answers.asking``): ``moodle`` (the fields of a Cloze
-  question, several for one answer if need be) and ``from_fields`` (their responses back to one
-  answer text); ``example``, ``literal``, ``typed_text`` and ``python_text`` for a notebook.
+  question, several for one answer if need be, each with the spec that regrades its response);
+  ``example``, ``literal``, ``typed_text`` and ``python_text`` for a notebook.
 
 A live preview (what was understood, without grading) needs nothing more than ``read`` and
 ``show``: ``grader.answers.preview``.
@@ -211,11 +211,6 @@ class AnswerType:
     def moodle(self, spec: dict, lang: str):
         """The Cloze fields of the answer, between texts (``asking.Asked``)."""
         return asking.as_text(spec, lang)
-
-    def from_fields(self, spec: dict, responses: list[str], lang: str) -> str:
-        """The answer text of the responses to ``moodle``'s fields, in their order."""
-        (response,) = responses
-        return response
 
     def example(self, lang: str, options: tuple[str, ...] = ()) -> str:
         """What an answer looks like, for the comment of a notebook answer cell."""

@@ -223,7 +223,7 @@ class Number(AnswerType):
             except Exception:  # a mistake Moodle cannot express numerically
                 continue
             if w.is_real and w not in (sp.oo, -sp.oo):
-                numeric.append((w, m.get("feedback")))
+                numeric.append((w, m))
         return asking.Asked(asking.numerical(spec, value, self.integral, numeric, lang), True)
 
     def literal(self, spec, lang):

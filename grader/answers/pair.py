@@ -57,7 +57,6 @@ class Pair(NumbersOnly):
     def moodle(self, spec, lang):
         first, second = self.numbers(spec)
         return asking.Asked(("(", *asking.numerical(spec, first), separator(lang),
-                             *asking.numerical(spec, second), ")"), True)
+                             *asking.numerical(spec, second), ") ",
+                             asking.number_hint(spec, lang)), True)
 
-    def from_fields(self, spec, responses, lang):
-        return "(" + separator(lang).join(responses) + ")"

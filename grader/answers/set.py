@@ -212,10 +212,20 @@ class Set(AnswerType):
         for i, span in enumerate(spans):
             if i:
                 parts.append(" ∪ ")
-            parts += [_bracket("(", "[", span.lo_closed), *self._bound(spec, span.lo), ", ",
-                      *self._bound(spec, span.hi), _bracket(")", "]", span.hi_closed)]
+            parts += [self._bracket("(", "[", span.lo_closed, lang), *self._bound(spec, span.lo),
+                      ", ", *self._bound(spec, span.hi), self._bracket(")", "]", span.hi_closed, lang)]
         parts.append(" " + self.texts.text("moodle-hint", lang))
         return asking.Asked(tuple(parts), True)
+
+    def _bracket(self, open_mark: str, closed_mark: str, closed: bool, lang: str):
+        """An interval's bracket in a drop-down (plain text, no math): "( open" or "[ closed",
+        regraded as the choice of the word."""
+        texts = {kind: f"{mark} {self.texts.text(kind, lang)}"
+                 for kind, mark in (("open", open_mark), ("closed", closed_mark))}
+        regrade = {"type": "choice", "expected": "closed" if closed else "open",
+                   "options": [{"id": kind, "label": {lang: text}} for kind, text in texts.items()]}
+        return asking.MultiChoice(((texts["open"], not closed, ""), (texts["closed"], closed, "")),
+                                  regrade, vertical=False)
 
     @staticmethod
     def _bound(spec, value) -> tuple:
@@ -223,30 +233,3 @@ class Set(AnswerType):
             return (asking.infinity_field(value, spec),)
         return asking.numerical(spec, value)
 
-    def from_fields(self, spec, responses, lang):
-        """The brackets and bounds typed in the fields as the set they write."""
-        if len(responses) == 1:  # the empty set's one field
-            return responses[0]
-        sep = separator(lang)
-        spans = []
-        for i in range(0, len(responses) - 3, 4):
-            left, lo, hi, right = responses[i:i + 4]
-            spans.append(f"{left.strip()}{_infinity(lo)}{sep}{_infinity(hi)}{right.strip()}")
-        return " U ".join(spans)
-
-
-def _bracket(open_text: str, closed_text: str, closed: bool):
-    """An interval's bracket: open or closed, as plain text (no math) in a drop-down."""
-    return asking.MultiChoice(((open_text, not closed, ""), (closed_text, closed, "")),
-                              {"type": "choice", "expected": closed_text if closed else open_text,
-                               "options": [{"id": open_text}, {"id": closed_text}]},
-                              vertical=False)
-
-
-def _infinity(response: str) -> str:
-    """An infinite bound as the grader writes it (``+inf``, ``∞`` -> ``oo``)."""
-    text = response.strip()
-    sign = text[0] if text[:1] in ("+", "-") else ""
-    if text[len(sign):].strip().lower() in INFINITY_WORDS:
-        return "-oo" if sign == "-" else "oo"
-    return text

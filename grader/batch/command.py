@@ -71,11 +71,15 @@ def _validate_specs(key: answer_key.Key) -> None:
 
 
 def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_JOBS,
-               timeout: float = DEFAULT_TIMEOUT, *, evaluate=None, pool=None) -> Summary:
+               timeout: float = DEFAULT_TIMEOUT, *, evaluate=None, pool=None, roster=None,
+               grade_max: float | None = None) -> Summary:
     """Grade a CSV of responses against a key; write the output files; return a Summary.
 
     ``evaluate(spec, answer, lang=...)`` defaults to ``grader.evaluate`` (pass another module
     level function to test); ``pool`` lets a caller reuse a :class:`grader.sandbox.Pool`.
+    A key with variant entries (a Moodle export's) reads the CSV as Moodle's quiz Responses
+    report (:mod:`.moodle`: ``roster`` matches its users, ``grade_max`` is the maximum of the
+    quiz's grade item) and also writes the file for Moodle's grade import.
     """
     if jobs is None or int(jobs) < 1:
         raise GradeInputError("--jobs must be at least 1")
@@ -91,19 +95,29 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
         _validate_specs(key)
         preload = ("grader.answers",)  # SymPy imported once here, not in every worker
     csv_path = Path(csv_path)
-    responses = read_responses(csv_path, key, lang)
+    quiz = None
+    if key.of_kind("variant"):
+        quiz = moodle.read_report(csv_path, key, roster, lang, grade_max)
+        key, responses, cells, tasks = quiz.key, quiz.responses, quiz.cells, quiz.tasks
+    else:
+        responses = read_responses(csv_path, key, lang)
+        cells, tasks = grading_tasks(key, responses.plan)
     out = Path(out_dir) if out_dir else csv_path.parent / f"{csv_path.stem}-grades"
     if out.exists() and not out.is_dir():
         raise GradeInputError(f"{out}: exists and is not a directory")
 
-    cells, tasks = grading_tasks(key, responses.plan)
     if preload and tasks and pool is None:
         warm_up(warm_up_specs(key), evaluate)  # the key's text is in the grader's (en) syntax
     results = run_grading(tasks, evaluate, responses.lang, int(jobs), float(timeout), pool,
                           preload)
-    for (sid, qid, _spec, _answer), result in zip(tasks, results):
-        cells[(sid, qid)]["result"] = result
+    if quiz is not None:
+        quiz.fold(results)
+    else:
+        for (sid, qid, _spec, _answer), result in zip(tasks, results):
+            cells[(sid, qid)]["result"] = result
     files, report = reports.build(key, responses, cells, len(tasks), timeout, csv_path.name)
+    if quiz is not None:
+        files.update(quiz.outputs(report))
     files[MANIFEST] = _manifest(files)
     _write(out, files)
     totals = report["totals"]

@@ -29,7 +29,14 @@ import io
 import re
 from pathlib import Path
 
-from grader.batch.csvfile import Record, decode, detect_delimiter, sep_line, split_records, strip_cell
+from grader.batch.csvfile import (
+    Record,
+    decode,
+    detect_delimiter,
+    sep_line,
+    split_records,
+    strip_cell,
+)
 from grader.batch.errors import GradeInputError
 from grader.batch.layout import Layout, norm
 from grader.batch.plan import Plan
@@ -37,10 +44,18 @@ from grader.batch.responses import Responses
 from grader.files import FileError, read_bytes
 from grader.key import Entry, Key
 
-__all__ = ["Person", "MoodleReport", "read_roster", "read_report", "split_parts",
-           "is_responses_report", "IMPORT_FILE"]
+__all__ = [
+    "IMPORT_FILE",
+    "LEFT_OUT_FILE",
+    "MoodleReport",
+    "Person",
+    "read_report",
+    "read_roster",
+    "split_parts",
+]
 
 IMPORT_FILE = "moodle-grade-import.csv"
+LEFT_OUT_FILE = "moodle-grade-import-left-out.txt"
 
 _RESPONSE = re.compile(r"^(?:response|resposta) (\d+)$")
 _QUESTION = re.compile(r"^(?:question|questao) (\d+)$")
@@ -68,11 +83,6 @@ class Person:
     email: str = ""
     idnumber: str = ""
     username: str = ""
-
-
-def is_responses_report(header: list[str]) -> bool:
-    """Whether a CSV header is a quiz Responses report's (it has ``Response N`` columns)."""
-    return any(_RESPONSE.match(norm(h)) for h in header)
 
 
 @dataclasses.dataclass
@@ -209,6 +219,15 @@ class MoodleReport:
                 "score": score, "feedback": feedback,
                 "note": next((n for n in notes if n.startswith("mistake:")), notes[0] if notes else ""),
                 "understood": "; ".join(r["understood"] for r, _w in got if r["understood"])}
+
+    def outputs(self, report: dict) -> dict[str, bytes]:
+        """The grade-import file and the list of what it leaves out, from the graded report."""
+        totals = {s["id"]: (s["total"], s["max"]) for s in report["students"] if s["known"]}
+        data = self.grade_import(totals)
+        header = (f"Grades on a scale of {self.grade_max:g} for {len(totals)} students in "
+                  f"{IMPORT_FILE}; left out:\n")
+        lines = "".join(f"- {line}\n" for line in self.left_out) or "- nobody\n"
+        return {IMPORT_FILE: data, LEFT_OUT_FILE: (header + lines).encode("utf-8")}
 
     def grade_import(self, totals: dict) -> bytes:
         """The CSV for Moodle's grade import: a user column and the quiz grade."""

@@ -64,11 +64,12 @@ def test_asked_in_a_moodle_question_as_two_numerical_fields(tmp_path):
     fields = CLOZE_FIELD.findall(xml)
     assert [kind for _, kind, _ in fields] == ["NUMERICAL", "NUMERICAL"]
     # issue 11: 3 significant figures by default, half a unit of the third (was rtol 1e-3)
-    assert "%100%13.75:0.05" in xml and "Algumas respostas" not in xml  # graded by Moodle
-    text, faithful = moodle.answer_fields(SPEC, 2, "en")
-    assert faithful and check_cloze_text(text) == 2
-    # the two responses come back as one answer for a regrade
-    assert evaluate(SPEC, TYPES["pair"].from_fields(SPEC, ["13.75", "2.236"], "en")).correct
+    assert "%100%13.75:0.05" in xml and "grader grade" not in xml  # graded by Moodle
+    asked = TYPES["pair"].moodle(SPEC, "en")
+    assert asked.faithful and len(asked.fields) == 2
+    # each response is regraded as the number it is
+    first, second = asked.fields
+    assert evaluate(first.regrade, "13.75").correct and evaluate(second.regrade, "2.236").correct
 
 
 def test_asked_in_a_notebook_cell_and_graded_there(capsys):

@@ -233,21 +233,23 @@ def _right_responses(asked, lang):
 
 @pytest.mark.parametrize("lang", ["en", "pt"])
 @pytest.mark.parametrize("spec", ASKED, ids=lambda s: f"{s['type']}-{s['expected']}")
-def test_moodle_fields_come_back_as_one_right_answer(spec, lang):
-    kind = TYPES[spec["type"]]
-    asked = kind.moodle(spec, lang)
-    text = kind.from_fields(spec, _right_responses(asked, lang), lang)
-    assert evaluate(spec, text, lang).correct, text
+def test_each_moodle_field_regrades_its_right_response(spec, lang):
+    asked = TYPES[spec["type"]].moodle(spec, lang)
+    for f, text in zip(asked.fields, _right_responses(asked, lang)):
+        assert evaluate(f.regrade, text, lang).correct, (f.regrade, text)
 
 
 def test_several_fields_for_one_answer():
     asked = TYPES["set"].moodle({"type": "set", "expected": "(0, 1) U (1, oo)"}, "en")
-    assert [type(f).__name__ for f in asked.fields] == ["Numerical"] * 3 + ["ShortAnswer"]
-    assert asked.faithful
+    assert [type(f).__name__ for f in asked.fields] == ["MultiChoice", "Numerical", "Numerical",
+                                                         "MultiChoice", "MultiChoice", "Numerical",
+                                                         "ShortAnswer", "MultiChoice"]
+    assert asked.faithful and asked.fields[6].right[0] == "oo"  # an infinity is typed
     gains = {"type": "assignments", "expected": {"K_P": "9", "K_D": "2"}}
     asked = TYPES["assignments"].moodle(gains, "en")
     assert [f.value for f in asked.fields] == [2.0, 9.0]  # in the order of the names
-    assert TYPES["assignments"].from_fields(gains, ["2", "9"], "pt") == "K_D = 2; K_P = 9"
+    symbolic = {"type": "assignments", "expected": {"K_P": "omega_n**2 - 5", "K_D": "1"}}
+    assert not TYPES["assignments"].moodle(symbolic, "en").faithful  # left for the regrade
 
 
 def test_a_stated_precision_sets_the_tolerance():
@@ -480,7 +482,7 @@ def test_list_feedback_plurals():
 def test_moodle_numerical_fields_state_the_precision():
     spec = {"type": "number", "expected": "sqrt(11)/2", "unit": "rad/s"}
     asked = TYPES["number"].moodle(spec, "pt")
-    assert asked.parts[-1] == " (dê 3 algarismos significativos)"
+    assert asked.parts[-1] == " (um número decimal, como 0,125, não uma fração; 3 algarismos significativos)"
     (field,) = asked.fields
     assert field.tolerance == pytest.approx(0.005)  # every 3-figure rounding is accepted
     assert "significant figures" in TYPES["number"].moodle(spec, "en").parts[-1]

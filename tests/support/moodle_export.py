@@ -12,31 +12,58 @@ for the regrade).
 
 from __future__ import annotations
 
-import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 
 import sympy as sp
+from moodle_rules import cloze, xml_format
 
 from exgen.bank import shipped_banks
 from exgen.commands.generate import generate
-from exgen.render.moodle import shown_text
+from exgen.render.cloze import shown_text
 from grader import key as answer_key
 from grader import messages as M
 from grader.answers import answer_type
 from grader.answers.reading import exact_number
 from grader.pyvalues import separator
 from grader.spec import DEFAULT_PRECISION
-from moodle_rules import cloze, xml_format
 
-SITE = {"pt": "pt_br", "en": "en"}
+SITE = {"pt": "pt_br", "en": "en"}  # the Moodle site language each file is for
+SLOW_VARIANTS = 5  # variants per exercise in the slow tests (the issue's --variants 5)
 
 
 def export(out: Path, variants: int, seed: str = "13") -> answer_key.Key:
     generate([str(p) for p in shipped_banks()], count=1, formats="moodle,json", out_dir=out,
              variants=variants, seed=seed)
     return answer_key.read(out / "key.json")
+
+
+_EXPORTS: dict[int, tuple[Path, answer_key.Key]] = {}
+
+
+def shipped_export(tmp_path_factory, variants: int) -> tuple[Path, answer_key.Key]:
+    """The export of the shipped banks with ``variants`` variants, made once per session (the
+    slow tests of the render and of the regrade share it)."""
+    if variants not in _EXPORTS:
+        out = tmp_path_factory.mktemp(f"moodle-shipped-{variants}")
+        _EXPORTS[variants] = (out, export(out, variants))
+    return _EXPORTS[variants]
+
+
+def hand_built_export(out: Path) -> tuple[Path, answer_key.Key]:
+    """The export of the hand-built set of tests/support/render_fixtures (its two sheets as the
+    variants): fast, every answer type the renderer tests need."""
+    from render_fixtures import make_pset
+
+    from exgen.render import key as key_renderer
+    from exgen.render import moodle
+
+    pset = make_pset()
+    moodle.write(pset, out)
+    path = answer_key.write(key_renderer.build(pset, variants=pset), out / "key.json")
+    return path, answer_key.read(path)
 
 
 @dataclass
@@ -69,13 +96,14 @@ def questions(out: Path, key: answer_key.Key, lang: str) -> tuple[xml_format.Xml
     return check, found
 
 
-def _decimal(x: float, digits: int) -> str:
-    """``x`` with at least ``digits`` significant figures, as a plain decimal."""
+def _decimal(value, digits: int) -> str:
+    """The exact ``value`` with at least ``digits`` significant figures, as a plain decimal,
+    a tie rounded away from zero (the grader's rule: 12.25 -> 12.3)."""
+    x = Decimal(str(sp.N(value, 30)))
     if x == 0:
         return "0"
-    exponent = math.floor(math.log10(abs(x)))
-    decimals = max(digits - 1 - exponent, 1)
-    return f"{x:.{decimals}f}"
+    decimals = max(digits - 1 - x.adjusted(), 1)
+    return str(x.quantize(Decimal(1).scaleb(-decimals), rounding=ROUND_HALF_UP))
 
 
 def typed(spec: dict, lang: str) -> str:
@@ -88,7 +116,7 @@ def typed(spec: dict, lang: str) -> str:
         if value.is_Integer:
             return str(int(value))
         digits = spec.get("precision") if isinstance(spec.get("precision"), int) else DEFAULT_PRECISION
-        text = _decimal(float(value), digits)
+        text = _decimal(value, digits)
         return text.replace(".", ",") if lang == "pt" else text
     if kind == "choice":
         option = next(o for o in spec["options"] if o["id"] == spec["expected"])
@@ -108,3 +136,40 @@ def mistaken_fields(qspec: dict, mistake: dict, lang: str) -> list[dict] | None:
     another shape (it cannot be typed in these fields)."""
     asked = answer_type(qspec["type"]).moodle({**qspec, "expected": mistake["expected"]}, lang)
     return [f.regrade for f in asked.fields]
+
+
+# ------------------------------------------------------------------ a quiz and its Responses report
+
+def wrong_text(spec: dict, lang: str) -> str:
+    """A wrong answer typed in a field whose regrade spec is ``spec``."""
+    kind = spec["type"]
+    if kind in ("number", "integer"):
+        value = exact_number(spec["expected"])
+        wrong = 7 if value in (sp.oo, -sp.oo) else float(value) * 3 + 7
+        return typed({**spec, "type": kind, "expected": sp.sstr(sp.nsimplify(round(wrong)))}, lang)
+    if kind == "choice":
+        option = next(o for o in spec["options"] if o["id"] != spec["expected"])
+        return typed({**spec, "expected": option["id"]}, lang)
+    if kind == "yesno":
+        return M.text("no" if spec["expected"] == "yes" else "yes", lang)
+    return "0"
+
+
+def report_slot(variant: Variant, lang: str, how: str):
+    """(question summary, response summary, Moodle's fraction) of one slot answered ``how``:
+    "right", "wrong" or "blank" (never answered: no summary)."""
+    from moodle_rules import responses_report
+    attempt = cloze.ClozeAttempt.from_question(variant.question, SITE[lang])
+    shown = {}
+    for i, f in variant.question.fields.items():
+        shown[i] = "{" + "; ".join(a.text for a in f.answers) + "}" if f.qtype == "multichoice" else "_____"
+    summary = responses_report.cloze_question_summary(variant.question.questiontext, shown)
+    if how == "blank":
+        return summary, None, 0.0
+    typed_at = {}
+    for qid, span in variant.spans.items():
+        for pos, f in zip(span, variant.entry.fields[qid]):
+            typed_at[pos] = (typed if how == "right" else wrong_text)(f["spec"], lang)
+    response = attempt.responses_from_typed(typed_at)
+    return (summary, attempt.summarise_response(response, SITE[lang]),
+            attempt.grade_response(response)[0])

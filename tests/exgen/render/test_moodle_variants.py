@@ -10,8 +10,8 @@ en file on an English one):
 - every key question's share of the Cloze weights is its share of the key's points.
 
 Banks and variants are discovered (other work changes the banks): nothing here counts them.
-The default run checks a sample (2 variants per exercise); the slow run 20, the export's
-default ``--variants``.
+The default run checks the hand-built set of tests/support/render_fixtures; the slow run the
+export of every shipped bank with SLOW_VARIANTS variants per exercise.
 """
 
 from __future__ import annotations
@@ -19,10 +19,18 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
+from moodle_export import (
+    SITE,
+    SLOW_VARIANTS,
+    hand_built_export,
+    mistaken_fields,
+    questions,
+    shipped_export,
+    typed,
+)
+from moodle_rules import MOODLE_RELEASE, cloze
 
 from grader.compare import evaluate
-from moodle_export import SITE, export, mistaken_fields, questions, typed
-from moodle_rules import MOODLE_RELEASE, cloze
 
 
 def _attempt(variant, lang):
@@ -88,20 +96,14 @@ def _assert_clean(problems):
     assert not found, {k: (len(v), v[:5]) for k, v in found.items()}
 
 
-@pytest.fixture(scope="module")
-def sample(tmp_path_factory):
-    out = tmp_path_factory.mktemp("moodle-sample")
-    return out, export(out, variants=2)
-
-
 @pytest.mark.parametrize("lang", ["pt", "en"])
-def test_sample_of_every_exercise_answerable_in_moodle(sample, lang):
-    out, key = sample
-    _assert_clean(check_export(out, key, lang))
+def test_hand_built_variants_answerable_in_moodle(tmp_path, lang):
+    _path, key = hand_built_export(tmp_path)
+    _assert_clean(check_export(tmp_path, key, lang))
 
 
 @pytest.mark.slow
-def test_every_variant_answerable_in_moodle(tmp_path):
-    key = export(tmp_path, variants=20)
-    for lang in ("pt", "en"):
-        _assert_clean(check_export(tmp_path, key, lang))
+@pytest.mark.parametrize("lang", ["pt", "en"])
+def test_every_variant_of_every_shipped_exercise_answerable_in_moodle(tmp_path_factory, lang):
+    out, key = shipped_export(tmp_path_factory, SLOW_VARIANTS)
+    _assert_clean(check_export(out, key, lang))
