@@ -596,7 +596,7 @@ def run_cli(capsys, key, csv_path, out=None, **kw):
     (None, "no such file"),
     ("{", "k.json:1:2: invalid JSON"),
     ('{"format": "other"}', "not an answer key"),
-    ('{"format": "exgen-key", "version": 2}', "unsupported key version 2"),
+    ('{"format": "exgen-key", "version": 3}', "unsupported key version 3"),
     ('{"format": "exgen-key", "version": 1, "questions": []}', "non-empty list"),
     ('{"format": "exgen-key", "version": 1, "questions": [{"id": "a"}], "students": '
      '{"s": {"answers": {"b": {"type": "number", "expected": "1"}}}}}', "unknown question 'b'"),

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import datetime as dt
+import json
 
 import pytest
 from moodle_export import (
@@ -21,7 +22,9 @@ from moodle_export import (
 )
 from moodle_rules import MOODLE_RELEASE, grade_import, responses_report
 
+from grader import key as answer_key
 from grader.batch import grade_file
+from grader.batch.moodle import split_parts
 from grader.cli import main as grader_main
 
 GRADE_MAX = 10.0
@@ -130,3 +133,38 @@ def test_a_report_that_matches_nothing_exits_2(hand_built, tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "no response matches a variant" in err and "'Response 1'" in err
     assert not (tmp_path / "g").exists()
+
+
+# ------------------------------------------------------------------ the key's variant entries
+V1 = {"format": "exgen-key", "version": 1, "set": "s", "languages": ["en"],
+      "questions": [{"id": "ex.q", "points": 2}],
+      "students": {"s1": {"answers": {"ex.q": {"type": "number", "expected": "2"}}}}}
+VARIANT = {"exercise": "ex", "answers": {"ex.q": {"type": "number", "expected": "2"}},
+           "fields": {"ex.q": [{"weight": 2, "spec": {"type": "number", "expected": "2"}}]}}
+
+
+def test_key_version_2_keeps_variant_entries_and_reads_version_1():
+    v1 = answer_key.loads(json.dumps(V1))
+    assert v1.version == 1 and list(v1.of_kind("student")) == ["s1"] and not v1.of_kind("variant")
+    v2 = answer_key.loads(json.dumps(dict(V1, version=2, variants={"ex-abc": VARIANT})))
+    (entry,) = v2.of_kind("variant").values()
+    assert (entry.id, entry.exercise, entry.fields) == ("ex-abc", "ex", VARIANT["fields"])
+    again = answer_key.loads(answer_key.dumps(v2))
+    assert json.loads(answer_key.dumps(again)) == json.loads(answer_key.dumps(v2))
+    assert json.loads(answer_key.dumps(again))["version"] == 2
+
+
+@pytest.mark.parametrize("variant,message", [
+    (dict(VARIANT, fields={}), '"fields" must list the fields'),
+    (dict(VARIANT, fields={"ex.q": [{"weight": 0, "spec": {"type": "number", "expected": "2"}}]}), "whole number >= 1"),
+    (dict(VARIANT, fields={"ex.q": [{"weight": 1, "spec": {"type": "number"}}]}), 'needs "type" and "expected"'),
+])
+def test_bad_variant_entries_are_one_line(variant, message):
+    with pytest.raises(answer_key.KeyFileError, match=message):
+        answer_key.loads(json.dumps(dict(V1, version=2, variants={"ex-abc": variant})))
+
+
+def test_cloze_responses_are_split_by_the_known_field_count():
+    assert split_parts("part 1: 3,5; part 2: (a; b); part 3:", 3) == ["3,5", "(a; b)", ""]
+    assert split_parts("parte 1: x; parte 2: y", 2) == ["x", "y"]
+    assert split_parts("part 1: x", 2) is None and split_parts("7", 1) == ["7"]

@@ -167,10 +167,10 @@ def test_key_file_errors(tmp_path, capsys):
     other.write_text('{"format": "something"}', encoding="utf-8")
     assert main(["check", "--key", str(other), "--student", "a", "--question", "q", "1"]) == 2
     assert "not an exgen answer key" in capsys.readouterr().err
-    v2 = _key(tmp_path, version=2)
-    assert main(["check", "--key", str(v2), "--student", "s001", "--question", "ex1.range",
+    v3 = _key(tmp_path, version=3)
+    assert main(["check", "--key", str(v3), "--student", "s001", "--question", "ex1.range",
                  "1"]) == 2
-    assert "version 2" in capsys.readouterr().err
+    assert "version 3" in capsys.readouterr().err
 
 
 def test_bad_spec_from_the_command_line(capsys):

@@ -136,7 +136,7 @@ def test_key_is_json_with_every_students_answers(rendered, pset):
     data = json.loads(raw)
     assert raw.endswith("}\n")
     assert raw == json.dumps(data, sort_keys=True, indent=1, ensure_ascii=False) + "\n"
-    assert data["format"] == "exgen-key" and data["version"] == 1
+    assert data["format"] == "exgen-key" and data["version"] == 2
     assert data["set"] == "week-05" and data["languages"] == ["pt", "en"]
     assert [q["id"] for q in data["questions"]] == ["ex1.range", "ex1.rhp", "ex2.ess", "ex3.gains"]
     assert data["questions"][0] == {"id": "ex1.range", "exercise": "ex1", "points": 2,
