@@ -181,17 +181,25 @@ def _questions(raw, languages: list, where: str) -> tuple[Question, ...]:
     return tuple(questions)
 
 
-def _students(raw, qids: set, where: str) -> dict[str, Entry]:
+def _entries(raw, kind: str, qids: set, where: str, build) -> dict[str, Entry]:
+    """The entries of one kind (``raw``: id -> entry object), each checked, then built."""
     if not isinstance(raw, dict) or not raw:
-        raise KeyFileError(f'{where}: "students" must be a non-empty object id -> student')
+        raise KeyFileError(f'{where}: "{kind}s" must be a non-empty object id -> {kind}')
     entries = {}
-    for sid, st in raw.items():
-        _answers(st, sid, "student", qids, where)
-        variants = st.get("variants")
-        entries[sid] = Entry(sid, st["answers"], "student", _text(st.get("name")),
-                             _text(st.get("email")),
-                             variants if isinstance(variants, dict) else {})
+    for eid, item in raw.items():
+        _answers(item, eid, kind, qids, where)
+        entries[eid] = build(eid, item, where)
     return entries
+
+
+def _student(sid: str, st: dict, where: str) -> Entry:
+    variants = st.get("variants")
+    return Entry(sid, st["answers"], "student", _text(st.get("name")), _text(st.get("email")),
+                 variants if isinstance(variants, dict) else {})
+
+
+def _students(raw, qids: set, where: str) -> dict[str, Entry]:
+    return _entries(raw, "student", qids, where, _student)
 
 
 def _answers(raw, eid: str, kind: str, qids: set, where: str) -> None:
@@ -215,27 +223,25 @@ def _spec(spec, what: str, where: str) -> None:
 
 
 def _variants(raw, qids: set, where: str) -> dict[str, Entry]:
-    if not isinstance(raw, dict) or not raw:
-        raise KeyFileError(f'{where}: "variants" must be a non-empty object id -> variant')
-    entries = {}
-    for vid, var in raw.items():
-        _answers(var, vid, "variant", qids, where)
-        fields = var.get("fields")
-        if not isinstance(fields, dict) or set(fields) != set(var["answers"]):
-            raise KeyFileError(f'{where}: variant {vid!r}: "fields" must list the fields of '
-                               "each of its questions")
-        for qid, items in fields.items():
-            if not isinstance(items, list) or not items:
-                raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}: no fields")
-            for i, item in enumerate(items, 1):
-                weight = item.get("weight") if isinstance(item, dict) else None
-                if not isinstance(weight, int) or isinstance(weight, bool) or weight < 1:
-                    raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}, field {i}: "
-                                       "the weight must be a whole number >= 1")
-                _spec(item.get("spec"), f"variant {vid!r}, question {qid!r}, field {i}", where)
-        entries[vid] = Entry(vid, var["answers"], "variant", exercise=_text(var.get("exercise")),
-                             fields=fields)
-    return entries
+    return _entries(raw, "variant", qids, where, _variant)
+
+
+def _variant(vid: str, var: dict, where: str) -> Entry:
+    fields = var.get("fields")
+    if not isinstance(fields, dict) or set(fields) != set(var["answers"]):
+        raise KeyFileError(f'{where}: variant {vid!r}: "fields" must list the fields of '
+                           "each of its questions")
+    for qid, items in fields.items():
+        if not isinstance(items, list) or not items:
+            raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}: no fields")
+        for i, item in enumerate(items, 1):
+            weight = item.get("weight") if isinstance(item, dict) else None
+            if not isinstance(weight, int) or isinstance(weight, bool) or weight < 1:
+                raise KeyFileError(f"{where}: variant {vid!r}, question {qid!r}, field {i}: "
+                                   "the weight must be a whole number >= 1")
+            _spec(item.get("spec"), f"variant {vid!r}, question {qid!r}, field {i}", where)
+    return Entry(vid, var["answers"], "variant", exercise=_text(var.get("exercise")),
+                 fields=fields)
 
 
 def _text(value) -> str:
