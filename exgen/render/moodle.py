@@ -145,12 +145,15 @@ def build(pset: ProblemSet, lang: str, out_dir: Path) -> str:
     langs = languages(pset)
     exercises: list[str] = []
     by_exercise: dict[str, list[tuple[StudentSheet, Variant]]] = {}
+    seen: set[str] = set()
     for sheet in pset.sheets:
         for variant in sheet.variants:
             if variant.exercise not in by_exercise:
                 exercises.append(variant.exercise)
                 by_exercise[variant.exercise] = []
-            by_exercise[variant.exercise].append((sheet, variant))
+            if variant_id(variant) not in seen:  # the same draw twice is one question
+                seen.add(variant_id(variant))
+                by_exercise[variant.exercise].append((sheet, variant))
     set_title = pick(pset.title, lang) or pset.id
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
     for exercise in exercises:

@@ -304,6 +304,14 @@ def read_report(csv_path, key: Key, roster_path=None, lang: str | None = None,
         who = _person(row, cols)
         person = matcher.find(who) if matcher is not None else (who if who.id else None)
         state = norm(_cell(row, cols.get("state")))
+        drawn = {}
+        for n, rcol in sorted(responses.items()):
+            slots_total += 1
+            m = _MARKER.search(_cell(row, questions.get(n)))
+            entry = variants.get(m.group(1)) if m else None
+            if entry is not None:
+                matched_slots += 1
+                drawn[n] = (entry, _cell(row, rcol))
         if person is None:
             plan.row(rec, "unknown-student", student=who.id or None,
                      detail="not in the roster: not graded")
@@ -313,14 +321,6 @@ def read_report(csv_path, key: Key, roster_path=None, lang: str | None = None,
         if "state" in cols and state not in _FINISHED:
             plan.row(rec, "blank", student=person.id, detail=f"attempt not finished ({state})")
             continue
-        drawn = {}
-        for n, rcol in sorted(responses.items()):
-            slots_total += 1
-            m = _MARKER.search(_cell(row, questions.get(n)))
-            entry = variants.get(m.group(1)) if m else None
-            if entry is not None:
-                matched_slots += 1
-                drawn[n] = (entry, _cell(row, rcol))
         if person.id in chosen:
             old_line = chosen[person.id][0]
             plan.rows[old_line].update(status="superseded", detail=f"superseded by line {line}")

@@ -135,6 +135,19 @@ def test_a_report_that_matches_nothing_exits_2(hand_built, tmp_path, capsys):
     assert not (tmp_path / "g").exists()
 
 
+def test_a_report_whose_users_are_not_in_the_roster_exits_2(hand_built, tmp_path, capsys):
+    out, path, key = hand_built
+    _xml, variants = questions(out, key, "en")
+    report = tmp_path / "report.csv"
+    _report(variants, "en", report)
+    stranger = tmp_path / "roster.csv"
+    stranger.write_text("First name,Last name,Email address\nX,Y,x@elsewhere.org\n", encoding="utf-8")
+    assert grader_main(["grade", str(path), str(report), "--roster", str(stranger),
+                        "--out", str(tmp_path / "g")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no student of the report is in the roster" in err
+
+
 # ------------------------------------------------------------------ the key's variant entries
 V1 = {"format": "exgen-key", "version": 1, "set": "s", "languages": ["en"],
       "questions": [{"id": "ex.q", "points": 2}],

@@ -96,10 +96,16 @@ def _assert_clean(problems):
     assert not found, {k: (len(v), v[:5]) for k, v in found.items()}
 
 
+@pytest.fixture(scope="module")
+def hand_built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("moodle-hand")
+    return out, hand_built_export(out)[1]
+
+
 @pytest.mark.parametrize("lang", ["pt", "en"])
-def test_hand_built_variants_answerable_in_moodle(tmp_path, lang):
-    _path, key = hand_built_export(tmp_path)
-    _assert_clean(check_export(tmp_path, key, lang))
+def test_hand_built_variants_answerable_in_moodle(hand_built, lang):
+    out, key = hand_built
+    _assert_clean(check_export(out, key, lang))
 
 
 @pytest.mark.slow
