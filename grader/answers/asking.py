@@ -30,7 +30,8 @@ from grader.spec import DEFAULT_PRECISION, precision_tolerance
 
 __all__ = ["Asked", "Math", "Numerical", "ShortAnswer", "MultiChoice", "tolerance",
            "as_text", "for_regrade", "numerical", "number_spec", "number_hint", "text_field",
-           "choice_field", "infinity_field", "exact_coefficients", "polynomial_parts", "INFINITY_WORDS", "mistake_texts", "stated_precision", "precision_hint"]
+           "choice_field", "infinity_field", "exact_coefficients", "polynomial_parts",
+           "INFINITY_WORDS", "mistake_texts", "stated_precision", "digits"]
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,11 @@ class Asked:
         return tuple(p for p in self.parts if isinstance(p, (Numerical, ShortAnswer, MultiChoice)))
 
 
+def digits(spec: dict) -> int:
+    """The significant figures a numeric field of ``spec`` asks for (3 unless stated)."""
+    return stated_precision(spec) or DEFAULT_PRECISION
+
+
 def stated_precision(spec: dict) -> int | None:
     """The significant figures a spec asks for (``precision``; ``true`` is the default 3)."""
     precision = spec.get("precision")
@@ -94,8 +100,7 @@ def tolerance(spec: dict, x: float, integer: bool = False) -> float:
     if integer:
         return 0.0
     atol = float(spec.get("atol", 1e-9))
-    digits = stated_precision(spec) or DEFAULT_PRECISION  # every numeric answer has one (issue 11)
-    tol = precision_tolerance(x, digits, atol)
+    tol = precision_tolerance(x, digits(spec), atol)  # every numeric answer has one (issue 11)
     return max(tol, float(spec["rtol"]) * abs(x)) if "rtol" in spec else tol
 
 
@@ -188,14 +193,7 @@ def number_hint(spec: dict, lang: str, integer: bool = False) -> str:
     shared = M.catalogue(M.SHARED)
     if integer:
         return shared.text("moodle-integer-hint", lang)
-    digits = stated_precision(spec) or DEFAULT_PRECISION
-    return shared.text("moodle-decimal-hint", lang, digits=digits)
-
-
-def precision_hint(spec: dict, lang: str) -> str:
-    """How a numeric prompt states the precision it wants: "(3 significant figures)"."""
-    digits = stated_precision(spec) or DEFAULT_PRECISION
-    return M.catalogue(M.SHARED).text("precision-hint", lang, digits=digits)
+    return shared.text("moodle-decimal-hint", lang, digits=digits(spec))
 
 
 def mistake_texts(spec: dict, lang: str) -> list[tuple[str, str]]:

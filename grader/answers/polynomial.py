@@ -113,5 +113,6 @@ class Polynomial(Expression):
         monic = bool(spec.get("up_to_constant"))
         if monic:
             coeffs = [c / coeffs[0] for c in coeffs]
-        hint = self.texts.text("moodle-hint-monic" if monic else "moodle-hint", lang, var=var)
+        hint = self.texts.text("moodle-hint-monic" if monic else "moodle-hint", lang, var=var,
+                             digits=asking.digits(spec))
         return asking.Asked((*asking.polynomial_parts(spec, coeffs, var, monic), " " + hint), True)

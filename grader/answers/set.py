@@ -214,7 +214,7 @@ class Set(AnswerType):
                 parts.append(" ∪ ")
             parts += [self._bracket("(", "[", span.lo_closed, lang), *self._bound(spec, span.lo),
                       ", ", *self._bound(spec, span.hi), self._bracket(")", "]", span.hi_closed, lang)]
-        parts.append(" " + self.texts.text("moodle-hint", lang))
+        parts.append(" " + self.texts.text("moodle-hint", lang, digits=asking.digits(spec)))
         return asking.Asked(tuple(parts), True)
 
     def _bracket(self, open_mark: str, closed_mark: str, closed: bool, lang: str):

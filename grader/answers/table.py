@@ -326,7 +326,7 @@ class Table(AnswerType):
             parts.append(self.texts.text("moodle-row", lang, n=i) + ": ")
             for j, x in enumerate(row):
                 parts += ([", "] if j else []) + [*asking.numerical(spec, x)]
-        parts.append(" " + self.texts.text("moodle-hint", lang))
+        parts.append(" " + self.texts.text("moodle-hint", lang, digits=asking.digits(spec)))
         return asking.Asked(tuple(parts), True)
 
     def python_text(self, value, lang):

@@ -158,7 +158,7 @@ class TF(Expression):
             return asking.as_text(spec, lang)
         lead = den_c[0]
         num_c, den_c = [c / lead for c in num_c], [c / lead for c in den_c]
-        hint = self.texts.text("moodle-hint", lang, var=var)
+        hint = self.texts.text("moodle-hint", lang, var=var, digits=asking.digits(spec))
         return asking.Asked(("(", *asking.polynomial_parts(spec, num_c, var), ") / (",
                              *asking.polynomial_parts(spec, den_c, var, lead_given=True), ") ",
                              hint), True)

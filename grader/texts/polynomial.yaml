@@ -11,8 +11,8 @@ wrong-degree:
   pt: 'Incorreto: o grau está errado.'
 # how the answer is asked in a Moodle Cloze question
 moodle-hint:
-  en: '(each coefficient, from the highest power of {var} down, a decimal number with 3 significant figures)'
-  pt: '(cada coeficiente, da maior potência de {var} ao termo independente, um número decimal com 3 algarismos significativos)'
+  en: '(each coefficient, from the highest power of {var} down, a decimal number with {digits} significant figures)'
+  pt: '(cada coeficiente, da maior potência de {var} ao termo independente, um número decimal com {digits} algarismos significativos)'
 moodle-hint-monic:
-  en: '(normalized so that the coefficient of the highest power of {var} is 1; each coefficient a decimal number with 3 significant figures)'
-  pt: '(normalizado para que o coeficiente da maior potência de {var} seja 1; cada coeficiente um número decimal com 3 algarismos significativos)'
+  en: '(normalized so that the coefficient of the highest power of {var} is 1; each coefficient a decimal number with {digits} significant figures)'
+  pt: '(normalizado para que o coeficiente da maior potência de {var} seja 1; cada coeficiente um número decimal com {digits} algarismos significativos)'

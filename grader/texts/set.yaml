@@ -59,8 +59,8 @@ closed:
   en: closed
   pt: fechado
 moodle-hint:
-  en: '(for each interval pick whether each end is open or closed, and type its bounds: a decimal number with 3 significant figures, or oo or ∞ for an infinite one, -oo or -∞ below)'
-  pt: '(em cada intervalo escolha se cada extremo é aberto ou fechado, e digite os extremos: um número decimal com 3 algarismos significativos, ou oo ou ∞ para um infinito, -oo ou -∞ abaixo)'
+  en: '(for each interval pick whether each end is open or closed, and type its bounds: a decimal number with {digits} significant figures, or oo or ∞ for an infinite one, -oo or -∞ below)'
+  pt: '(em cada intervalo escolha se cada extremo é aberto ou fechado, e digite os extremos: um número decimal com {digits} algarismos significativos, ou oo ou ∞ para um infinito, -oo ou -∞ abaixo)'
 endpoint-not-real:
   en: "an end of the interval is not a finite real number"
   pt: "um extremo do intervalo não é um número real finito"

@@ -21,5 +21,5 @@ moodle-row:
   en: 'row {n}'
   pt: 'linha {n}'
 moodle-hint:
-  en: '(each entry as the algorithm gives it, no row multiplied by a constant; decimal numbers with 3 significant figures)'
-  pt: '(cada entrada como o algoritmo a dá, sem multiplicar nenhuma linha por uma constante; números decimais com 3 algarismos significativos)'
+  en: '(each entry as the algorithm gives it, no row multiplied by a constant; decimal numbers with {digits} significant figures)'
+  pt: '(cada entrada como o algoritmo a dá, sem multiplicar nenhuma linha por uma constante; números decimais com {digits} algarismos significativos)'

@@ -21,5 +21,5 @@ not-rational:
   pt: 'Incorreto: era esperada uma função racional de {var}.'
 # how the answer is asked in a Moodle Cloze question
 moodle-hint:
-  en: '(numerator and denominator with no common factor, the denominator normalized so that the coefficient of its highest power of {var} is 1; each coefficient a decimal number with 3 significant figures)'
-  pt: '(numerador e denominador sem fator comum, o denominador normalizado para que o coeficiente da sua maior potência de {var} seja 1; cada coeficiente um número decimal com 3 algarismos significativos)'
+  en: '(numerator and denominator with no common factor, the denominator normalized so that the coefficient of its highest power of {var} is 1; each coefficient a decimal number with {digits} significant figures)'
+  pt: '(numerador e denominador sem fator comum, o denominador normalizado para que o coeficiente da sua maior potência de {var} seja 1; cada coeficiente um número decimal com {digits} algarismos significativos)'
