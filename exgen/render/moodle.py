@@ -1,72 +1,55 @@
-"""Moodle XML (`DIR/moodle/<lang>.xml`): per exercise a question category holding one question
+r"""Moodle XML (`DIR/moodle/<lang>.xml`): per exercise a question category holding one question
 per pre-generated variant, as R/exams does for Moodle.
 
 Each sheet of the ProblemSet is one variant (the pipeline draws `--variants N` pseudo-students
 v001..vNNN for this format). A question is a Cloze ("multianswer") question: the statement,
 then per part the answer's fields, as its answer type asks it (``grader.answers``: the type's
 ``moodle`` gives texts and NUMERICAL, SHORTANSWER or MULTICHOICE fields, several for one answer
-when need be — a stability range as its bounds, named gains one field each). A type asked as
-text (transfer functions, polynomials, expressions, lists, tables) is compared as a string by
-Moodle, so such parts are better graded with `grader grade` from an exported response CSV —
-the question text says so.
+when need be: an interval as its brackets and bounds, a polynomial or a transfer function as its
+coefficients, a table as its entries, named gains one field each). An answer with no faithful
+decomposition (a symbolic expression) is one text field that the question says is left for the
+regrade with ``grader grade``.
 
-Known wrong answers become wrong-answer alternatives with their feedback, where Moodle's field
-type can express them (NUMERICAL and SHORTANSWER). The general feedback is the worked solution,
-with the figures embedded as base64 PNG files (`@@PLUGINFILE@@/name.png`).
-Math is written for Moodle's MathJax filter: `\\( ... \\)` inline, `\\[ ... \\]` display.
+Fields, weights, escaping and the variant id are exgen.render.cloze's (shared with the key).
+Known wrong answers become wrong-answer alternatives with their feedback where the field type
+can express them. The general feedback is the worked solution, with the figures embedded
+as base64 PNG files (``@@PLUGINFILE@@/name.png``).
 """
 
 from __future__ import annotations
 
 import base64
 import html
-import re
 from pathlib import Path
 
+from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
 from exgen.render import plots
+from exgen.render.cloze import (
+    answer_fields,
+    asked_questions,
+    html_nodes,
+    inline_html,
+    variant_id,
+    variant_marker,
+)
 from exgen.render.common import atomic_write_text, label, languages, pick
 from exgen.render.needs import Needs
-from exgen.render.richtext import Node, parse_blocks, parse_inline
-from exgen.model.variant import ProblemSet, StudentSheet, Table, Variant
-from grader.answers import answer_type, asking
+from exgen.render.richtext import parse_blocks, parse_inline
 
-# Characters with a meaning inside a Cloze field: escaped with a backslash in answers/feedback.
 NEEDS = Needs(whole_set=True, variants=True)
 
-_CLOZE_SPECIAL = re.compile(r"([}#~/\"\\=])")
-
-
 # ---------------------------------------------------------------------------- rich text -> HTML
-
-
-def _html_nodes(nodes: tuple[Node, ...]) -> str:
-    out = []
-    for node in nodes:
-        if node.kind == "text":
-            out.append(html.escape(node.value, quote=False))
-        elif node.kind == "math":
-            out.append(f"\\({html.escape(node.value, quote=False)}\\)")
-        elif node.kind == "display":
-            out.append(f"\\[{html.escape(node.value, quote=False)}\\]")
-        elif node.kind == "bold":
-            out.append(f"<strong>{_html_nodes(node.children)}</strong>")
-    return "".join(out)
 
 
 def rich_to_html(text: str) -> str:
     parts = []
     for kind, value in parse_blocks(text):
         if kind == "para":
-            parts.append(f"<p>{_html_nodes(parse_inline(value))}</p>")
+            parts.append(f"<p>{html_nodes(parse_inline(value))}</p>")
         else:
-            items = "".join(f"<li>{_html_nodes(parse_inline(item))}</li>" for item in value)
+            items = "".join(f"<li>{html_nodes(parse_inline(item))}</li>" for item in value)
             parts.append(f"<ul>{items}</ul>")
     return "\n".join(parts)
-
-
-def _inline_html(text: str) -> str:
-    return " ".join(_html_nodes(parse_inline(v if isinstance(v, str) else " ".join(v)))
-                    for _, v in parse_blocks(text))
 
 
 def table_html(table: Table, lang: str) -> str:
@@ -75,52 +58,10 @@ def table_html(table: Table, lang: str) -> str:
         rows.append("<tr>" + "<th></th>" + "".join(f"<th>\\({html.escape(h)}\\)</th>" for h in table.header) + "</tr>")
     for row in table.rows:
         cells = "".join(f"<td>\\({html.escape(c)}\\)</td>" for c in row.cells)
-        note = f"<td><em>{_inline_html(pick(row.note, lang))}</em></td>" if row.note else ""
+        note = f"<td><em>{inline_html(pick(row.note, lang))}</em></td>" if row.note else ""
         rows.append(f"<tr><th>\\({html.escape(row.label)}\\)</th>{cells}{note}</tr>")
-    caption = f"<caption>{_inline_html(pick(table.caption, lang))}</caption>" if table.caption else ""
+    caption = f"<caption>{inline_html(pick(table.caption, lang))}</caption>" if table.caption else ""
     return f'<table border="1" cellpadding="4">{caption}{"".join(rows)}</table>'
-
-
-# ---------------------------------------------------------------------------- answer fields
-
-
-def _cloze_text(text: str) -> str:
-    return _CLOZE_SPECIAL.sub(r"\\\1", text)
-
-
-def _num(x: float) -> str:
-    return repr(round(x, 12)) if x != int(x) or abs(x) > 1e15 else str(int(x))
-
-
-def _cloze(field, weight: int) -> str:
-    """One answer field in Cloze syntax, worth ``weight``."""
-    if isinstance(field, asking.Numerical):
-        alts = [f"%100%{_num(field.value)}:{_num(field.tolerance)}"]
-        alts += [f"%0%{_num(w)}:{_num(tol)}#{_cloze_text(fb)}" for w, tol, fb in field.wrong]
-        return "{" + f"{weight}:NUMERICAL:" + "~".join(alts) + "}"
-    if isinstance(field, asking.ShortAnswer):
-        alts = [f"%100%{_cloze_text(r)}" for r in field.right]
-        alts += [f"%0%{_cloze_text(w)}#{_cloze_text(fb)}" for w, fb in field.wrong]
-        return "{" + f"{weight}:SHORTANSWER:" + "~".join(alts) + "}"
-    alts = [("%100%" if right else "%0%") + _cloze_text(text) + (f"#{_cloze_text(fb)}" if fb else "")
-            for text, right, fb in field.options]
-    return "{" + f"{weight}:MULTICHOICE:" + "~".join(alts) + "}"
-
-
-def _part(part, weight: int) -> str:
-    if isinstance(part, str):
-        return html.escape(part, quote=False)
-    if isinstance(part, asking.Math):
-        return f"\\({html.escape(part.tex)}\\)"
-    return _cloze(part, weight)
-
-
-def answer_fields(spec: dict, points: float, lang: str) -> tuple[str, bool]:
-    """The Cloze fields for one answer spec (as its answer type asks it), and whether they
-    grade it faithfully."""
-    asked = answer_type(spec.get("type")).moodle(spec, lang)
-    weight = max(1, round(float(points)))
-    return "".join(_part(part, weight) for part in asked.parts), asked.faithful
 
 
 # ---------------------------------------------------------------------------- questions
@@ -145,22 +86,15 @@ def _question_xml(pset: ProblemSet, sheet: StudentSheet, variant: Variant, index
         return f'<p><img src="@@PLUGINFILE@@/{fname}" alt="{html.escape(name)}"></p>'
 
     used_in_steps = {s.figure for s in variant.steps if s.figure}
-    body = [rich_to_html(pick(variant.statement, lang))]
+    body = [f"<p><small>{html.escape(variant_marker(variant))}</small></p>",
+            rich_to_html(pick(variant.statement, lang))]
     for table in variant.tables:
         body.append(table_html(table, lang))
     body += [image(f.name) for f in variant.figures if f.name not in used_in_steps]
     body.append("<ol type=\"a\">")
-    faithful = True
-    for q_index, q in enumerate(variant.questions):
-        fields, exact = answer_fields(q.answer, q.points, lang)
-        faithful &= exact
-        body.append(f"<li>{rich_to_html(pick(q.prompt, lang))}<p>{fields}</p></li>")
+    for q, asked, field_weights in asked_questions(variant, lang):
+        body.append(f"<li>{rich_to_html(pick(q.prompt, lang))}<p>{answer_fields(asked, field_weights)}</p></li>")
     body.append("</ol>")
-    if not faithful:
-        body.append("<p><em>" + {
-            "pt": "Algumas respostas são comparadas como texto pelo Moodle; a correção completa é feita com <code>grader grade</code>.",
-            "en": "Some answers are compared as text by Moodle; full grading is done with <code>grader grade</code>.",
-        }.get(lang, "Some answers are compared as text by Moodle.") + "</em></p>")
 
     general = [f"<h4>{html.escape(label(lang, 'answers'))}</h4>", "<ol type=\"a\">"]
     general += [f"<li>{rich_to_html(pick(q.solution, lang))}</li>" for q in variant.questions]
@@ -168,7 +102,7 @@ def _question_xml(pset: ProblemSet, sheet: StudentSheet, variant: Variant, index
     if variant.steps:
         general.append(f"<h4>{html.escape(label(lang, 'steps'))}</h4>")
     for step in variant.steps:
-        title = _inline_html(pick(step.title, lang))
+        title = inline_html(pick(step.title, lang))
         if title:
             general.append(f"<h5>{title}</h5>")
         general.append(rich_to_html(pick(step.body, lang)))
@@ -197,7 +131,7 @@ def _question_xml(pset: ProblemSet, sheet: StudentSheet, variant: Variant, index
         + "</generalfeedback>\n"
         "    <penalty>0.3333333</penalty>\n"
         "    <hidden>0</hidden>\n"
-        f"    <idnumber>{html.escape(variant.exercise)}-{variant.key}</idnumber>\n"
+        f"    <idnumber>{html.escape(variant_id(variant))}</idnumber>\n"
         "  </question>\n"
     )
 
@@ -211,12 +145,15 @@ def build(pset: ProblemSet, lang: str, out_dir: Path) -> str:
     langs = languages(pset)
     exercises: list[str] = []
     by_exercise: dict[str, list[tuple[StudentSheet, Variant]]] = {}
+    seen: set[str] = set()
     for sheet in pset.sheets:
         for variant in sheet.variants:
             if variant.exercise not in by_exercise:
                 exercises.append(variant.exercise)
                 by_exercise[variant.exercise] = []
-            by_exercise[variant.exercise].append((sheet, variant))
+            if variant_id(variant) not in seen:  # the same draw twice is one question
+                seen.add(variant_id(variant))
+                by_exercise[variant.exercise].append((sheet, variant))
     set_title = pick(pset.title, lang) or pset.id
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
     for exercise in exercises:
@@ -244,4 +181,4 @@ def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
     return written
 
 
-__all__ = ["write", "build", "answer_fields", "rich_to_html"]
+__all__ = ["build", "rich_to_html", "table_html", "write"]

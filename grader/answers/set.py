@@ -28,7 +28,7 @@ from grader.spec import NUMERIC_KEYS, Schema
 
 __all__ = ["Set", "SetValue", "End"]
 
-INFINITY_WORDS = ("oo", "inf", "∞", "infinity", "infinito")
+INFINITY_WORDS = asking.INFINITY_WORDS
 _EMPTY_FIELD = ("EmptySet", "{}", "∅")
 
 
@@ -197,48 +197,40 @@ class Set(AnswerType):
             return "{" + separator(lang).join(pyvalues.text_of(x, lang) for x in items) + "}"
         return pyvalues.text_of(value, lang)
 
-    # --- Moodle: the bounds of each interval, one field each ---------------------------------
+    # --- Moodle: each interval as its brackets and bounds, one field each --------------------
 
     def moodle(self, spec, lang):
+        """Per interval: its opening bracket (open or closed), its lower and upper bounds (a
+        number, or an infinity typed as the grader reads it) and its closing bracket."""
         expected = spec.get("expected")
         if not isinstance(expected, str):
             return asking.as_text(spec, lang)
         spans = list(P.parse_set(expected, variable=spec.get("variable")))
         if not spans:
-            return asking.Asked((asking.ShortAnswer(_EMPTY_FIELD),), False)
+            return asking.for_regrade(spec, _EMPTY_FIELD[0], lang)
         var = spec.get("variable") or "K"
-        parts: list = []
-        for span in spans:
-            if parts:
-                parts.append(f" {self.texts.text('or', lang)} ")
-            parts += [asking.Math(var), f" {self.texts.text('from', lang)} ",
-                      *self._bound(spec, span.lo), f" {self.texts.text('to', lang)} ",
-                      *self._bound(spec, span.hi)]
-        faithful = all(not span.lo_closed and not span.hi_closed for span in spans)
-        return asking.Asked(tuple(parts), faithful)
+        parts: list = [asking.Math(var), " ∈ "]
+        for i, span in enumerate(spans):
+            if i:
+                parts.append(" ∪ ")
+            parts += [self._bracket("(", "[", span.lo_closed, lang), *self._bound(spec, span.lo),
+                      ", ", *self._bound(spec, span.hi), self._bracket(")", "]", span.hi_closed, lang)]
+        parts.append(" " + self.texts.text("moodle-hint", lang, digits=asking.digits(spec)))
+        return asking.Asked(tuple(parts), True)
+
+    def _bracket(self, open_mark: str, closed_mark: str, closed: bool, lang: str):
+        """An interval's bracket in a drop-down (plain text, no math): "( open" or "[ closed",
+        regraded as the choice of the word."""
+        texts = {kind: f"{mark} {self.texts.text(kind, lang)}"
+                 for kind, mark in (("open", open_mark), ("closed", closed_mark))}
+        regrade = {"type": "choice", "expected": "closed" if closed else "open",
+                   "options": [{"id": kind, "label": {lang: text}} for kind, text in texts.items()]}
+        return asking.MultiChoice(((texts["open"], not closed, ""), (texts["closed"], closed, "")),
+                                  regrade, vertical=False)
 
     @staticmethod
     def _bound(spec, value) -> tuple:
         if value in (sp.oo, -sp.oo):
-            sign = "-" if value == -sp.oo else ""
-            words = [sign + w for w in INFINITY_WORDS] + \
-                ([f"+{w}" for w in INFINITY_WORDS] if not sign else [])
-            return (asking.ShortAnswer(tuple(words)),)
+            return (asking.infinity_field(value, spec),)
         return asking.numerical(spec, value)
 
-    def from_fields(self, spec, responses, lang):
-        """The bounds typed in the fields as open intervals: ``(lo, hi) U (lo, hi)``."""
-        if len(responses) == 1:  # the empty set's one field
-            return responses[0]
-        bounds = [_infinity(r) for r in responses]
-        sep = separator(lang)
-        return " U ".join(f"({lo}{sep}{hi})" for lo, hi in zip(bounds[::2], bounds[1::2]))
-
-
-def _infinity(response: str) -> str:
-    """An infinite bound as the grader writes it (``+inf``, ``∞`` -> ``oo``)."""
-    text = response.strip()
-    sign = text[0] if text[:1] in ("+", "-") else ""
-    if text[len(sign):].strip().lower() in INFINITY_WORDS:
-        return "-oo" if sign == "-" else "oo"
-    return text

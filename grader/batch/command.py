@@ -17,7 +17,7 @@ import tempfile
 from pathlib import Path
 
 from grader import key as answer_key
-from grader.batch import reports
+from grader.batch import moodle, reports
 from grader.batch.errors import GradeInputError
 from grader.batch.plan import grading_tasks
 from grader.batch.responses import read_responses
@@ -58,7 +58,10 @@ def _validate_specs(key: answer_key.Key) -> None:
     from grader.compare import validate_spec
 
     for sid in sorted(key.entries):
-        for qid, spec in key.entries[sid].answers.items():
+        entry = key.entries[sid]
+        specs = [(qid, spec) for qid, spec in entry.answers.items()]
+        specs += [(qid, f["spec"]) for qid, fields in entry.fields.items() for f in fields]
+        for qid, spec in specs:
             try:
                 validate_spec(spec)
             except Exception as exc:  # SpecError, one line
@@ -68,11 +71,15 @@ def _validate_specs(key: answer_key.Key) -> None:
 
 
 def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_JOBS,
-               timeout: float = DEFAULT_TIMEOUT, *, evaluate=None, pool=None) -> Summary:
+               timeout: float = DEFAULT_TIMEOUT, *, evaluate=None, pool=None, roster=None,
+               grade_max: float | None = None) -> Summary:
     """Grade a CSV of responses against a key; write the output files; return a Summary.
 
     ``evaluate(spec, answer, lang=...)`` defaults to ``grader.evaluate`` (pass another module
     level function to test); ``pool`` lets a caller reuse a :class:`grader.sandbox.Pool`.
+    A key with variant entries (a Moodle export's) reads the CSV as Moodle's quiz Responses
+    report (:mod:`.moodle`: ``roster`` matches its users, ``grade_max`` is the maximum of the
+    quiz's grade item) and also writes the file for Moodle's grade import.
     """
     if jobs is None or int(jobs) < 1:
         raise GradeInputError("--jobs must be at least 1")
@@ -88,19 +95,29 @@ def grade_file(key_path, csv_path, out_dir=None, lang=None, jobs: int = DEFAULT_
         _validate_specs(key)
         preload = ("grader.answers",)  # SymPy imported once here, not in every worker
     csv_path = Path(csv_path)
-    responses = read_responses(csv_path, key, lang)
+    quiz = None
+    if key.of_kind("variant"):
+        quiz = moodle.read_report(csv_path, key, roster, lang, grade_max)
+        key, responses, cells, tasks = quiz.key, quiz.responses, quiz.cells, quiz.tasks
+    else:
+        responses = read_responses(csv_path, key, lang)
+        cells, tasks = grading_tasks(key, responses.plan)
     out = Path(out_dir) if out_dir else csv_path.parent / f"{csv_path.stem}-grades"
     if out.exists() and not out.is_dir():
         raise GradeInputError(f"{out}: exists and is not a directory")
 
-    cells, tasks = grading_tasks(key, responses.plan)
     if preload and tasks and pool is None:
         warm_up(warm_up_specs(key), evaluate)  # the key's text is in the grader's (en) syntax
     results = run_grading(tasks, evaluate, responses.lang, int(jobs), float(timeout), pool,
                           preload)
-    for (sid, qid, _spec, _answer), result in zip(tasks, results):
-        cells[(sid, qid)]["result"] = result
+    if quiz is not None:
+        quiz.fold(results)
+    else:
+        for (sid, qid, _spec, _answer), result in zip(tasks, results):
+            cells[(sid, qid)]["result"] = result
     files, report = reports.build(key, responses, cells, len(tasks), timeout, csv_path.name)
+    if quiz is not None:
+        files.update(quiz.outputs(report))
     files[MANIFEST] = _manifest(files)
     _write(out, files)
     totals = report["totals"]
@@ -231,7 +248,9 @@ def grade_command(args) -> int:
         summary = grade_file(args.key, args.responses, getattr(args, "out", None),
                              lang=getattr(args, "lang", None),
                              jobs=getattr(args, "jobs", None) or DEFAULT_JOBS,
-                             timeout=getattr(args, "timeout", None) or DEFAULT_TIMEOUT)
+                             timeout=getattr(args, "timeout", None) or DEFAULT_TIMEOUT,
+                             roster=getattr(args, "roster", None),
+                             grade_max=getattr(args, "grade_max", None))
     except GradeInputError as exc:
         print(f"grader: error: {exc}", file=sys.stderr)
         return 2

@@ -51,16 +51,16 @@ side-lower:
 side-upper:
   en: upper
   pt: superior
-# a range asked in Moodle as its bounds: "K from [a] to [b] or ..."
-from:
-  en: from
-  pt: de
-to:
-  en: to
-  pt: até
-or:
-  en: or
-  pt: ou
+# a range asked in Moodle as its intervals: brackets (choices) and bounds (fields)
+open:
+  en: open
+  pt: aberto
+closed:
+  en: closed
+  pt: fechado
+moodle-hint:
+  en: '(for each interval pick whether each end is open or closed, and type its bounds: a decimal number with {digits} significant figures, or oo or ∞ for an infinite one, -oo or -∞ below)'
+  pt: '(em cada intervalo escolha se cada extremo é aberto ou fechado, e digite os extremos: um número decimal com {digits} algarismos significativos, ou oo ou ∞ para um infinito, -oo ou -∞ abaixo)'
 endpoint-not-real:
   en: "an end of the interval is not a finite real number"
   pt: "um extremo do intervalo não é um número real finito"
