@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+from grader import messages as M
 from grader.answers import asking
 from grader.answers.assignments import Assignments
 from grader.answers.base import AnswerType
@@ -56,4 +57,4 @@ def prompt_precision(spec: dict, lang: str) -> str:
     kind = TYPES.get(spec.get("type", ""))
     if kind is None or not kind.asks_precision or "rtol" in spec:
         return ""
-    return asking.precision_hint(spec, lang)
+    return M.catalogue(M.SHARED).text("precision-hint", lang, digits=asking.digits(spec))

@@ -66,6 +66,9 @@ wrong-unit:
 percent-sign:
   en: 'Write the percentage with its % sign, or the fraction itself.'
   pt: 'Escreva a porcentagem com o sinal %, ou a própria fração.'
+precision-hint:
+  en: '(give {digits} significant figures)'
+  pt: '(dê {digits} algarismos significativos)'
 moodle-decimal-hint:
   en: '(a decimal number such as 0.125, not a fraction; {digits} significant figures)'
   pt: '(um número decimal, como 0,125, não uma fração; {digits} algarismos significativos)'
