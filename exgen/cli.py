@@ -93,6 +93,15 @@ def build_parser() -> argparse.ArgumentParser:
     nbg.add_argument("--course-id", help="nbgrader course id for a new config (default: the folder's name)")
     nbg.add_argument("--check-ids", type=int, default=12, help="sample students verified before writing")
 
+    srv = sub.add_parser("serve", help="a self-check page for the students of a generated set")
+    srv.add_argument("out", metavar="OUT", help="the folder `exgen generate --format md,json` wrote")
+    srv.add_argument("--host", help="address to listen on (default 127.0.0.1)")
+    srv.add_argument("--port", type=int, help="port (default 8000)")
+    srv.add_argument("--token", help="the instructor's token (default: the config's, else a new one, printed)")
+    srv.add_argument("--config", metavar="FILE", help="TOML file: token, host, port, workers")
+    srv.add_argument("--workers", type=int, help="grading worker processes (default 2)")
+    srv.add_argument("--no-rate-limit", action="store_true", help="no per-student limit on checks (benchmarks)")
+
     lst = sub.add_parser("list", help="banks, exercises and kinds")
     lst.add_argument("banks", nargs="*", metavar="BANK")
     return parser
@@ -115,6 +124,13 @@ def _run(args: argparse.Namespace) -> int:
         from exgen.nbgrader.command import nbgrader_command
 
         return nbgrader_command(args)
+    if args.command == "serve":
+        try:
+            from exgen.serve.command import serve_command
+        except ImportError as exc:
+            raise UserError(f"exgen serve needs {exc.name}: pip install 'exgen[serve]'") from None
+
+        return serve_command(args)
     if args.command == "list":
         from exgen.commands.generate import list_command
 

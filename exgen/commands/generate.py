@@ -36,6 +36,7 @@ from exgen.bank import (
     shipped_banks,
     shipped_sets,
 )
+from exgen.model.access import access_secret
 from exgen.model.errors import UserError
 from exgen.sampling import Built, ContextHelpers, Distinctness, DistinctDraws, Draw, build_try, seed_fingerprint
 from exgen.model.variant import ProblemSet, Student, StudentSheet
@@ -353,6 +354,7 @@ def build_problem_set(
         languages=langs,
         sheets=tuple(sheets),
         course_seed_fingerprint=seed_fingerprint(course_seed),
+        access_secret=access_secret(course_seed),
     )
     return pset, reports
 

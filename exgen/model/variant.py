@@ -113,3 +113,4 @@ class ProblemSet:
     languages: tuple[str, ...]  # languages the bank provides, in the set's order
     sheets: tuple[StudentSheet, ...]  # sorted by student id
     course_seed_fingerprint: str = ""  # a hash of the course seed, never the seed itself
+    access_secret: str = ""  # one-way from the course seed: the access codes of `exgen serve`

@@ -9,6 +9,7 @@ import hashlib
 import re
 from pathlib import Path
 
+from exgen.model.access import access_code
 from exgen.model.variant import Figure, ProblemSet, Student, Text, Variant
 from grader.files import atomic_write
 
@@ -16,6 +17,7 @@ from grader.files import atomic_write
 LABELS: dict[str, dict[str, str]] = {
     "pt": {
         "student": "Aluno(a)",
+        "access_code": "Código de acesso",
         "variants": "Variantes",
         "exercise": "Exercício",
         "problems": "Problemas",
@@ -40,6 +42,7 @@ LABELS: dict[str, dict[str, str]] = {
     },
     "en": {
         "student": "Student",
+        "access_code": "Access code",
         "variants": "Variants",
         "exercise": "Exercise",
         "problems": "Problems",
@@ -118,6 +121,11 @@ def atomic_write_bytes(path: Path, data: bytes) -> Path:
 def atomic_write_text(path: Path, text: str) -> Path:
     """A text output file, ending with a newline."""
     return atomic_write_bytes(path, (text if text.endswith("\n") else text + "\n").encode("utf-8"))
+
+
+def sheet_access_code(pset: ProblemSet, student: Student) -> str:
+    """The code the student logs in with on ``exgen serve`` ("" for a set built without one)."""
+    return access_code(pset.access_secret, student.id) if pset.access_secret else ""
 
 
 def student_title(student: Student) -> str:

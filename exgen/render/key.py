@@ -8,9 +8,12 @@ of the bank), with its question id and points; the same set, the same bytes.
 from __future__ import annotations
 
 import copy
+import json
+import os
 from pathlib import Path
 
 from grader import key as answer_key
+from grader.files import atomic_write
 from exgen.render.common import languages, pick, question_id
 from exgen.model.variant import ProblemSet
 from exgen.render.needs import Needs
@@ -48,5 +51,17 @@ def dumps(pset: ProblemSet) -> str:
     return answer_key.dumps(build(pset))
 
 
+ACCESS_FILE = "access.json"
+
+
 def write(pset: ProblemSet, out_dir: Path) -> list[Path]:
-    return [answer_key.write(build(pset), Path(out_dir) / "key.json")]
+    """key.json, and beside it access.json: the secret `exgen serve` checks the sheets' access
+    codes with (one way from the course seed; like the key, a file for the instructor only)."""
+    written = [answer_key.write(build(pset), Path(out_dir) / "key.json")]
+    if pset.access_secret:
+        access = {"format": "exgen-access", "version": 1, "secret": pset.access_secret}
+        path = Path(out_dir) / ACCESS_FILE
+        atomic_write(path, json.dumps(access, indent=1, sort_keys=True) + "\n", if_changed=True)
+        os.chmod(path, 0o600)
+        written.append(path)
+    return written

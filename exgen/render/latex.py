@@ -17,8 +17,8 @@ from pathlib import Path
 
 from exgen.render import plots
 from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
-                                 question_id, question_letter, safe_stem, statement_figures,
-                                 student_title)
+                                 question_id, question_letter, safe_stem, sheet_access_code,
+                                 statement_figures, student_title)
 from exgen.render.needs import Needs
 from exgen.render.sheets import SHEETS, sheet_lines
 from exgen.render.richtext import escape_latex, inline_latex, latex_math, to_latex
@@ -113,6 +113,9 @@ def _header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -> lis
         escape_latex(label(lang, "student")) + ": " + escape_latex(student_title(sheet.student))
         + r"\par",
     ]
+    code = sheet_access_code(pset, sheet.student)
+    if code:
+        out.append(escape_latex(label(lang, "access_code")) + r": \texttt{" + code + r"}\par")
     keys = ", ".join(
         escape_latex(v.exercise) + r"~\texttt{" + escape_latex(v.key) + "}"
         for v in sheet.variants

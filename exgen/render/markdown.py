@@ -13,8 +13,8 @@ from pathlib import Path
 
 from exgen.render import plots
 from exgen.render.common import (atomic_write_text, format_points, label, languages, pick,
-                                 question_id, question_letter, safe_stem, statement_figures,
-                                 student_title)
+                                 question_id, question_letter, safe_stem, sheet_access_code,
+                                 statement_figures, student_title)
 from exgen.render.needs import Needs
 from exgen.render.sheets import SHEETS, sheet_lines
 from exgen.render.richtext import inline_markdown, markdown_cell, to_markdown
@@ -89,6 +89,10 @@ def sheet_header(pset: ProblemSet, sheet: StudentSheet, lang: str, which: str) -
         "",
         f"**{label(lang, 'student')}:** {md_escape(student_title(sheet.student))}",
     ]
+    code = sheet_access_code(pset, sheet.student)
+    if code:
+        out[-1] += "  "
+        out.append(f"**{label(lang, 'access_code')}:** `{code}`")
     if keys:
         out[-1] += "  "
         out.append(f"**{label(lang, 'variants')}:** {keys}")
