@@ -70,7 +70,7 @@ def csrf_token(request: Request) -> str:
 async def read_form(request: Request) -> dict[str, str]:
     """The form's fields (text only), once its CSRF token matched."""
     try:
-        form = await request.form(max_files=0, max_fields=20, max_part_size=8 * 1024)
+        form = await request.form(max_files=0, max_fields=1000, max_part_size=8 * 1024)
     except Refused:
         raise
     except Exception:  # noqa: BLE001 - a malformed body is the client's error, said in one line
@@ -91,8 +91,9 @@ def render(request: Request, template: str, status: int = 200, **values) -> HTML
     response = HTMLResponse(page, status_code=status)
     if session_of(request) is None and request.cookies.get(CSRF_COOKIE) != csrf_token(request):
         response.set_cookie(CSRF_COOKIE, csrf_token(request), **cookie_options(request))
+    # inline styles are allowed for latex2mathml's style attributes; scripts only from /static
     response.headers["Content-Security-Policy"] = (
-        "default-src 'none'; img-src 'self'; style-src 'self'; script-src 'self'; "
+        "default-src 'none'; img-src 'self'; style-src 'self' 'unsafe-inline'; script-src 'self'; "
         "connect-src 'self'; form-action 'self'; frame-ancestors 'none'; base-uri 'none'")
     response.headers["X-Content-Type-Options"] = "nosniff"
     response.headers["Referrer-Policy"] = "no-referrer"

@@ -165,8 +165,10 @@ def _grade(request: Request, student: str, question: str, answer: str, lang: str
     attempt = srv.storage.record_attempt(student, question, answer, lang, verdict, cap)
     if attempt is None:
         raise Refused(403, "no-attempts-left", cap=cap)
-    return dict(verdict, outcome=outcome(verdict["score"], verdict["correct"], verdict["note"]),
-                attempt=attempt.id, used=used + 1, cap=cap)
+    result = outcome(verdict["score"], verdict["correct"], verdict["note"])
+    count = (texts.text("attempts-used", lang, used=used + 1, cap=cap) if cap else str(used + 1))
+    return dict(verdict, outcome=result, label=texts.text(f"outcome-{result}", lang),
+                attempt=attempt.id, attempts=f"{texts.text('attempts', lang)} · {count}")
 
 
 def _preview(request: Request, student: str, question: str, answer: str, lang: str) -> dict:

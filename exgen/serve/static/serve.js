@@ -5,7 +5,7 @@
   const token = document.querySelector('meta[name="csrf-token"]').content;
 
   async function call(form, action, answer) {
-    const response = await fetch(form.action.replace(/\/answer$/, "/api/" + action), {
+    const response = await fetch(form.getAttribute("action").replace(/\/answer$/, "/api/" + action), {
       method: "POST", credentials: "same-origin",
       headers: {"Content-Type": "application/json", "X-CSRF-Token": token},
       body: JSON.stringify({question: form.dataset.question, answer: answer}),
@@ -49,7 +49,7 @@
       const p = document.createElement("p");
       p.className = "outcome " + data.outcome;
       const strong = document.createElement("strong");
-      strong.textContent = form.dataset["label" + data.outcome.replace(/-./g, s => s[1].toUpperCase()).replace(/^./, s => s.toUpperCase())] || data.outcome;
+      strong.textContent = data.label;
       p.appendChild(strong);
       p.appendChild(document.createTextNode(" " + data.feedback));
       verdict.textContent = "";
@@ -64,8 +64,8 @@
       list.appendChild(item);
       const details = form.querySelector(".attempts");
       details.open = true;
-      const summary = details.querySelector("summary");
-      summary.textContent = summary.textContent.replace(/\d+(?=\D*$)|(\d+)(?= (of|de) )/, function (m) { return String(Number(m) + 1); });
+      details.querySelector("summary").textContent = data.attempts;
     });
   }
+  document.documentElement.dataset.live = "yes";  // the forms are handled here from now on
 })();

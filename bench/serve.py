@@ -1,0 +1,181 @@
+"""Load on `exgen serve` over loopback: N simulated students, C at a time, each logging in and
+making K checks of mixed answer types (right, a known mistake, wrong, unreadable) against a
+real uvicorn server started here with the rate limit off.
+
+    python bench/serve.py [--students 200] [--concurrency 50] [--checks 10] [--out DIR]
+
+Prints p50/p99 latency of a check and checks per second (the figures in bench/README.md).
+Bounded: loopback only, a fixed count of requests, a deadline on the whole run. The functions
+``start_server``, ``generate_out`` and ``student_run`` are shared with
+tests/exgen/serve/test_crash.py.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LOOPBACK = "127.0.0.1"
+
+
+def generate_out(out: Path, students: int, banks=("banks/ess.yaml", "banks/routh.yaml")) -> Path:
+    """`exgen generate --format md,json` of ``banks`` for ``students`` anonymous students."""
+    subprocess.run([sys.executable, "-m", "exgen.cli", "generate", *[str(ROOT / b) for b in banks],
+                    "--count", str(students), "--seed", "bench-course", "--lang", "pt,en",
+                    "--format", "md,json", "--out", str(out)],
+                   check=True, cwd=ROOT, env=_env(), stdout=subprocess.DEVNULL)
+    return out
+
+
+def _env() -> dict:
+    return dict(os.environ, PYTHONPATH=str(ROOT))
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind((LOOPBACK, 0))
+        return s.getsockname()[1]
+
+
+def start_server(out: Path, port: int, token: str = "bench-token", rate_limit: bool = False):
+    """`exgen serve OUT` in a process of its own (a new session: its grading workers die with
+    it); returns once it answers."""
+    import httpx
+
+    args = [sys.executable, "-m", "exgen.cli", "serve", str(out), "--host", LOOPBACK,
+            "--port", str(port), "--token", token]
+    if not rate_limit:
+        args.append("--no-rate-limit")
+    proc = subprocess.Popen(args, cwd=ROOT, env=_env(), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, start_new_session=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            raise RuntimeError(f"exgen serve exited: {proc.stderr.read().decode()[-2000:]}")
+        try:
+            httpx.get(f"http://{LOOPBACK}:{port}/login", timeout=1.0)
+            return proc
+        except httpx.TransportError:
+            time.sleep(0.1)
+    stop_server(proc)
+    raise RuntimeError("exgen serve did not start in 60 s")
+
+
+def stop_server(proc, sig=signal.SIGTERM) -> None:
+    """Signal the server's whole process group (the server and its grading workers)."""
+    try:
+        os.killpg(proc.pid, sig)
+    except ProcessLookupError:
+        pass
+    proc.wait(timeout=30)
+
+
+def answers_for(key: dict, student: str, count: int) -> list[tuple[str, str]]:
+    """``count`` (question, answer) pairs of mixed kinds over the student's questions: the
+    right answer as a student types it, a known mistake, a wrong number, unreadable text."""
+    from grader.answers.registry import answer_type
+
+    specs = key["students"][student]["answers"]
+    out = []
+    qids = sorted(specs)
+    for i in range(count):
+        qid = qids[i % len(qids)]
+        spec = specs[qid]
+        kind = i % 4
+        if kind == 0:
+            text = answer_type(spec["type"]).typed_text(spec, "en")
+        elif kind == 1 and spec.get("mistakes") and isinstance(spec["mistakes"][0]["expected"], str):
+            text = spec["mistakes"][0]["expected"]
+        elif kind == 2:
+            text = "12345/7"
+        else:
+            text = "((s+"
+        out.append((qid, text))
+    return out
+
+
+async def student_run(client, student: str, code: str, answers, lang: str, record: list):
+    """Log in, then check each answer; ``record`` gets (attempt id, seconds) per verdict."""
+    page = await client.get("/login")
+    csrf = re.search(r'name="csrf" value="([^"]+)"', page.text).group(1)
+    await client.post("/login", data={"csrf": csrf, "student": student, "code": code,
+                                      "lang": lang})
+    sheet = await client.get(f"/s/{student}")
+    token = re.search(r'name="csrf-token" content="([^"]+)"', sheet.text).group(1)
+    for qid, text in answers:
+        start = time.perf_counter()
+        response = await client.post(f"/s/{student}/api/check",
+                                     json={"question": qid, "answer": text},
+                                     headers={"x-csrf-token": token})
+        elapsed = time.perf_counter() - start
+        response.raise_for_status()
+        record.append((response.json()["attempt"], elapsed))
+
+
+async def load(port: int, out: Path, students: int, concurrency: int, checks: int,
+               record: list, deadline: float = 300.0) -> float:
+    """Every student's run, ``concurrency`` at a time; the wall time in seconds."""
+    import httpx
+
+    from exgen.model.access import access_code
+
+    key = json.loads((out / "key.json").read_text(encoding="utf-8"))
+    secret = json.loads((out / "access.json").read_text(encoding="utf-8"))["secret"]
+    ids = sorted(key["students"])[:students]
+    gate = asyncio.Semaphore(concurrency)
+
+    async def one(i: int, sid: str):
+        async with gate:
+            async with httpx.AsyncClient(base_url=f"http://{LOOPBACK}:{port}",
+                                         timeout=30.0) as client:
+                await student_run(client, sid, access_code(secret, sid),
+                                  answers_for(key, sid, checks), ("pt", "en")[i % 2], record)
+
+    start = time.perf_counter()
+    await asyncio.wait_for(asyncio.gather(*(one(i, sid) for i, sid in enumerate(ids))),
+                           deadline)
+    return time.perf_counter() - start
+
+
+def percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--students", type=int, default=200)
+    parser.add_argument("--concurrency", type=int, default=50)
+    parser.add_argument("--checks", type=int, default=10)
+    parser.add_argument("--out", help="an OUT folder to reuse (default: generated in a temp dir)")
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory(prefix="exgen-bench-serve-") as tmp:
+        out = Path(args.out) if args.out else generate_out(Path(tmp) / "out", args.students)
+        port = free_port()
+        proc = start_server(out, port)
+        record: list = []
+        try:
+            wall = asyncio.run(load(port, out, args.students, args.concurrency, args.checks,
+                                    record))
+        finally:
+            stop_server(proc)
+        times = [t for _a, t in record]
+        print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time: "
+              f"p50 {percentile(times, 0.5) * 1000:.0f} ms, p99 {percentile(times, 0.99) * 1000:.0f} ms, "
+              f"{len(times) / wall:.0f} checks/s ({wall:.1f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
