@@ -106,7 +106,8 @@ def answers_for(key: dict, student: str, count: int) -> list[tuple[str, str]]:
 
 
 async def student_run(client, student: str, code: str, answers, lang: str, record: list):
-    """Log in, then check each answer; ``record`` gets (attempt id, seconds) per verdict."""
+    """Log in, then check each answer; ``record`` gets (seconds, attempt id, student,
+    question, answer, correct) per verdict received."""
     page = await client.get("/login")
     csrf = re.search(r'name="csrf" value="([^"]+)"', page.text).group(1)
     await client.post("/login", data={"csrf": csrf, "student": student, "code": code,
@@ -120,12 +121,14 @@ async def student_run(client, student: str, code: str, answers, lang: str, recor
                                      headers={"x-csrf-token": token})
         elapsed = time.perf_counter() - start
         response.raise_for_status()
-        record.append((response.json()["attempt"], elapsed))
+        verdict = response.json()
+        record.append((elapsed, verdict["attempt"], student, qid, text, verdict["correct"]))
 
 
 async def load(port: int, out: Path, students: int, concurrency: int, checks: int,
-               record: list, deadline: float = 300.0) -> float:
-    """Every student's run, ``concurrency`` at a time; the wall time in seconds."""
+               record: list, deadline: float = 300.0, stop_on_error: bool = True) -> float:
+    """Every student's run, ``concurrency`` at a time; the wall time in seconds. With
+    ``stop_on_error=False`` a run that fails (the server killed under it) just ends."""
     import httpx
 
     from exgen.model.access import access_code
@@ -136,21 +139,20 @@ async def load(port: int, out: Path, students: int, concurrency: int, checks: in
     gate = asyncio.Semaphore(concurrency)
 
     async def one(i: int, sid: str):
-        async with gate:
-            async with httpx.AsyncClient(base_url=f"http://{LOOPBACK}:{port}",
-                                         timeout=30.0) as client:
-                await student_run(client, sid, access_code(secret, sid),
-                                  answers_for(key, sid, checks), ("pt", "en")[i % 2], record)
+        async with gate, httpx.AsyncClient(base_url=f"http://{LOOPBACK}:{port}",
+                                           timeout=30.0) as client:
+            await student_run(client, sid, access_code(secret, sid),
+                              answers_for(key, sid, checks), ("pt", "en")[i % 2], record)
 
     start = time.perf_counter()
-    await asyncio.wait_for(asyncio.gather(*(one(i, sid) for i, sid in enumerate(ids))),
-                           deadline)
+    await asyncio.wait_for(asyncio.gather(*(one(i, sid) for i, sid in enumerate(ids)),
+                                          return_exceptions=not stop_on_error), deadline)
     return time.perf_counter() - start
 
 
 def percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
 def main(argv=None) -> int:
@@ -170,7 +172,7 @@ def main(argv=None) -> int:
                                     record))
         finally:
             stop_server(proc)
-        times = [t for _a, t in record]
+        times = [row[0] for row in record]
         print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time: "
               f"p50 {percentile(times, 0.5) * 1000:.0f} ms, p99 {percentile(times, 0.99) * 1000:.0f} ms, "
               f"{len(times) / wall:.0f} checks/s ({wall:.1f} s)")

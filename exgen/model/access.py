@@ -15,7 +15,7 @@ import base64
 import hashlib
 import hmac
 
-__all__ = ["ACCESS_CODE_LENGTH", "access_secret", "access_code", "normalize_code", "codes_match"]
+__all__ = ["ACCESS_CODE_LENGTH", "access_code", "access_secret", "codes_match", "normalize_code"]
 
 ACCESS_CODE_LENGTH = 10  # base32 characters (A-Z, 2-7): 50 bits
 

@@ -4,6 +4,7 @@ traceback, never another student's data)."""
 
 from __future__ import annotations
 
+import contextlib
 import logging
 from pathlib import Path
 
@@ -20,9 +21,10 @@ from exgen.serve.course import Course
 from exgen.serve.grading import Grading
 from exgen.serve.pages import Server, lang_of, render
 from exgen.serve.security import BodyLimit, RateLimiter, Refused
+from exgen.serve.sheets import Sheets
 from exgen.serve.storage import Storage
 
-__all__ = ["build_app", "CHECKS_PER_MINUTE", "PREVIEWS_PER_MINUTE"]
+__all__ = ["CHECKS_PER_MINUTE", "PREVIEWS_PER_MINUTE", "build_app"]
 
 CHECKS_PER_MINUTE = 20
 PREVIEWS_PER_MINUTE = 240
@@ -60,13 +62,21 @@ def build_app(course: Course, token: str, *, workers: int = 2, rate_limit: bool 
               grading: Grading | None = None) -> Starlette:
     """The page for ``course``; ``rate_limit=False`` lifts the per-student limits (the bench)."""
     srv = Server(course=course, storage=Storage(course.out),
-                 grading=grading or Grading(course.key, workers=workers), token=token,
+                 grading=grading or Grading(course.key, workers=workers), sheets=Sheets(),
+                 token=token,
                  checks=RateLimiter(CHECKS_PER_MINUTE if rate_limit else 0),
                  previews=RateLimiter(PREVIEWS_PER_MINUTE if rate_limit else 0))
     static = StaticFiles(directory=Path(__file__).with_name("static"))
+
+    @contextlib.asynccontextmanager
+    async def lifespan(_app):
+        yield
+        srv.sheets.close()
+        srv.grading.close()
+
     app = Starlette(routes=[*student.ROUTES, *instructor.ROUTES, Mount("/static", static)],
                     middleware=[Middleware(BodyLimit)],
                     exception_handlers={Refused: refused, HTTPException: http_error,
-                                        Exception: server_error})
+                                        Exception: server_error}, lifespan=lifespan)
     app.state.server = srv
     return app

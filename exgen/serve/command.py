@@ -12,7 +12,7 @@ from pathlib import Path
 from exgen.model.errors import UserError
 from exgen.serve.course import load_course
 
-__all__ = ["serve_command", "read_config"]
+__all__ = ["read_config", "serve_command"]
 
 
 def read_config(path) -> dict:

@@ -13,7 +13,7 @@ from exgen.model.errors import UserError
 from exgen.render.common import safe_stem
 from grader import key as answer_key
 
-__all__ = ["Course", "load_course", "FIGURE_NAME"]
+__all__ = ["FIGURE_NAME", "Course", "load_course"]
 
 # a figure file name as exgen.render.plots writes it; anything else is never opened
 FIGURE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,120}\.png")
@@ -67,7 +67,7 @@ def load_course(out) -> Course:
         raise UserError(f"{out / 'access.json'}: missing or not an exgen access file "
                         f"(written by `exgen generate` with the key)") from None
     course = Course(out=out, key=key, secret=secret)
-    first = sorted(key.entries)[0] if key.entries else None
+    first = min(key.entries) if key.entries else None
     if first is None or not any(course.sheet_text(first, lang, "problems")
                                 for lang in course.languages):
         raise UserError(f"{out}: no Markdown sheets (run `exgen generate --format md,json`)")

@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import queue
 
+from exgen.serve import texts
 from grader import compare
 from grader.answers import preview as grader_preview
 from grader.batch.run import verdict_dict, warm_up, warm_up_specs
 from grader.sandbox import Pool, SandboxError
 
-from exgen.serve import texts
-
-__all__ = ["Grading", "TIMEOUT"]
+__all__ = ["TIMEOUT", "Grading"]
 
 TIMEOUT = 2.0
 MEMORY_MB = 512

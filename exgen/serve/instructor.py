@@ -19,14 +19,13 @@ from starlette.requests import Request
 from starlette.responses import RedirectResponse, Response
 from starlette.routing import Route
 
-from grader.batch.command import grade_file
-
 from exgen.serve.pages import read_form, render, server, session_of
 from exgen.serve.security import SESSION_COOKIE, Refused, cookie_options
 from exgen.serve.storage import Settings
 from exgen.serve.student import outcome
+from grader.batch.command import grade_file
 
-__all__ = ["ROUTES", "question_stats", "grades_csv"]
+__all__ = ["ROUTES", "grades_csv", "question_stats"]
 
 OUTCOMES = ("right", "partial", "wrong", "could-not-grade")
 TOP_NOTES = 5

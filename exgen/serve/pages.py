@@ -13,11 +13,19 @@ from starlette.responses import HTMLResponse
 from exgen.serve import texts
 from exgen.serve.course import Course
 from exgen.serve.grading import Grading
-from exgen.serve.security import (CSRF_COOKIE, SESSION_COOKIE, Refused, RateLimiter, check_csrf,
-                                  cookie_options, new_token)
+from exgen.serve.security import (
+    CSRF_COOKIE,
+    SESSION_COOKIE,
+    RateLimiter,
+    Refused,
+    check_csrf,
+    cookie_options,
+    new_token,
+)
+from exgen.serve.sheets import Sheets
 from exgen.serve.storage import Session, Storage
 
-__all__ = ["Server", "server", "session_of", "lang_of", "csrf_token", "read_form", "render"]
+__all__ = ["Server", "csrf_token", "lang_of", "read_form", "render", "server", "session_of"]
 
 TEMPLATES = Environment(loader=FileSystemLoader(Path(__file__).with_name("templates")),
                         autoescape=select_autoescape(default=True), trim_blocks=True,
@@ -29,6 +37,7 @@ class Server:
     course: Course
     storage: Storage
     grading: Grading
+    sheets: Sheets
     token: str                # the instructor's
     checks: RateLimiter       # per student
     previews: RateLimiter     # per student

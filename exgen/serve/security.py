@@ -13,8 +13,18 @@ import time
 
 from starlette.requests import Request
 
-__all__ = ["SESSION_COOKIE", "CSRF_COOKIE", "MAX_BODY", "MAX_ANSWER", "Refused",
-           "BodyLimit", "RateLimiter", "check_csrf", "cookie_options", "new_token"]
+__all__ = [
+    "CSRF_COOKIE",
+    "MAX_ANSWER",
+    "MAX_BODY",
+    "SESSION_COOKIE",
+    "BodyLimit",
+    "RateLimiter",
+    "Refused",
+    "check_csrf",
+    "cookie_options",
+    "new_token",
+]
 
 SESSION_COOKIE = "exgen_session"
 CSRF_COOKIE = "exgen_csrf"  # the CSRF token of a visitor not yet logged in (double submit)

@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["DB_NAME", "Storage", "Attempt", "Session", "Settings"]
+__all__ = ["DB_NAME", "Attempt", "Session", "Settings", "Storage"]
 
 DB_NAME = "serve.sqlite3"
 

@@ -17,8 +17,13 @@ from starlette.routing import Route
 from exgen.model.access import codes_match
 from exgen.serve import texts
 from exgen.serve.pages import lang_of, read_form, render, server, session_of
-from exgen.serve.security import MAX_ANSWER, SESSION_COOKIE, Refused, check_csrf, cookie_options
-from exgen.serve.sheets import render_sheet
+from exgen.serve.security import (
+    MAX_ANSWER,
+    SESSION_COOKIE,
+    Refused,
+    check_csrf,
+    cookie_options,
+)
 from exgen.serve.storage import Attempt
 
 __all__ = ["ROUTES", "student_url"]
@@ -124,8 +129,8 @@ def _sheet_page(request: Request, student: str, status: int = 200, focus: str = 
                 typed: str = "", result: dict | None = None, message: str = "") -> Response:
     srv = server(request)
     lang = lang_of(request)
-    sheet = render_sheet(srv.course.sheet_text(student, lang, "problems"),
-                         lambda name: student_url(student, f"/figures/{quote(name)}"))
+    sheet = srv.sheets.get(srv.course.sheet_text(student, lang, "problems"),
+                           student_url(student, "/figures/"))
     settings = srv.storage.settings()
     attempts = _attempts_by_question(srv.storage.attempts(student))
     return render(request, "sheet.html", status=status, student=student, sheet=sheet,
@@ -239,8 +244,9 @@ async def solutions(request: Request) -> Response:
     if not srv.storage.settings().solutions_open():
         raise Refused(403, "solutions-later")
     lang = lang_of(request)
-    sheet = render_sheet(srv.course.sheet_text(student, lang, "solutions"),
-                         lambda name: student_url(student, f"/figures/{quote(name)}"))
+    sheet = await run_in_threadpool(srv.sheets.get,
+                                    srv.course.sheet_text(student, lang, "solutions"),
+                                    student_url(student, "/figures/"))
     return render(request, "solutions.html", student=student, sheet=sheet,
                   url=lambda tail="": student_url(student, tail))
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["LANGS", "text", "catalogue"]
+__all__ = ["LANGS", "catalogue", "text"]
 
 LANGS = ("pt", "en")
 

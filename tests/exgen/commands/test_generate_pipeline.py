@@ -40,7 +40,7 @@ def test_generate_writes_sheets_solutions_key_and_summary(tmp_path, capsys):
         for which in ("problems", "solutions"):
             assert [f for f in files if f.startswith(f"{lang}/{which}/")] == [
                 f"{lang}/{which}/s00{i}.md" for i in range(1, 5)]
-    assert "key.json" in files and "summary.txt" in files
+    assert "key.json" in files and "summary.txt" in files and "access.json" in files
     key = json.loads(files["key.json"])
     assert sorted(key["students"]) == ["s001", "s002", "s003", "s004"]
     s1 = key["students"]["s001"]
@@ -51,7 +51,7 @@ def test_generate_writes_sheets_solutions_key_and_summary(tmp_path, capsys):
     assert points["linear.root"] == 3 and points["linear-again.root"] == 2  # the set's override
     text = files["summary.txt"].decode()
     assert text.startswith("set toy-week (Semana de teste): 4 students, 3 exercises (6 questions), languages pt, en")
-    assert "  md     en/problems/ (4 files)" in text and "  json   key.json" in text
+    assert "  md     en/problems/ (4 files)" in text and "  json   ./ (2 files)" in text  # key, access
     assert "variants: no two students share a variant of any exercise" in text
     assert summary.students == 4 and summary.formats == ("md", "json")
     assert capsys.readouterr().err == ""  # no progress bar when stderr is not a terminal
@@ -72,7 +72,7 @@ def test_jobs_do_not_change_a_byte(tmp_path):
     gen.generate([TOYSET], count=9, out_dir=tmp_path / "one", jobs=1, formats="md,tex,ipynb,json")
     gen.generate([TOYSET], count=9, out_dir=tmp_path / "two", jobs=2, formats="md,tex,ipynb,json")
     one, two = tree(tmp_path / "one"), tree(tmp_path / "two")
-    assert len(one) == 2 * 9 * (2 + 2 + 1) + 2 and one == two
+    assert len(one) == 2 * 9 * (2 + 2 + 1) + 3 and one == two  # + key, access, summary
 
 
 def test_a_file_common_to_all_students_is_written_whole(tmp_path, monkeypatch):

@@ -85,7 +85,7 @@ def test_a_student_sees_only_their_own_variant(client, course):
         client.get("/s/nobody").status_code == 403
     assert client.get("/s/s002/solutions").status_code == 403
     spec = course.key.entry("s002").answers
-    qid = sorted(spec)[0]
+    qid = min(spec)
     assert check(client, qid, "1", api_token(client), student="s002").status_code == 403
 
 
@@ -164,7 +164,7 @@ def test_caps_deadline_and_solutions_after_it(course, out):
             TestClient(teacher.app) as student:
         assert instructor_login(teacher, "wrong").status_code == 401
         assert instructor_login(teacher).status_code == 303
-        qid = sorted(course.key.entry("s001").answers)[0]
+        qid = min(course.key.entry("s001").answers)
         assert save_settings(teacher, max_attempts="5", **{f"cap:{qid}": "2"},
                              solutions="on").status_code == 303
         login(student, course)
@@ -185,7 +185,7 @@ def test_rate_limit_on_checks(course):
     with TestClient(build_app(course, TOKEN, workers=1)) as client:
         login(client, course)
         token = api_token(client)
-        qid = sorted(course.key.entry("s001").answers)[0]
+        qid = min(course.key.entry("s001").answers)
         codes = [check(client, qid, "1", token).status_code for _ in range(21)]
         assert codes[:20] == [200] * 20 and codes[20] == 429
 
@@ -194,7 +194,7 @@ def test_the_instructor_sees_outcomes_and_downloads_grader_grades_csv(client, co
     login(client, course)
     token = api_token(client)
     specs = course.key.entry("s001").answers
-    qid = sorted(specs)[0]
+    qid = min(specs)
     check(client, qid, "98765", token)
     check(client, qid, right_answer(specs[qid]), token)
     assert client.get("/instructor/grades.csv").status_code == 401
