@@ -166,6 +166,7 @@ def main(argv=None) -> int:
         out = Path(args.out) if args.out else generate_out(Path(tmp) / "out", args.students)
         port = free_port()
         proc = start_server(out, port)
+        load_before = os.getloadavg()[0]
         record: list = []
         try:
             wall = asyncio.run(load(port, out, args.students, args.concurrency, args.checks,
@@ -175,7 +176,8 @@ def main(argv=None) -> int:
         times = [row[0] for row in record]
         print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time: "
               f"p50 {percentile(times, 0.5) * 1000:.0f} ms, p99 {percentile(times, 0.99) * 1000:.0f} ms, "
-              f"{len(times) / wall:.0f} checks/s ({wall:.1f} s)")
+              f"{len(times) / wall:.0f} checks/s ({wall:.1f} s); {os.cpu_count()} CPUs, load "
+              f"average {load_before:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
     return 0
 
 

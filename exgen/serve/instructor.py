@@ -59,7 +59,7 @@ def question_stats(key, attempts) -> list[dict]:
 async def dashboard(request: Request) -> Response:
     session = session_of(request)
     if session is None or not session.instructor:
-        return render(request, "instructor_login.html")
+        return render(request, "login.html", instructor=True)
     srv = server(request)
     stats = await run_in_threadpool(question_stats, srv.course.key, srv.storage.attempts())
     settings = srv.storage.settings()
@@ -75,7 +75,7 @@ async def login(request: Request) -> Response:
     srv = server(request)
     given = fields.get("token", "")[:200].encode("utf-8", "replace")
     if not hmac.compare_digest(srv.token.encode("utf-8"), given):
-        return render(request, "instructor_login.html", status=401, message="wrong-token")
+        return render(request, "login.html", status=401, message="wrong-token", instructor=True)
     session = await run_in_threadpool(srv.storage.new_session, None,
                                       srv.course.lang_or_default(fields.get("lang")))
     response = RedirectResponse("/instructor", 303)

@@ -164,11 +164,8 @@ class Storage:
         the student has already used the ``cap`` attempts of the question (0: no cap)."""
         now = time.time()
         with self._write() as db:
-            if cap:
-                (used,) = db.execute("SELECT COUNT(*) FROM attempts WHERE student = ? AND "
-                                     "question = ?", (student, question)).fetchone()
-                if used >= cap:
-                    return None
+            if cap and self.count(student, question) >= cap:
+                return None
             cursor = db.execute(
                 "INSERT INTO attempts (student, question, answer, lang, correct, score, note, "
                 "feedback, understood, at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
@@ -177,6 +174,12 @@ class Storage:
             return Attempt(cursor.lastrowid, student, question, answer, lang,
                            bool(verdict["correct"]), verdict["score"], verdict["note"],
                            verdict["feedback"], verdict["understood"], now)
+
+    def count(self, student: str, question: str) -> int:
+        """How many attempts the student made at the question."""
+        (used,) = self._db().execute("SELECT COUNT(*) FROM attempts WHERE student = ? AND "
+                                     "question = ?", (student, question)).fetchone()
+        return used
 
     def attempts(self, student: str | None = None) -> list[Attempt]:
         """Every attempt (of one student), oldest first."""

@@ -102,8 +102,9 @@ async def set_lang(request: Request) -> Response:
     if session is not None:
         await run_in_threadpool(server(request).storage.set_session_lang, session.token, lang)
     back = fields.get("back", "/")
-    return RedirectResponse(back if back.startswith("/") and not back.startswith("//") else "/",
-                            303)
+    # only a path of this site ("//host" and "/\\host" name another one to a browser)
+    inside = back.startswith("/") and not back.startswith(("//", "/\\"))
+    return RedirectResponse(back if inside else "/", 303)
 
 
 # -- the sheet --------------------------------------------------------------------------------
@@ -161,7 +162,7 @@ def _grade(request: Request, student: str, question: str, answer: str, lang: str
     if len(answer) > MAX_ANSWER:
         raise Refused(413, "answer-too-long", limit=MAX_ANSWER)
     cap = settings.cap(question)
-    used = sum(1 for a in srv.storage.attempts(student) if a.question == question)
+    used = srv.storage.count(student, question)
     if cap and used >= cap:
         raise Refused(403, "no-attempts-left", cap=cap)
     if not srv.checks.allow(student):

@@ -243,6 +243,10 @@ def test_bad_requests_are_refused_in_one_clear_line(client, course):
     assert client.post("/s/s001/api/check", content=b"{not json",
                        headers={"x-csrf-token": token}).status_code == 400
     assert _form_token(page)
+    for elsewhere in ("//evil.example/", "/\\evil.example/", "https://evil.example/"):
+        moved = client.post("/lang", data={"csrf": token, "lang": "en", "back": elsewhere},
+                            follow_redirects=False)
+        assert moved.status_code == 303 and moved.headers["location"] == "/"
     client.cookies.clear()
     client.cookies.set("exgen_session", "forged-session-token")
     forged = client.get("/s/s001?lang=en")
@@ -250,3 +254,13 @@ def test_bad_requests_are_refused_in_one_clear_line(client, course):
     assert "no longer valid" in client.get("/login?lang=en").text
     for response in (forged, no_csrf, huge):
         assert "Traceback" not in response.text and "File \"" not in response.text
+
+
+def test_serve_on_a_folder_without_a_set_is_one_line_and_exit_2(tmp_path, capsys):
+    from exgen.cli import main
+
+    assert main(["serve", str(tmp_path / "missing")]) == 2
+    assert main(["serve", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and all(line.startswith("exgen: error: ") for line in err)
+    assert "key.json" in err[1]
