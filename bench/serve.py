@@ -48,7 +48,8 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_server(out: Path, port: int, token: str = "bench-token", rate_limit: bool = False):
+def start_server(out: Path, port: int, token: str = "bench-token", rate_limit: bool = False,
+                 extra: tuple = ()):
     """`exgen serve OUT` in a process of its own (a new session: its grading workers die with
     it); returns once it answers."""
     import httpx
@@ -57,6 +58,7 @@ def start_server(out: Path, port: int, token: str = "bench-token", rate_limit: b
             "--port", str(port), "--token", token]
     if not rate_limit:
         args.append("--no-rate-limit")
+    args += list(extra)
     proc = subprocess.Popen(args, cwd=ROOT, env=_env(), stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, start_new_session=True)
     deadline = time.monotonic() + 60
@@ -160,12 +162,15 @@ def main(argv=None) -> int:
     parser.add_argument("--students", type=int, default=200)
     parser.add_argument("--concurrency", type=int, default=50)
     parser.add_argument("--checks", type=int, default=10)
+    parser.add_argument("--processes", type=int, default=1, help="exgen serve --processes")
+    parser.add_argument("--workers", type=int, default=2, help="exgen serve --workers")
     parser.add_argument("--out", help="an OUT folder to reuse (default: generated in a temp dir)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="exgen-bench-serve-") as tmp:
         out = Path(args.out) if args.out else generate_out(Path(tmp) / "out", args.students)
         port = free_port()
-        proc = start_server(out, port)
+        proc = start_server(out, port, extra=("--processes", str(args.processes),
+                                              "--workers", str(args.workers)))
         load_before = os.getloadavg()[0]
         record: list = []
         try:
@@ -174,7 +179,8 @@ def main(argv=None) -> int:
         finally:
             stop_server(proc)
         times = [row[0] for row in record]
-        print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time: "
+        print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time, "
+              f"{args.processes} server process(es) x {args.workers} grading workers: "
               f"p50 {percentile(times, 0.5) * 1000:.0f} ms, p99 {percentile(times, 0.99) * 1000:.0f} ms, "
               f"{len(times) / wall:.0f} checks/s ({wall:.1f} s); {os.cpu_count()} CPUs, load "
               f"average {load_before:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")

@@ -15,7 +15,7 @@ from exgen.model.errors import UserError
 class _OneLineParser(argparse.ArgumentParser):
     """argparse prints a usage block on errors; we print one line and exit 2."""
 
-    def error(self, message: str):  # noqa: D401 - argparse API
+    def error(self, message: str):
         raise UserError(f"{self.prog}: {message} (see --help)")
 
     def _parse_optional(self, arg_string):
@@ -99,7 +99,8 @@ def build_parser() -> argparse.ArgumentParser:
     srv.add_argument("--port", type=int, help="port (default 8000)")
     srv.add_argument("--token", help="the instructor's token (default: the config's, else a new one, printed)")
     srv.add_argument("--config", metavar="FILE", help="TOML file: token, host, port, workers")
-    srv.add_argument("--workers", type=int, help="grading worker processes (default 2)")
+    srv.add_argument("--workers", type=int, help="grading worker processes per server process (default 2)")
+    srv.add_argument("--processes", type=int, help="server processes on the port, sharing OUT's database (default 1)")
     srv.add_argument("--no-rate-limit", action="store_true", help="no per-student limit on checks (benchmarks)")
 
     lst = sub.add_parser("list", help="banks, exercises and kinds")
