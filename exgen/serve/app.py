@@ -28,6 +28,7 @@ __all__ = ["CHECKS_PER_MINUTE", "PREVIEWS_PER_MINUTE", "build_app"]
 
 CHECKS_PER_MINUTE = 20
 PREVIEWS_PER_MINUTE = 240
+LOGINS_PER_MINUTE = 30
 
 log = logging.getLogger("exgen.serve")
 
@@ -65,7 +66,8 @@ def build_app(course: Course, token: str, *, workers: int = 2, rate_limit: bool 
                  grading=grading or Grading(course.key, workers=workers), sheets=Sheets(),
                  token=token,
                  checks=RateLimiter(CHECKS_PER_MINUTE if rate_limit else 0),
-                 previews=RateLimiter(PREVIEWS_PER_MINUTE if rate_limit else 0))
+                 previews=RateLimiter(PREVIEWS_PER_MINUTE if rate_limit else 0),
+                 logins=RateLimiter(LOGINS_PER_MINUTE if rate_limit else 0))
     static = StaticFiles(directory=Path(__file__).with_name("static"))
 
     @contextlib.asynccontextmanager

@@ -73,6 +73,7 @@ async def dashboard(request: Request) -> Response:
 async def login(request: Request) -> Response:
     fields = await read_form(request)
     srv = server(request)
+    srv.allow_login(request)
     given = fields.get("token", "")[:200].encode("utf-8", "replace")
     if not hmac.compare_digest(srv.token.encode("utf-8"), given):
         return render(request, "login.html", status=401, message="wrong-token", instructor=True)

@@ -41,6 +41,11 @@ class Server:
     token: str                # the instructor's
     checks: RateLimiter       # per student
     previews: RateLimiter     # per student
+    logins: RateLimiter       # per client address (guessing codes or the token)
+
+    def allow_login(self, request: Request) -> None:
+        if not self.logins.allow(request.client.host if request.client else ""):
+            raise Refused(429, "too-many-logins")
 
 
 def server(request: Request) -> Server:

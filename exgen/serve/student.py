@@ -72,6 +72,7 @@ async def login_page(request: Request) -> Response:
 async def login(request: Request) -> Response:
     fields = await read_form(request)
     srv = server(request)
+    srv.allow_login(request)
     student, code = fields.get("student", "").strip(), fields.get("code", "")
     lang = srv.course.lang_or_default(fields.get("lang"))
     entry = srv.course.key.entry(student) if len(student) <= 200 else None

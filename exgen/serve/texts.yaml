@@ -56,3 +56,4 @@ download-grades: {en: Download grades (grades.csv of grader grade), pt: Baixar a
 bad-deadline: {en: 'The deadline must read YYYY-MM-DDTHH:MM.', pt: 'O prazo deve ser escrito AAAA-MM-DDTHH:MM.'}
 bad-cap: {en: 'An attempt cap must be a whole number from 0 to 1000.', pt: 'Um limite de tentativas deve ser um número inteiro de 0 a 1000.'}
 students: {en: '{count} students', pt: '{count} alunos'}
+too-many-logins: {en: 'Too many login attempts from this address: wait a minute and try again.', pt: 'Muitas tentativas de entrada deste endereço: espere um minuto e tente de novo.'}

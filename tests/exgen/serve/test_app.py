@@ -181,8 +181,13 @@ def test_caps_deadline_and_solutions_after_it(course, out):
         assert student.get("/s/s001/solutions").status_code == 403
 
 
-def test_rate_limit_on_checks(course):
+def test_rate_limits_on_checks_and_logins(course):
     with TestClient(build_app(course, TOKEN, workers=1)) as client:
+        tries = [login(client, course, code="AAAAA-AAAAA").status_code for _ in range(30)]
+        assert tries == [401] * 30
+        refused = login(client, course)  # the right code too, for a minute
+        assert refused.status_code == 429 and "Muitas tentativas de entrada" in refused.text
+        client.app.state.server.logins.count = 0
         login(client, course)
         token = api_token(client)
         qid = min(course.key.entry("s001").answers)
