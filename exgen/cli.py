@@ -98,7 +98,7 @@ def build_parser() -> argparse.ArgumentParser:
     srv.add_argument("--host", help="address to listen on (default 127.0.0.1)")
     srv.add_argument("--port", type=int, help="port (default 8000)")
     srv.add_argument("--token", help="the instructor's token (default: the config's, else a new one, printed)")
-    srv.add_argument("--config", metavar="FILE", help="TOML file: token, host, port, workers")
+    srv.add_argument("--config", metavar="FILE", help="TOML file: token, host, port, workers, processes")
     srv.add_argument("--workers", type=int, help="grading worker processes per server process (default 2)")
     srv.add_argument("--processes", type=int, help="server processes on the port, sharing OUT's database (default 1)")
     srv.add_argument("--no-rate-limit", action="store_true", help="no per-student limit on checks (benchmarks)")

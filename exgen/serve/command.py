@@ -22,7 +22,7 @@ __all__ = ["read_config", "serve_command"]
 
 
 def read_config(path) -> dict:
-    """The config file (TOML): ``token``, ``host``, ``port``, ``workers``."""
+    """The config file (TOML): ``token``, ``host``, ``port``, ``workers``, ``processes``."""
     try:
         data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
     except OSError as exc:
