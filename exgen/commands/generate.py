@@ -36,6 +36,7 @@ from exgen.bank import (
     shipped_banks,
     shipped_sets,
 )
+from exgen.model.access import access_secret
 from exgen.model.errors import UserError
 from exgen.sampling import Built, ContextHelpers, Distinctness, DistinctDraws, Draw, build_try, seed_fingerprint
 from exgen.sampling.diversity import AnswerDiversity, answer_fingerprint, tally
@@ -354,6 +355,7 @@ def build_problem_set(
         languages=langs,
         sheets=tuple(sheets),
         course_seed_fingerprint=seed_fingerprint(course_seed),
+        access_secret=access_secret(course_seed),
     )
     return pset, reports
 
