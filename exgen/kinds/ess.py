@@ -2,7 +2,8 @@
 
 The loop: Y = G/(1 + HG) R, Z = H Y, E = R − Z, and R = F R̂ (F = 1 unless the setup gives it).
 Setup: ``G`` (required), optional ``H`` (sensor) and ``F`` (prefilter), ``input`` (step, ramp,
-parabola, or a list of them; the first is "the" input of the questions e_ss, y_ss, e_y_ss).
+parabola, or a list of them: the first is "the" input of the questions e_ss, y_ss, e_y_ss; or
+drawn, ``{by: PARAM, cases: [...]}``, see kit.setup.option).
 
 Questions: the type of H·G, Kp, Kv, Ka, e_ss of E = R − Z (for the input, or for each of the
 three unit inputs), whether the loop is stable and whether e(t) settles, the transfer functions
@@ -33,7 +34,7 @@ from exgen.kinds.context import OracleDisagreement, Reject
 from exgen.kinds.kit.figures import nice_horizon, simulate_power_input
 from exgen.kinds.kit.mistakes import finalize_mistakes, mistake
 from exgen.kinds.kit.notation import fmt, latex_poly, tf_latex, value_tex
-from exgen.kinds.kit.setup import STABLE_NOMINAL, filters_schema, setup_schema, where
+from exgen.kinds.kit.setup import STABLE_NOMINAL, filters_schema, option, option_schema, setup_schema, where
 from exgen.kinds.kit.tables import table_view
 from exgen.kinds.kit.text import Catalogue
 from exgen.model.errors import UserError
@@ -140,10 +141,10 @@ class Ess(Kind):
             "F": {"type": ["string", "number"], "x-variables": ["s"],
                   "x-expected-type": "an expression in s (the prefilter)"},
             "input": {"x-expr": False,
-                      "anyOf": [{"enum": list(INPUT_NAMES)},
+                      "anyOf": [*option_schema(INPUT_NAMES, "")["anyOf"],
                                 {"type": "array", "minItems": 1, "uniqueItems": True,
                                  "items": {"enum": list(INPUT_NAMES)}}],
-                      "x-expected": "step, ramp or parabola, or a list of them"},
+                      "x-expected": "step, ramp or parabola, a list of them, or {by: PARAM, cases: [...]} to draw one"},
         },
     )
     FILTERS_SCHEMA = filters_schema({
@@ -162,7 +163,7 @@ class Ess(Kind):
     def solve(self, ctx) -> Solution:
         setup = ctx.exercise.setup
         filters = ctx.exercise.filters
-        raw_input = setup.get("input", "step")
+        raw_input = option(ctx, "input", "step")
         inputs = [raw_input] if isinstance(raw_input, str) else list(raw_input)
         first = inputs[0]
         G = ctx.expr("G")
