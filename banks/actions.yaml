@@ -8,19 +8,31 @@ description:
 languages: [pt, en]
 
 exercises:
+  # The action drawn (P, PD, PI or PID: i integral, d derivative) on a second-order plant with or
+  # without a pole at s = 0 (u); the type n = 1 - u + i is 0, 1 or 2 about a third each (type 2
+  # is drawn more often: the filter rejects many of its loops) and the order 2 or 3 about half each.
   - id: pi-numeric
     kind: actions
-    title: {pt: Ação PI numa planta de 2ª ordem, en: PI action on a second-order plant}
+    title: {pt: Ação de controle numa planta de 2ª ordem, en: A control action on a second-order plant}
     params:
+      n: {choice: [0, 0, 1, 2, 2, 2]}
+      u: {choice: [0, 1]}
+      i: {choice: [0, 1]}
+      d: {choice: [0, 1]}
+      c: {value: 2 i + d}
       z: {rational: ["0.2", "0.9"], step: 0.1}
       w: {int: [1, 5]}
       kp: {int: [1, 20]}
       ki: {int: [1, 20]}
+      kd: {int: [1, 10]}
+    constraints:
+      - n = 1 - u + i
     setup:
-      controller: PI
-      plant: "1/(s^2 + 2 z w s + w^2)"
+      controller: {by: c, cases: [P, PD, PI, PID]}
+      plant: "1/(s^2 + 2 z w s + u w^2)"
       KP: kp
       KI: ki
+      KD: kd
     filters:
       stable_nominal: true
       max_denominator: 100
@@ -73,7 +85,7 @@ exercises:
 
   - id: pd-numeric
     kind: actions
-    title: {pt: Ação PD numa planta do tipo 1, en: PD action on a type-1 plant}
+    title: {pt: Ação PD numa planta de 2ª ordem, en: PD action on a second-order plant}
     params:
       a: {int: [1, 5]}
       kp: {int: [1, 30]}
@@ -94,10 +106,10 @@ exercises:
       ess_ramp: 1
     statement:
       pt: |
-        A planta de 2ª ordem do tipo 1 $P(s) = {{ plant }}$ é controlada com realimentação unitária por
+        A planta de 2ª ordem $P(s) = {{ plant }}$ é controlada com realimentação unitária por
         uma ação {{ controller_name }}, ${{ controller }}$, com ${{ gains }}$.
       en: |
-        The type-1 second-order plant $P(s) = {{ plant }}$ is controlled in unity feedback by a
+        The second-order plant $P(s) = {{ plant }}$ is controlled in unity feedback by a
         {{ controller_name }} action, ${{ controller }}$, with ${{ gains }}$.
 
   - id: p-numeric
@@ -179,7 +191,7 @@ exercises:
 
   - id: pd-symbolic
     kind: actions
-    title: {pt: PD numa planta do tipo 1 (simbólico), en: PD on a type-1 plant (symbolic)}
+    title: {pt: PD numa planta de 2ª ordem (simbólico), en: PD on a second-order plant (symbolic)}
     params:
       b: {int: [1, 4]}
       a: {int: [1, 6]}
@@ -194,10 +206,10 @@ exercises:
       ess_ramp: 2
     statement:
       pt: |
-        A planta de 2ª ordem do tipo 1 $P(s) = {{ plant }}$ é controlada pela ação
+        A planta de 2ª ordem $P(s) = {{ plant }}$ é controlada pela ação
         {{ controller_name }} ${{ controller }}$ com realimentação unitária. Responda em função de
         $K_P$ e $K_D$.
       en: |
-        The type-1 second-order plant $P(s) = {{ plant }}$ is controlled by the
+        The second-order plant $P(s) = {{ plant }}$ is controlled by the
         {{ controller_name }} action ${{ controller }}$ in unity feedback. Answer in terms of $K_P$
         and $K_D$.

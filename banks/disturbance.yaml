@@ -46,23 +46,32 @@ exercises:
         reference and the disturbances, with ${{ amplitudes }}$: $d_u$ at the plant input, $d_y$ at the
         output and $d_n$ (noise) at the sensor.
 
+  # Examples 1 to 4 with the structure drawn: the action (P, PD, PI or PID: i integral, d
+  # derivative) and a plant with or without a pole at s = 0 (u), so that the rejected disturbances
+  # are none, d_y alone, or d_u and d_y, about a third each.
   - id: example-2-pi
     kind: disturbance
-    title: {pt: Controlador PI e distúrbios, en: PI controller and disturbances}
+    title: {pt: Ação de controle e distúrbios, en: Control action and disturbances}
     params:
+      i: {choice: [0, 0, 1]}
+      d: {choice: [0, 1]}
+      c: {value: 2 i + d}
+      u: {choice: [0, 1]}
       k0: {int: [1, 6]}
       tau: {rational: ["1/2", 5], step: 1/2}
       kp: {int: [1, 12]}
       ki: {int: [1, 12]}
+      kd: {rational: ["1/4", 3], step: 1/4}
       r0: {int: [1, 5]}
       u0: {choice: [-2, -1, 1, 2, 3]}
       y0: {choice: [-1, "1/2", 1, 2]}
       n0: {choice: ["1/10", "1/5", "1/2", "-1/10"]}
     setup:
-      controller: PI
-      plant: "k0/(tau s + 1)"
+      controller: {by: c, cases: [P, PD, PI, PID]}
+      plant: "k0/(s^u (tau s + 1))"
       KP: kp
       KI: ki
+      KD: kd
       r: r0
       du: u0
       dy: y0

@@ -41,18 +41,30 @@ exercises:
         $$G(s) = {{ G }}.$$
         The closed loop is stable. Analyse the steady-state error $e(t) = r(t) - y(t)$ for a {{ inputs }}.
 
-  # The notes' sensor example, G = 5/(s+1), H = (s+1)/(s(s+50)): Kv = 1/10, e_ss = 10, y -> 50, e^_ss = 10 with F = H.
+  # The notes' sensor example, G = 5/(s+1), H = (s+1)/(s(s+50)) (Kv = 1/10, e_ss = 10, y -> 50,
+  # e^_ss = 10 with F = H), with its structure drawn: the type n of H·G (0, 1 or 2, about a third
+  # each), whether the sensor integrates (q) and the plant does (m = n - q), the sensor's DC gain
+  # (c = 1 or H(0) = 1 without an integrator) and the input (step, ramp or parabola).
   - id: ess_sensor_ramp
     kind: ess
-    title: {pt: Dinâmica do sensor e pré-filtro (rampa), en: Sensor dynamics and prefilter (ramp)}
+    title: {pt: Dinâmica do sensor e pré-filtro, en: Sensor dynamics and prefilter}
     params:
+      n: {choice: [0, 0, 1, 2, 2]}
+      q: {choice: [0, 1]}
+      m: {value: n - q}
+      i: {choice: [0, 0, 1, 1, 2]}
       k: {int: [2, 9]}
       a: {int: [1, 4]}
+      z: {int: [1, 6], exclude: [a]}
       b: {choice: [20, 25, 30, 40, 50, 60]}
+      c: {choice: [1, b/a]}
+    constraints:
+      - m >= 0
+      - m <= 1
     setup:
-      G: "k/(s + a)"
-      H: "(s + a)/(s (s + b))"
-      input: ramp
+      G: "k (s + z)^m/(s^m (s + a))"
+      H: "c (s + a)/(s^q (s + b))"
+      input: {by: i, cases: [step, ramp, parabola]}
     questions:
       type: 1
       Kv: 1
@@ -65,11 +77,11 @@ exercises:
       pt: |
         Na malha de controle com realimentação negativa, a planta e o sensor são
         $$G(s) = {{ G }} \ \text{[rad/mA]} \quad \text{e} \quad H(s) = {{ H }} \ \text{[mA/rad]}.$$
-        O sinal medido é $z = H y$ e o erro é $e = r - z$. A referência é uma rampa unitária.
+        O sinal medido é $z = H y$ e o erro é $e = r - z$. A referência é ${{ input_r }}$ ({{ input }}).
       en: |
         In the negative-feedback control loop, the plant and the sensor are
         $$G(s) = {{ G }} \ \text{[rad/mA]} \quad \text{and} \quad H(s) = {{ H }} \ \text{[mA/rad]}.$$
-        The measured signal is $z = H y$ and the error is $e = r - z$. The reference is a unit ramp.
+        The measured signal is $z = H y$ and the error is $e = r - z$. The reference is ${{ input_r }}$ (a {{ input }}).
 
   # A sensor with a DC gain other than 1: z follows a step, y does not.
   - id: ess_sensor_step

@@ -7,14 +7,17 @@ description:
 languages: [pt, en]
 
 exercises:
+  # The notes' plant 1/(s^2 + s), with its gain b and its pole -a drawn (b/(s^2 + a s)).
   - id: notes-plant
     kind: pd
-    title: {pt: PD para a planta 1/(s² + s), en: PD for the plant 1/(s² + s)}
+    title: {pt: "PD para b/(s² + a s), como nas notas", en: "PD for b/(s² + a s), as in the notes"}
     params:
+      b: {int: [1, 4]}
+      a: {int: [1, 3]}
       z: {rational: ["0.4", "0.9"], step: 0.05}
       w: {rational: [2, 12], step: 0.5}
     setup:
-      plant: "1/(s^2 + s)"
+      plant: "b/(s^2 + a s)"
       given: zeta_wn
       zeta: z
       wn: w

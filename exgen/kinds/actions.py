@@ -446,7 +446,7 @@ class Actions(Kind):
                 t_end = max(t_set, min(4 * t_set, 8 * cnum(e).real))
             t_end = nice_horizon(min(max(t_end, 1.0), 100.0))
             mark = None
-            if e not in (sympy.oo, -sympy.oo):
+            if e not in (sympy.oo, -sympy.oo) and e != 0:  # an error to mark (none for type 0 or 2)
                 tt = np.linspace(0.0, t_end, 241)
                 y = simulate(float_coeffs(T.num), d, tt, "ramp")
                 mark = {"t": round(float(tt[-1]), 6), "y0": round(float(y[-1]), 6), "y1": round(float(tt[-1]), 6),

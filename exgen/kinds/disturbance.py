@@ -22,7 +22,12 @@ Setup:
 
 Filter ``stable_nominal: true``: a numeric closed loop must be stable (exactly); with symbols the
 values assume it is (the Routh conditions are shown in the solution). A numeric loop that is not
-stable is always rejected when a steady state is asked.
+stable is always rejected when a steady state is asked, and so is a symbolic loop that no value
+of the symbols stabilises (engine verdict 'never-stable', rejected as ``never_stable``: it has
+no steady state to ask).
+
+The plant may have a pole at s = 0 (``k0/(s (tau s + 1))``): with a P or PD it rejects d_y itself
+and only d_u is attenuated, which the feedback and the worked solution say.
 
 Checked with python-control (``exgen.oracle.oracle_disturbance``): the steady-state gain of
 every input and the rejected disturbances, at sample values of the symbols when there are any,
@@ -89,10 +94,16 @@ class Solution:
     large_gain: Any  # exgen.engine.disturbance.LargeGain, when asked
     names: list  # the free names of the answers
     aliases: dict
+    plant_poles_at_0: int  # poles of the plant at s = 0 (an integrating plant rejects d_y itself)
 
     @property
     def integral(self) -> bool:
         return controllers.has_integrator(self.kind)
+
+    @property
+    def plant_rejects(self) -> bool:
+        """The plant's integrator, not the controller's, rejects d_y (a P or PD on it)."""
+        return not self.integral and self.plant_poles_at_0 > 0
 
 
 def _value(ctx, key: str, variables, default):
@@ -102,6 +113,13 @@ def _value(ctx, key: str, variables, default):
     if v.has(S):
         raise bank_error(ctx, f"setup.{key}", "must not depend on s")
     return v
+
+
+def _poles_at_0(expr) -> int:
+    """The multiplicity of s = 0 as a pole of a rational function of s."""
+    den = sympy.Poly(sympy.fraction(sympy.cancel(sympy.together(expr)))[1], S)
+    coeffs = den.all_coeffs()[::-1]
+    return next(i for i, c in enumerate(coeffs) if c != 0)
 
 
 def _blocks(expr):
@@ -148,6 +166,8 @@ class Disturbance(Kind):
         except UserError as exc:
             raise bank_error(ctx, "setup.plant", exc.message) from None
         if res.stable is False:
+            if res.stability.verdict == "never-stable":  # no steady state for any value of the symbols
+                raise Reject("never_stable", lti.never_stable_why(res.stability)["en"])
             raise Reject("stable_nominal", f"closed loop {res.stability.verdict}")
         if res.stable is None and ctx.exercise.filters.get("stable_nominal") and not res.conditions:
             raise Reject("stable_nominal", "never stable")
@@ -164,7 +184,7 @@ class Disturbance(Kind):
         aliases = {k: v for k, v in dict(gain_aliases("K_P", "K_I", "K_D"), K0="K_0", k0="K_0",
                                          du="d_u", dy="d_y", dn="d_n").items() if v in name_list}
         return Solution(kind=kind, rtol=rtol, plant=plant, K=K, gains=gains, amps=amps, res=res, large_gain=lg,
-                        names=name_list, aliases=aliases)
+                        names=name_list, aliases=aliases, plant_poles_at_0=_poles_at_0(plant))
 
     # ------------------------------------------------------------------ verify
 
@@ -264,9 +284,10 @@ class Disturbance(Kind):
 
         if ctx.asked("y_ss"):
             c = Candidates(t, "y_ss")
-            c.add("y-equals-r", r, text="ask.y_ss.mistakes.y-equals-r." + ("integral" if sol.integral else "proportional"))
+            which = "integral" if sol.integral else "plant" if sol.plant_rejects else "proportional"
+            c.add("y-equals-r", r, text=f"ask.y_ss.mistakes.y-equals-r.{which}")
             if not sol.integral:
-                c.add("large-gain-limit", r - dn)
+                c.add("large-gain-limit", r - dn, text="ask.y_ss.mistakes.large-gain-limit." + which)
                 if kind == "PD":
                     c.add("pd-rejects-du", sympy.expand(g["r"] * (r - dn) + g["dy"] * dy))
                 c.add("reference-only", sympy.expand(g["r"] * r))
@@ -318,8 +339,10 @@ class Disturbance(Kind):
                 else:
                     c.add(f"{kind.lower()}-rejects-{dist}", "yes", text="ask.rejects.mistakes.attenuated",
                           disturbance=words)
-            else:
+            elif sol.integral:
                 c.add("integrator-ignored", "no", kind=kind, disturbance=words)
+            else:
+                c.add("plant-integrator-ignored", "no", disturbance=words)
             label, gain = _LABELS[dist], tex(res.gains[dist])
             solution = t("ask.rejects.solution_yes" if rejected else "ask.rejects.solution_no", label=label, gain=gain)
             yes_no(qid, _yn(rejected), c, t("ask.rejects.prompt", label=label), solution)
@@ -329,10 +352,13 @@ class Disturbance(Kind):
             if expected is None:
                 raise Reject("rejected", f"no option for {sorted(set(res.rejected))}")
             c = Candidates(t, "rejected")
-            if kind == "PD":
+            if sol.plant_rejects:
+                c.add("plant-rejects-du", "du_dy", kind=kind)
+                c.add("plant-integrator-ignored", "none")
+            elif kind == "PD":
                 c.add("pd-rejects-du", "du_dy", text="ask.rejected.mistakes.pd-rejects-du_dy")
                 c.add("pd-rejects-du", "du")
-            if kind == "P":
+            elif kind == "P":
                 c.add("p-rejects", "du_dy")
             if sol.integral:
                 c.add("dn-rejected", "all")
@@ -436,6 +462,8 @@ class Disturbance(Kind):
             rejected = t("explain.rejected.none")
         if sol.integral:
             action = t("explain.rejected.integral")
+        elif sol.plant_rejects:
+            action = t("explain.rejected.plant_integrator")
         else:
             action = t("explain.rejected.attenuated_pd" if sol.kind == "PD" else "explain.rejected.attenuated")
         steps.append(Step(title=t("explain.rejected.title"), body=t("explain.rejected.body", rejected=rejected, action=action),

@@ -137,9 +137,16 @@ ask:
         proportional:
           pt: 'A saída não segue $r$ exatamente: sem integrador, $y_{ss}$ depende dos ganhos e dos distúrbios.'
           en: 'The output does not follow $r$ exactly: without an integrator, $y_{ss}$ depends on the gains and the disturbances.'
+        plant:
+          pt: 'A saída não segue $r$ exatamente: o polo da planta em $s = 0$ rejeita $d_y$, mas $d_u$ entra antes dele e só é atenuado, e $d_n$ entra como a referência.'
+          en: 'The output does not follow $r$ exactly: the plant''s pole at $s = 0$ rejects $d_y$, but $d_u$ enters before it and is only attenuated, and $d_n$ enters like the reference.'
       large-gain-limit:
-        pt: '$r - d_n$ é só o limite para $K_P \to \infty$; com $K_P$ finito, $d_u$ e $d_y$ são apenas atenuados.'
-        en: '$r - d_n$ is only the limit as $K_P \to \infty$; with a finite $K_P$, $d_u$ and $d_y$ are only attenuated.'
+        proportional:
+          pt: '$r - d_n$ é só o limite para $K_P \to \infty$; com $K_P$ finito, $d_u$ e $d_y$ são apenas atenuados.'
+          en: '$r - d_n$ is only the limit as $K_P \to \infty$; with a finite $K_P$, $d_u$ and $d_y$ are only attenuated.'
+        plant:
+          pt: '$r - d_n$ é só o limite para $K_P \to \infty$; com $K_P$ finito, $d_u$ é apenas atenuado (ganho estático $1/K_P$).'
+          en: '$r - d_n$ is only the limit as $K_P \to \infty$; with a finite $K_P$, $d_u$ is only attenuated (static gain $1/K_P$).'
       pd-rejects-du:
         pt: 'O PD não rejeita o distúrbio de carga: em regime $K_D s \to 0$ e o PD age como um P; só um integrador no controlador rejeita $d_u$.'
         en: 'The PD does not reject the load disturbance: in steady state $K_D s \to 0$ and the PD acts as a P; only an integrator in the controller rejects $d_u$.'
@@ -190,6 +197,9 @@ ask:
       integrator-ignored:
         pt: 'Sim: o integrador do {{kind}} faz o ganho estático de {{disturbance}} para $y$ ser nulo, quaisquer que sejam os ganhos (com a malha estável).'
         en: 'Yes: the {{kind}}''s integrator makes the static gain from {{disturbance}} to $y$ zero, whatever the gains (with a stable loop).'
+      plant-integrator-ignored:
+        pt: 'Sim: o polo da planta em $s = 0$ faz o ganho estático $1/(1 + PK)$ de {{disturbance}} para $y$ ser nulo (com a malha estável).'
+        en: 'Yes: the plant''s pole at $s = 0$ makes the static gain $1/(1 + PK)$ from {{disturbance}} to $y$ zero (with a stable loop).'
   rejected:
     prompt:
       pt: 'Quais distúrbios em degrau são rejeitados (não afetam $y_{ss}$)? Escolha uma opção: {{options}}.'
@@ -210,6 +220,12 @@ ask:
       integrator-ignored:
         pt: 'O integrador do {{kind}} rejeita $d_u$ e $d_y$ em degrau, quaisquer que sejam os ganhos.'
         en: 'The {{kind}}''s integrator rejects step $d_u$ and $d_y$, whatever the gains.'
+      plant-rejects-du:
+        pt: 'Só $d_y$ é rejeitado, pelo polo da planta em $s = 0$; $d_u$ entra antes desse integrador e o {{kind}} só o atenua (ganho estático $1/K_P$).'
+        en: 'Only $d_y$ is rejected, by the plant''s pole at $s = 0$; $d_u$ enters before that integrator and the {{kind}} only attenuates it (static gain $1/K_P$).'
+      plant-integrator-ignored:
+        pt: 'O polo da planta em $s = 0$ rejeita $d_y$: o ganho estático $1/(1 + PK)$ de $d_y$ para $y$ é nulo.'
+        en: 'The plant''s pole at $s = 0$ rejects $d_y$: the static gain $1/(1 + PK)$ from $d_y$ to $y$ is zero.'
   large_gain:
     prompt:
       pt: 'Para que valor tende $y_{ss}$ quando $K_P \to \infty$?'
@@ -289,6 +305,9 @@ explain:
     attenuated:
       pt: 'Sem integrador, $d_u$ e $d_y$ são só atenuados (tanto mais quanto maior $K_P$).'
       en: 'Without an integrator, $d_u$ and $d_y$ are only attenuated (the more, the larger $K_P$).'
+    plant_integrator:
+      pt: 'O polo da planta em $s = 0$ anula o ganho estático $1/(1 + PK)$ de $d_y$; $d_u$ entra antes desse integrador e, sem integrador no controlador, é só atenuado (ganho estático $1/K_P$).'
+      en: 'The plant''s pole at $s = 0$ zeroes the static gain $1/(1 + PK)$ of $d_y$; $d_u$ enters before that integrator and, without an integrator in the controller, is only attenuated (static gain $1/K_P$).'
     attenuated_pd:
       pt: 'Sem integrador, $d_u$ e $d_y$ são só atenuados (tanto mais quanto maior $K_P$); o termo derivativo não atua em regime ($K_D s \to 0$).'
       en: 'Without an integrator, $d_u$ and $d_y$ are only attenuated (the more, the larger $K_P$); the derivative term does nothing in steady state ($K_D s \to 0$).'

@@ -24,8 +24,10 @@ drawn = kept("actions")
 
 def test_bank_covers_every_controller(drawn):
     b = bank.load_bank(BANK)
-    controllers = {ex.spec.setup["controller"] for ex in b.exercises}
-    assert controllers == {"P", "PI", "PD", "PID"}
+    written = {ex.spec.setup["controller"] for ex in b.exercises if isinstance(ex.spec.setup["controller"], str)}
+    assert written == {"P", "PI", "PD", "PID"}
+    drawn_option = b.exercise("pi-numeric").spec.setup["controller"]  # the set's exercise draws it
+    assert drawn_option == {"by": "c", "cases": ["P", "PD", "PI", "PID"]}
     symbolic = [ex.id for ex in b.exercises if "KP" not in ex.spec.setup]
     assert symbolic, "a symbolic variant (as in the notes)"
     assert set(drawn) == {ex.id for ex in b.exercises}
@@ -45,21 +47,41 @@ def test_numeric_variants_have_ramp_and_pole_zero_figures(drawn):
             kinds = {f.name: f for f in v.figures}
             assert "pz" in kinds and "ramp" in kinds
             ramp = kinds["ramp"]
-            assert ramp.data["mark"]["y1"] > ramp.data["mark"]["y0"]  # y lags the ramp by e_ss > 0
+            e = by_id(v)["ess_ramp"]["expected"]
+            if e in ("0", "oo"):  # type 2 follows the ramp, type 0 falls behind without bound
+                assert "mark" not in ramp.data
+            else:
+                assert ramp.data["mark"]["y1"] > ramp.data["mark"]["y0"]  # y lags the ramp by e_ss > 0
             assert all(isinstance(x, float) for x in ramp.data["series"][0]["y"])
 
 
 def test_numeric_loops_are_stable_and_types_are_right(drawn):
-    want_type = {"pi-numeric": 1, "pid-numeric": 1, "pd-numeric": 1, "pi-symbolic": 1, "pid-symbolic": 1,
-                 "pd-symbolic": 1}
-    want_order = {"pi-numeric": 3, "pid-numeric": 3, "pd-numeric": 2, "p-numeric": 2, "pi-symbolic": 3,
+    want_type = {"pid-numeric": 1, "pd-numeric": 1, "pi-symbolic": 1, "pid-symbolic": 1, "pd-symbolic": 1}
+    want_order = {"pid-numeric": 3, "pd-numeric": 2, "p-numeric": 2, "pi-symbolic": 3,
                   "pid-symbolic": 3, "pd-symbolic": 2}
     for exercise, variants in drawn.items():
         for v in variants:
             a = by_id(v)
+            if exercise == "pi-numeric":
+                # the structure drawn: the plant's pole at 0 (u = 0) and the controller's integrator (i)
+                i, u = int(v.params["i"]), int(v.params["u"])
+                want_type[exercise], want_order[exercise] = 1 - u + i, 2 + i
+                name = ["proportional (P)", "proportional-derivative (PD)", "proportional-integral (PI)",
+                        "proportional-integral-derivative (PID)"][int(v.params["c"])]
+                assert f"{name} action" in v.statement["en"]
             if exercise in want_type:
                 assert a["type"]["expected"] == str(want_type[exercise])
             assert a["order"]["expected"] == str(want_order[exercise])
+
+
+def test_the_set_exercise_spreads_its_structure(drawn):
+    # no single type or order for the class: each is under 60 % of the kept samples
+    from collections import Counter
+
+    variants = drawn["pi-numeric"]
+    for qid, outcomes in (("type", 3), ("order", 2)):
+        counts = Counter(by_id(v)[qid]["expected"] for v in variants)
+        assert len(counts) == outcomes and max(counts.values()) <= 0.6 * len(variants), (qid, counts)
 
 
 # ---------------------------------------------------------------------------- the notes, as fixed cases

@@ -22,8 +22,11 @@ drawn = kept("disturbance")
 
 def test_bank_has_the_four_notes_examples(drawn):
     b = bank.load_bank(BANK)
-    examples = {ex.spec.setup["controller"] for ex in b.exercises if ex.id.startswith("example-")}
-    assert examples == {"P", "PI", "PD", "PID"}
+    examples = {ex.spec.setup["controller"] for ex in b.exercises
+                if ex.id.startswith("example-") and ex.id != "example-2-pi"}
+    assert examples == {"P", "PD", "PID"}
+    # the set's exercise draws the controller (and whether the plant integrates)
+    assert b.exercise("example-2-pi").spec.setup["controller"] == {"by": "c", "cases": ["P", "PD", "PI", "PID"]}
     for ex in b.exercises:
         if ex.id.startswith("example-"):
             assert ex.spec.filters.get("stable_nominal") is True
@@ -38,9 +41,15 @@ def test_exercise_over_many_seeds(drawn, exercise):
 
 
 def test_integral_action_rejects_load_and_output_steps(drawn):
-    for exercise, rejected in (("example-1-p", "none"), ("example-2-pi", "du_dy"), ("example-3-pd", "none"),
-                               ("example-4-pid", "du_dy"), ("pi-symbolic-gains", "du_dy")):
+    for exercise, fixed in (("example-1-p", "none"), ("example-2-pi", None), ("example-3-pd", "none"),
+                            ("example-4-pid", "du_dy"), ("pi-symbolic-gains", "du_dy")):
         for v in drawn[exercise]:
+            rejected = fixed
+            if fixed is None:
+                # the controller's integrator (i) rejects d_u and d_y; without it the plant's own
+                # pole at s = 0 (u) rejects d_y only: Y/D_y = 1/(1 + PK) -> 0, Y/D_u -> 1/K_P
+                i, u = int(v.params["i"]), int(v.params["u"])
+                rejected = "du_dy" if i else "dy" if u else "none"
             a = by_id(v)
             if "rejected" in a:
                 assert a["rejected"]["expected"] == rejected
@@ -60,8 +69,15 @@ def test_pd_said_to_reject_the_load_step_is_a_known_mistake(drawn):
         assert grader.evaluate(a["rejected"], "nenhum", lang="pt").correct
 
 
+def test_the_set_exercise_spreads_which_disturbances_are_rejected(drawn):
+    from collections import Counter
+
+    counts = Counter(by_id(v)["rejected"]["expected"] for v in drawn["example-2-pi"])
+    assert set(counts) == {"none", "dy", "du_dy"} and max(counts.values()) <= 0.5 * sum(counts.values()), counts
+
+
 def test_figures_show_the_disturbances_one_after_the_other(drawn):
-    v = drawn["example-2-pi"][0]
+    v = next(v for v in drawn["example-2-pi"] if v.params["i"] == "1")
     fig = next(f for f in v.figures if f.name == "disturbances")
     y = fig.data["series"][0]["y"]
     r = fig.data["series"][1]["y"][0]
@@ -141,6 +157,36 @@ def test_numeric_p_example(tmp_path):
     assert grader.evaluate(a["y_ss"], "1,2222", lang="pt").correct
     assert grader.evaluate(a["y_ss"], "1").note == "mistake:y-equals-r"
     assert a["rejected"]["expected"] == "none"
+
+
+def test_p_on_an_integrating_plant_rejects_the_output_step_only(tmp_path):
+    # P = 2/(s (s + 1)), K = 4: Y/D_y = s(s + 1)/(s^2 + s + 8) -> 0, Y/D_u = 2/(s^2 + s + 8) -> 1/4,
+    # Y/R = 8/(s^2 + s + 8) -> 1: y_ss = r - d_n + d_u/4 = 1 - 0 + 1/4
+    v = one_variant(tmp_path, exercise_yaml("disturbance", '{controller: P, plant: "2/(s (s + 1))", KP: 4, r: 1, du: 1, dy: 1, dn: 0}',
+                                            "{y_ss: 1, rejected: 1, rejects_dy: 1}", filters="{stable_nominal: true}"))
+    a = by_id(v)
+    assert a["y_ss"]["expected"] == "5/4"
+    assert a["rejected"]["expected"] == "dy" and a["rejects_dy"]["expected"] == "yes"
+    verdict = grader.evaluate(a["rejected"], "du_dy")
+    assert verdict.note == "mistake:plant-rejects-du" and "only attenuates" in verdict.feedback
+    assert grader.evaluate(a["rejected"], "none").note == "mistake:plant-integrator-ignored"
+    assert grader.evaluate(a["rejects_dy"], "no").note == "mistake:plant-integrator-ignored"
+    step = next(s for s in v.steps if s.title["en"] == "Rejected disturbances")
+    assert "plant's pole at $s = 0$" in step.body["en"]
+
+
+def test_a_loop_no_gain_stabilises_has_no_steady_state(tmp_path):
+    import numpy as np
+
+    from exgen.sampling import Unsatisfiable
+
+    # P on 4/((s - 2)(s + 2)(s + 5)): s^3 + 5 s^2 - 4 s - 20 + 4 K_P keeps its s coefficient -4, and
+    # numerically some root is right of the axis for every K_P of a wide grid
+    for kp in [x / 4 for x in range(-200, 201)]:
+        assert max(r.real for r in np.roots([1, 5, -4, -20 + 4 * kp])) > 0
+    with pytest.raises(Unsatisfiable, match="never_stable"):
+        one_variant(tmp_path, exercise_yaml("disturbance", '{controller: P, plant: "4/((s - 2)(s + 2)(s + 5))"}',
+                                            "{y_ss: 1}"))
 
 
 def test_unstable_numeric_loop_is_rejected(tmp_path):

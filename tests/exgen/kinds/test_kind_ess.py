@@ -55,7 +55,7 @@ def test_bank_covers_what_the_issue_asks(ess_bank):
     assert asked >= {"type", "Kp", "Kv", "Ka", "e_ss", "e_ss_step", "e_ss_ramp", "e_ss_parabola", "y_ss",
                      "e_y_ss", "e_y_ss_H", "y_ss_H", "prefilter", "stable", "steady_state", "E_R", "Y_R"}
     notes = ess_bank.exercise("ess_sensor_ramp").spec.setup
-    assert (notes["G"], notes["H"], notes["input"]) == ("k/(s + a)", "(s + a)/(s (s + b))", "ramp")
+    assert notes["input"] == {"by": "i", "cases": ["step", "ramp", "parabola"]}  # the input is drawn
 
 
 @pytest.mark.parametrize("exercise_id", exercise_ids("ess"))
@@ -121,10 +121,13 @@ def test_same_draw_same_variant(ess_bank):
 
 # ------------------------------------------------------------------------------ the notes' sensor example
 
+# G = 5/(s+1), H = (s+1)/(s(s+50)), unit ramp: type n = 1 from the sensor (q = 1, m = 0), input 1
+NOTES = dict(n=1, q=1, m=0, i=1, k=5, a=1, z=2, b=50, c=1)
+
 
 def test_notes_sensor_example(ess_bank):
     # G = 5/(s+1), H = (s+1)/(s(s+50)), unit ramp
-    v = build_with(ess_bank, "ess_sensor_ramp", k=5, a=1, b=50)
+    v = build_with(ess_bank, "ess_sensor_ramp", **NOTES)
     assert answer(v, "type")["expected"] == "1"
     assert grade(v, "type", "0").note == "mistake:type-of-G"
     assert answer(v, "Kv")["expected"] == "1/10"
@@ -153,6 +156,50 @@ def test_notes_sensor_example(ess_bank):
     y = fig.data["series"][1]["y"]
     r = fig.data["series"][0]["y"]
     assert abs((r[-1] - y[-1]) - 10) < 0.5  # the simulation has converged near the exact value
+
+
+def _limit(coefficient, exponent):
+    """lim c s^k as s -> 0 (c > 0): c for k = 0, 0 for k > 0, oo for k < 0."""
+    return coefficient if exponent == 0 else 0 if exponent > 0 else sympy.oo
+
+
+def _hand_ess(n, q, m, i, k, a, z, b, c):
+    """e_ss and y_ss (F = 1) of ess_sensor_ramp derived by hand. After the sensor's zero cancels
+    the plant's pole, HG = c k (s + z)^m/(s^n (s + b)) ~ L0/s^n and G ~ G0/s^m near s = 0, so for
+    R = 1/s^p (p = i + 1): s E = s^(1-p)/(1 + HG) ~ s^(n+1-p)/L0 (n >= 1; 1/(1 + L0) s^(1-p) for
+    n = 0) and s Y = s^(1-p) G/(1 + HG) ~ (G0/L0) s^(q+1-p) (n >= 1; G0/(1 + L0) s^(1-p) for n = 0)."""
+    L0 = sympy.Rational(c * k * z**m, b)
+    G0 = sympy.Rational(k * z**m, a)
+    p = i + 1
+    if n == 0:
+        return _limit(1 / (1 + L0), 1 - p), _limit(G0 / (1 + L0), 1 - p)
+    return _limit(1 / L0, n + 1 - p), _limit(G0 / L0, q + 1 - p)
+
+
+@pytest.mark.parametrize("n, q, i", [(0, 0, 0), (1, 1, 0), (1, 0, 1), (2, 1, 1), (2, 1, 2), (1, 1, 1), (2, 0, 0)])
+def test_the_drawn_structure_against_hand_derived_limits(ess_bank, n, q, i):
+    params = dict(n=n, q=q, m=n - q, i=i, k=3, a=2, z=4, b=20, c=1)
+    v = build_with(ess_bank, "ess_sensor_ramp", **params)
+    e, y = _hand_ess(**params)
+    assert answer(v, "type")["expected"] == str(n)
+    assert answer(v, "e_ss")["expected"] == str(e)
+    assert answer(v, "y_ss")["expected"] == str(y)
+    assert answer(v, "e_y_ss_H")["expected"] == str(e)  # F = H: the error of y is that of z
+    word = ["a unit step", "a unit ramp", "a unit parabola"][i]
+    assert v.statement["en"].rstrip().endswith(f"({word}).")
+
+
+def test_a_drawn_option_names_a_parameter_in_range(tmp_path):
+    text = exercise_yaml("ess", '{G: "1/(s + 1)", input: {by: j, cases: [step, ramp]}}', "{e_ss: 1}",
+                         params="{j: {int: [0, 2]}}")
+    ex = one_exercise(tmp_path, text)
+    ctx = BuildContext(exercise=ex.spec, params={"j": sympy.Integer(2)}, languages=LANGS, helpers=ContextHelpers(ex))
+    with pytest.raises(UserError, match="picks no case"):
+        kind.compose(ctx)
+    with pytest.raises(UserError, match="not a parameter"):
+        one_variant(tmp_path, text.replace("by: j", "by: x"))
+    ctx = BuildContext(exercise=ex.spec, params={"j": sympy.Integer(0)}, languages=LANGS, helpers=ContextHelpers(ex))
+    assert answer(kind.compose(ctx), "e_ss")["expected"] == "1/2"  # step: 1/(1 + 1)
 
 
 def test_error_formulas_and_their_confusions(ess_bank):
@@ -222,7 +269,7 @@ def test_an_oracle_disagreement_raises_and_stops_generation(ess_bank, monkeypatc
 
     monkeypatch.setattr(oracle, "oracle_ess", off)
     with pytest.raises(OracleDisagreement, match="Kv"):
-        build_with(ess_bank, "ess_sensor_ramp", k=5, a=1, b=50)
+        build_with(ess_bank, "ess_sensor_ramp", **NOTES)
     BUILDS.clear()
     with pytest.raises(GenerationError, match="oracle disagrees"):
         draw_variant(ess_bank.exercise("ess_sensor_ramp"), course_seed="o", set_id="s", student_id="x")
