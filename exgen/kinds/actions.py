@@ -16,6 +16,10 @@ Setup:
 
 Filter ``stable_nominal: true``: a numeric closed loop must be stable (decided exactly); with
 symbolic gains or plant the values assume the loop is stable (the Routh conditions are shown).
+A symbolic loop that no value of the symbols stabilises (engine verdict 'never-stable') has no
+steady state: a draw that asks one is rejected (``never_stable``), otherwise the worked solution
+says the loop is not stable for any value. A ramp or step error that is infinite with a sign
+that depends on the symbols has no single key: the draw is rejected (``sign_depends``).
 
 Every variant is checked with python-control (``exgen.oracle``): closed-loop poles or
 characteristic polynomial, zeros, system type, K_v and the steady-state errors (at sample values
@@ -100,8 +104,11 @@ def _gain(ctx, key: str):
     return v
 
 
-def _numeric_sample(symbols, kind, b, a1, a0, kp, ki, kd):
-    """Values of the symbols at which the loop is stable (exact test), for the numeric check."""
+def _numeric_sample(symbols, kind, b, a1, a0, kp, ki, kd, stable=True):
+    """Values of the symbols at which the loop is stable (exact test), for the numeric check;
+    with ``stable`` false (a loop no value stabilises) the first sample."""
+    if not stable:
+        return {x: _SAMPLES[0].get(x, Rational(3, 2)) for x in symbols}
     for sample in _SAMPLES:
         sub = {x: sample.get(x, Rational(3, 2)) for x in symbols}
         vals = [sympy.sympify(v).xreplace(sub) for v in (b, a1, a0, kp, ki, kd)]
@@ -170,6 +177,8 @@ class Actions(Kind):
         st = lti.stability(delta)
         if st.stable is False:
             if ctx.exercise.filters.get("stable_nominal") or ctx.asked("ess_ramp") or ctx.asked("ess_step"):
+                if st.verdict == "never-stable":  # no steady state to ask, for any value of the symbols
+                    raise Reject("never_stable", lti.never_stable_why(st)["en"])
                 raise Reject("stable_nominal", f"closed loop {st.verdict}")
         added = knum_poly.degree()
         zeros_exact = None
@@ -179,8 +188,12 @@ class Actions(Kind):
                 raise Reject("zeros", "zeros of K(s) not found exactly")
         ramp = lti.ess(G, input="ramp") if ctx.asked("ess_ramp") else None
         step = lti.ess(G, input="step") if ctx.asked("ess_step") else None
-        if (ctx.asked("ess_ramp") and ramp.e_ss is None) or (ctx.asked("ess_step") and step.e_ss is None):
-            raise Reject("stable_nominal", "no steady state")
+        for res in (ramp, step):
+            if res is not None and res.e_ss is None:
+                reason = res.reasons.get("e_ss")
+                if reason is not None and reason.code == "sign-depends":  # +oo or -oo: no single key
+                    raise Reject("sign_depends", reason.en)
+                raise Reject("stable_nominal", "no steady state")
 
         available = dict.fromkeys(self.QUESTIONS)
         if symbolic and kind == "PID":
@@ -205,7 +218,7 @@ class Actions(Kind):
         params = (sol.pc.b, sol.pc.a1, sol.pc.a0, sol.kp, sol.ki, sol.kd)
         symbols = sorted(set().union(*(sympy.sympify(x).free_symbols for x in params)), key=lambda x: x.name)
         if symbols:
-            sub = _numeric_sample(symbols, sol.kind, *params)
+            sub = _numeric_sample(symbols, sol.kind, *params, stable=sol.stability.verdict != "never-stable")
             if sub is None:  # pragma: no cover - the samples make the notes' loops stable
                 raise OracleDisagreement("no stable sample of the symbolic loop to check numerically")
         else:
@@ -243,6 +256,8 @@ class Actions(Kind):
             raise OracleDisagreement("python-control finds the loop ill-posed")
         if o["type"] != sol.type:
             raise OracleDisagreement(f"system type: exact {sol.type}, python-control {o['type']}")
+        if sol.stability.verdict == "never-stable" and o["verdict"] == "stable":
+            raise OracleDisagreement(f"the loop is stable at {sub}, exact: stable for no value")
         if o["verdict"] == "stable":
             ex = sol.ramp if (not symbols and sol.ramp is not None) else lti.ess(Gn, input="ramp")
             if not _same_value(ex.Kv, o["Kv"]) or not _same_value(ex.e_ss, o["e_ss"]) or not _same_value(ex.Kp, o["Kp"]):
@@ -472,6 +487,9 @@ class Actions(Kind):
         steps.append(Step(title=t("explain.closed_loop.title"),
                           body=t("explain.closed_loop.body", T=tex(display(sol.T)), delta=tex(sol.delta.as_expr()),
                                  order=sol.order)))
+        if sol.stability.verdict == "never-stable":
+            steps.append(Step(title=t("explain.never_stable.title"),
+                              body=t("explain.never_stable.body", why=lti.never_stable_why(sol.stability))))
         added = sol.added
         plural = "s" if added > 1 else ""
         if added == 0:

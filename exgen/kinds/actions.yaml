@@ -230,6 +230,13 @@ ask:
         pt: 'Ao degrau, $e_{ss} = 1/(1 + K_p)$, não $1/K_p$.'
         en: 'For a step, $e_{ss} = 1/(1 + K_p)$, not $1/K_p$.'
 explain:
+  never_stable:
+    title:
+      pt: 'Estabilidade'
+      en: 'Stability'
+    body:
+      pt: 'A malha fechada não é estável para nenhum valor dos parâmetros: {{why}}. Não há regime permanente (nem erro estacionário).'
+      en: 'The closed loop is not stable for any value of the parameters: {{why}}. There is no steady state (and no steady-state error).'
   forward:
     title:
       pt: 'Ramo direto'

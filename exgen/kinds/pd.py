@@ -21,7 +21,8 @@ Setup (``given`` says what the statement gives):
   values come from overshoot and a time, which students compute with a calculator).
 
 Filters: ``zeta_range: [lo, hi]`` (inclusive), ``positive_gains`` (default true: K_P > 0 and
-K_D > 0). The closed loop must be stable (always checked).
+K_D > 0; with ``false`` a design that needs a negative gain is kept, and its worked solution
+says so with the engine's warning). The closed loop must be stable (always checked).
 
 Every variant is checked with python-control (``exgen.oracle``): closed-loop poles and zero,
 zeta and wn read off the poles, T at a test point, and the step-response specs by simulation.
@@ -107,6 +108,7 @@ class Solution:
     mp_frac: sympy.Expr | None  # overshoot as a fraction, peak and settling time (when used)
     tp: sympy.Expr | None
     ts: sympy.Expr | None
+    warnings: tuple = ()  # the design's Reasons worth a student's attention (a negative gain)
 
     @property
     def symbolic(self) -> bool:
@@ -270,6 +272,7 @@ class PD(Kind):
             mp_frac=design.overshoot(zeta) if any_spec else None,
             tp=design.peak_time(zeta, wn) if any_spec else None,
             ts=design.settling_time(zeta, wn) if any_spec else None,
+            warnings=tuple(w for w in getattr(d, "warnings", ()) if w.code == "negative-gain"),
         )
 
     # ------------------------------------------------------------------ verify
@@ -501,6 +504,9 @@ class PD(Kind):
         else:
             steps.append(Step(title=t("explain.matching.title"),
                               body=t("explain.matching.body", kp=approx(sol.kp), kd=approx(sol.kd))))
+        for warning in sol.warnings:
+            steps.append(Step(title=t("explain.negative_gain.title"),
+                              body=t("explain.negative_gain.body", why={"pt": warning.pt, "en": warning.en})))
         if sol.zero is not None:
             steps.append(Step(title=t("explain.zero.title"), body=t("explain.zero.body", zero=approx(sol.zero))))
         steps.append(Step(title=t("explain.decomposition.title"),

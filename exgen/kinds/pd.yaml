@@ -329,6 +329,13 @@ explain:
         Comparing $s^2 + (a_1 + bK_D)s + (a_0 + bK_P)$ with $s^2 + 2\zeta\omega_n s + \omega_n^2$:
 
         $$\omega_n = \sqrt{a_0 + bK_P} = {{wn}}, \qquad \zeta = \frac{a_1 + bK_D}{2\omega_n} = {{zeta}}$$
+  negative_gain:
+    title:
+      pt: 'Um ganho negativo'
+      en: 'A negative gain'
+    body:
+      pt: '{{why}}. Os polos ficam onde se pediu, mas o controlador realimenta com o sinal trocado nessa ação: a planta já tem mais amortecimento (ou rigidez) do que a especificação pede.'
+      en: '{{why}}. The poles are where they were asked, but the controller feeds that action back with the opposite sign: the plant already has more damping (or stiffness) than the specification asks for.'
   matching:
     title:
       pt: 'Igualando os coeficientes'

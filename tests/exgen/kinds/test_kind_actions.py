@@ -168,6 +168,49 @@ def test_unstable_numeric_loop_is_rejected(tmp_path):
                                             "{order: 1}", filters="{stable_nominal: true}"))
 
 
+def _max_real_part(coeffs) -> float:
+    import numpy as np
+
+    return max(r.real for r in np.roots([float(c) for c in coeffs]))
+
+
+def test_a_loop_no_gain_stabilises_has_no_steady_state(tmp_path):
+    from exgen.sampling import Unsatisfiable
+
+    # PI on 1/s^2: s^3 + K_P s + K_I has no s^2 term; numerically, for every K_P, K_I on a grid of
+    # both signs, some root is on or right of the axis
+    grid = [x / 2 for x in range(-12, 13) if x]
+    assert all(_max_real_part([1, 0, kp, ki]) >= -1e-9 for kp in grid for ki in grid)
+    with pytest.raises(Unsatisfiable, match="never_stable"):
+        _symbolic(tmp_path, "PI", "1/s^2", "{ess_ramp: 1}")
+    v = _symbolic(tmp_path, "PI", "1/s^2", "{closed_loop: 1, order: 1}")
+    step = next(s for s in v.steps if s.title["en"] == "Stability")
+    assert "not stable for any value" in step.body["en"] and "s^2" in step.body["en"]
+    assert not any(s.title["en"].startswith("Steady-state error") for s in v.steps)
+
+
+def test_an_infinite_ramp_error_takes_its_sign_from_the_stable_gains(tmp_path):
+    # P on 1/(s^2 + 3 s - 2): Delta = s^2 + 3 s + K_P - 2, stable iff K_P > 2 (numeric roots agree);
+    # s E(s) = (s^2 + 3 s - 2)/(s (Delta)) ~ -2/((K_P - 2) s): the error runs to -oo on every stable gain
+    assert all(_max_real_part([1, 3, kp - 2]) < 0 for kp in (2.01, 3, 10, 1000))
+    assert all(_max_real_part([1, 3, kp - 2]) >= 0 for kp in (-5, 0, 1.99))
+    a = by_id(_symbolic(tmp_path, "P", "1/(s^2 + 3 s - 2)", "{ess_ramp: 1}"))
+    assert a["ess_ramp"]["expected"] == "-oo"
+
+
+def test_an_infinite_ramp_error_of_either_sign_is_no_key(tmp_path):
+    from exgen.sampling import Unsatisfiable
+
+    # P on 1/(s^2 + 2 zeta omega_n s + omega_n - 1): s E ~ (omega_n - 1)/((omega_n - 1 + K_P) s); on
+    # stable loops (zeta omega_n > 0, omega_n - 1 + K_P > 0) its sign is that of omega_n - 1, which
+    # can be either (zeta = 1, K_P = 5: omega_n = 2 gives +, omega_n = 1/2 gives -)
+    for wn, sign in ((2.0, 1), (0.5, -1)):
+        assert _max_real_part([1, 2 * wn, wn - 1 + 5]) < 0
+        assert (wn - 1) / (wn - 1 + 5) * sign > 0
+    with pytest.raises(Unsatisfiable, match="sign_depends"):
+        _symbolic(tmp_path, "P", "1/(s^2 + 2 zeta omega_n s + omega_n - 1)", "{ess_ramp: 1}")
+
+
 def test_p_on_a_type0_plant_cannot_follow_a_ramp(tmp_path):
     v = one_variant(tmp_path, exercise_yaml("actions", '{controller: P, plant: "2/(s^2 + 3 s + 2)", KP: 4}',
                                             "{ess_ramp: 1, ess_step: 1}"))

@@ -123,6 +123,30 @@ def test_notes_numeric_design(tmp_path):
     assert grader.evaluate(a["settling_time"], "1").note == "mistake:ts-4-over-wn"
 
 
+def test_a_spec_that_needs_a_negative_gain_gets_it_with_a_warning(tmp_path):
+    import numpy as np
+
+    from exgen.sampling import Unsatisfiable
+
+    # 1/(s^2 + 5 s) for zeta = 1/2, wn = 2: K_P = wn^2 = 4, K_D = 2 zeta wn - 5 = -3 (by hand); the
+    # closed loop s^2 + (5 + K_D) s + K_P = s^2 + 2 s + 4 has the poles asked (numpy)
+    poles = np.roots([1, 5 - 3, 4])
+    assert np.allclose(sorted(poles.imag), [-np.sqrt(3), np.sqrt(3)]) and np.allclose(poles.real, -1)
+    text = exercise_yaml("pd", '{plant: "1/(s^2 + 5 s)", given: zeta_wn, zeta: "1/2", wn: 2}', "{gains: 2, poles: 1}",
+                         filters="{positive_gains: false}")
+    v = one_variant(tmp_path, text)
+    a = by_id(v)
+    assert a["gains"]["expected"] == {"K_P": "4", "K_D": "-3"}
+    assert grader.evaluate(a["poles"], "-1 + sqrt(3) j, -1 - sqrt(3) j").correct
+    step = next(s for s in v.steps if s.title["en"] == "A negative gain")
+    assert "K_D = -3 < 0" in step.body["en"] and "K_D = -3 < 0" in step.body["pt"]
+    # a design with positive gains has no such step; the default filter rejects negative ones
+    v = one_variant(tmp_path, text.replace("5 s", "s"))
+    assert not any(s.title["en"] == "A negative gain" for s in v.steps)
+    with pytest.raises(Unsatisfiable, match="positive_gains"):
+        one_variant(tmp_path, text.replace("{positive_gains: false}", "{positive_gains: true}"))
+
+
 def test_gains_given_on_the_notes_plant(tmp_path):
     v = one_variant(tmp_path, exercise_yaml("pd", '{plant: "1/(s^2 + s)", given: gains, KP: 9, KD: 2}',
                                             "{zeta: 1, wn: 1, zero: 1}"))
