@@ -34,7 +34,14 @@ from exgen.kinds.context import OracleDisagreement, Reject
 from exgen.kinds.kit.figures import nice_horizon, simulate_power_input
 from exgen.kinds.kit.mistakes import finalize_mistakes, mistake
 from exgen.kinds.kit.notation import fmt, latex_poly, tf_latex, value_tex
-from exgen.kinds.kit.setup import STABLE_NOMINAL, filters_schema, option, option_schema, setup_schema, where
+from exgen.kinds.kit.setup import (
+    STABLE_NOMINAL,
+    filters_schema,
+    option,
+    option_schema,
+    setup_schema,
+    where,
+)
 from exgen.kinds.kit.tables import table_view
 from exgen.kinds.kit.text import Catalogue
 from exgen.model.errors import UserError

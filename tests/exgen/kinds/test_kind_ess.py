@@ -122,7 +122,7 @@ def test_same_draw_same_variant(ess_bank):
 # ------------------------------------------------------------------------------ the notes' sensor example
 
 # G = 5/(s+1), H = (s+1)/(s(s+50)), unit ramp: type n = 1 from the sensor (q = 1, m = 0), input 1
-NOTES = dict(n=1, q=1, m=0, i=1, k=5, a=1, z=2, b=50, c=1)
+NOTES = {"n": 1, "q": 1, "m": 0, "i": 1, "k": 5, "a": 1, "z": 2, "b": 50, "c": 1}
 
 
 def test_notes_sensor_example(ess_bank):
@@ -178,7 +178,7 @@ def _hand_ess(n, q, m, i, k, a, z, b, c):
 
 @pytest.mark.parametrize("n, q, i", [(0, 0, 0), (1, 1, 0), (1, 0, 1), (2, 1, 1), (2, 1, 2), (1, 1, 1), (2, 0, 0)])
 def test_the_drawn_structure_against_hand_derived_limits(ess_bank, n, q, i):
-    params = dict(n=n, q=q, m=n - q, i=i, k=3, a=2, z=4, b=20, c=1)
+    params = {"n": n, "q": q, "m": n - q, "i": i, "k": 3, "a": 2, "z": 4, "b": 20, "c": 1}
     v = build_with(ess_bank, "ess_sensor_ramp", **params)
     e, y = _hand_ess(**params)
     assert answer(v, "type")["expected"] == str(n)
