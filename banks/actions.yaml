@@ -70,9 +70,9 @@ exercises:
       stable_nominal: true
     questions:
       closed_loop: 1
-      order: 1
-      type: 1
-      zero_count: 1
+      order: {points: 1, same_for_all: true}
+      type: {points: 1, same_for_all: true}
+      zero_count: {points: 1, same_for_all: true}
       zeros: 1
       ess_ramp: 1
     statement:
@@ -100,8 +100,8 @@ exercises:
     questions:
       forward: 1
       closed_loop: 1
-      order: 1
-      type: 1
+      order: {points: 1, same_for_all: true}
+      type: {points: 1, same_for_all: true}
       zeros: 1
       ess_ramp: 1
     statement:
@@ -127,7 +127,7 @@ exercises:
       stable_nominal: true
     questions:
       closed_loop: 1
-      order: 1
+      order: {points: 1, same_for_all: true}
       type: 1
       ess_step: 1
       ess_ramp: 1
@@ -150,9 +150,9 @@ exercises:
     questions:
       forward: 1
       closed_loop: 1
-      order: 1
-      type: 1
-      zeros: 1
+      order: {points: 1, same_for_all: true}
+      type: {points: 1, same_for_all: true}
+      zeros: {points: 1, same_for_all: true}
       ess_ramp: 2
     statement:
       pt: |
@@ -175,9 +175,9 @@ exercises:
     questions:
       closed_loop: 2
       characteristic: 1
-      order: 1
-      type: 1
-      zero_count: 1
+      order: {points: 1, same_for_all: true}
+      type: {points: 1, same_for_all: true}
+      zero_count: {points: 1, same_for_all: true}
       ess_ramp: 2
     statement:
       pt: |
@@ -201,8 +201,8 @@ exercises:
     questions:
       forward: 1
       closed_loop: 1
-      order: 1
-      type: 1
+      order: {points: 1, same_for_all: true}
+      type: {points: 1, same_for_all: true}
       ess_ramp: 2
     statement:
       pt: |

@@ -31,9 +31,9 @@ exercises:
       stable_nominal: true
     questions:
       y_ss: 2
-      rejects_du: 1
-      rejects_dy: 1
-      rejects_dn: 1
+      rejects_du: {points: 1, same_for_all: true}
+      rejects_dy: {points: 1, same_for_all: true}
+      rejects_dn: {points: 1, same_for_all: true}
     statement:
       pt: |
         Na malha da figura das notas, a planta $P(s) = {{ plant }}$ é controlada por um controlador
@@ -117,8 +117,8 @@ exercises:
       stable_nominal: true
     questions:
       y_ss: 2
-      rejects_du: 1
-      rejected: 1
+      rejects_du: {points: 1, same_for_all: true}
+      rejected: {points: 1, same_for_all: true}
     statement:
       pt: |
         A planta $P(s) = {{ plant }}$ é controlada por um controlador {{ controller_name }},
@@ -157,7 +157,7 @@ exercises:
     questions:
       characteristic: 1
       y_ss: 2
-      rejects_dn: 1
+      rejects_dn: {points: 1, same_for_all: true}
       rejected: 1
     statement:
       pt: |

@@ -97,12 +97,12 @@ exercises:
       H: "h c/(s + c)"
       input: step
     questions:
-      type: 1
-      e_ss: 1
+      type: {points: 1, same_for_all: true}
+      e_ss: {points: 1, same_for_all: true}
       y_ss: 1
       e_y_ss: 1
       prefilter: 1
-      y_ss_H: 1
+      y_ss_H: {points: 1, same_for_all: true}
     statement:
       pt: |
         Uma planta $G(s) = {{ G }}$ é controlada com realimentação por um sensor $H(s) = {{ H }}$.
@@ -128,7 +128,7 @@ exercises:
     filters:
       finite_error: true
     questions:
-      type: 1
+      type: {points: 1, same_for_all: true}
       Kv: 1
       e_ss: 1
       E_R: 1
@@ -157,7 +157,7 @@ exercises:
     questions:
       stable: 1
       steady_state: 1
-      type: 1
+      type: {points: 1, same_for_all: true}
       Kv: 1
     statement:
       pt: |
