@@ -8,16 +8,24 @@ description:
 languages: [pt, en]
 
 exercises:
-  # The example of the notes, K(s+1)/(s(s-1)(s+6)) -> K > 15/2, as a randomized family.
+  # The example of the notes, K(s+1)/(s(s-1)(s+6)) -> K > 15/2, as a randomized family of two
+  # structures: an unstable pole (s - b), stable for K above K* = bc(c-b)/(c-b-a) (c > a + b), or
+  # a stable pole (s + b) with the zero left of both poles, stable for 0 < K < K* = bc(b+c)/(a-b-c)
+  # (a > b + c). u = 0 or 1 picks the structure; x is the margin c - a - b or a - b - c.
   - id: routh_loop
     kind: routh
-    title: {pt: Faixa de estabilidade de uma malha com polo instável, en: Stability range of a loop with an unstable pole}
+    title: {pt: Faixa de estabilidade de uma malha com ganho ajustável, en: Stability range of a loop with an adjustable gain}
     params:
-      a: {int: [1, 4]}
-      b: {int: [1, 4]}
-      c: {int: [a + b + 1, 12]}
+      u: {choice: [0, 1]}
+      b: {int: [1, 6]}
+      x: {int: [1, 10]}
+      z0: {int: [1, 6]}
+      p0: {int: [1, 8]}
+      a: {value: "(1 - u) z0 + u (b + p0 + x)"}
+      c: {value: "(1 - u) (z0 + b + x) + u p0"}
+      sigma: {value: "2 u - 1"}
     setup:
-      G: "(s + a)/(s (s - b) (s + c))"
+      G: "(s + a)/(s (s + sigma b) (s + c))"
     filters:
       critical_gain: true
       nonempty_range: true
@@ -143,21 +151,28 @@ exercises:
         $$ {{ equation }}. $$
         For which values of $K$ is the closed loop stable? Mind isolated points.
 
-  # Special case I: a zero first element (epsilon), s^4 + a s^3 + b s^2 + ab s + c.
+  # A quartic s^4 + a s^3 + b s^2 + a (b - g) s + C of one of five structures. z = 0 (g = 0):
+  # special case I (a zero first element in row s^2, epsilon), 2 RHP roots for C > 0, 1 for C < 0.
+  # z = 1 (g = d > 0), with h = g (b - g): C = h is special case II, (s^2 + b - g)(s^2 + a s + g),
+  # marginally stable; C = h - g is stable; C = h + e has 2 RHP roots, no special case.
   - id: routh_case_I
     kind: routh
-    title: {pt: Caso especial I (zero na primeira coluna), en: Special case I (a zero in the first column)}
+    title: {pt: Tabela de Routh de um polinômio de quarto grau, en: The Routh table of a quartic}
     params:
       a: {int: [1, 4]}
-      b: {int: [1, 5]}
-      c: {int: [-6, 6], exclude: [0]}
+      d: {int: [1, 3]}
+      b: {int: [d + 2, d + 7]}
+      e: {int: [1, 6]}
+      c0: {int: [-6, 6], exclude: [0]}
+      z: {choice: [0, 1, 1]}
+      g: {value: "z d"}
+      h: {value: "g (b - g)"}
+      w: {choice: [h, h - g, h + e]}
+      C: {value: "(1 - z) c0 + z w"}
     setup:
-      poly: "s^4 + a s^3 + b s^2 + a b s + c"
-    filters:
-      special_case: I
+      poly: "s^4 + a s^3 + b s^2 + a (b - g) s + C"
     questions:
       rhp: 1
-      jw: 1
       verdict: 1
       special_case: 1
       table: 2
@@ -171,17 +186,25 @@ exercises:
         $$ {{ equation }}. $$
         Build the Routh table and analyse the stability.
 
-  # Special case I of the notes: (s - a)^2 (s + 2a) = s^3 - 3a^2 s + 2a^3, and its relatives s^3 + b s + c.
+  # Special case I of the notes: (s - a)^2 (s + 2a) = s^3 - 3a^2 s + 2a^3, and its relatives
+  # s^3 + b s + c (z = 0); or (z = 1) s^3 + q s^2 + b s + c with c = qb (special case II,
+  # (s + q)(s^2 + b)), c = qb - e (stable when positive) or c = qb + e (2 RHP roots).
   - id: routh_case_I_cubic
     kind: routh
-    title: {pt: Caso especial I em um polinômio cúbico, en: Special case I in a cubic}
+    title: {pt: Critério de Routh-Hurwitz em um polinômio cúbico, en: The Routh-Hurwitz criterion for a cubic}
     params:
-      b: {int: [-6, 6]}
-      c: {int: [-8, 8], exclude: [0]}
+      z: {choice: [0, 1]}
+      b0: {int: [-6, 6]}
+      b1: {int: [1, 9]}
+      c0: {int: [-8, 8], exclude: [0]}
+      q: {int: [1, 4]}
+      e: {int: [1, 6]}
+      b: {value: "(1 - z) b0 + z b1"}
+      w: {choice: [q b, q b - e, q b + e]}
+      c: {value: "(1 - z) c0 + z w"}
+      m: {value: "z q"}
     setup:
-      poly: "s^3 + b s + c"
-    filters:
-      special_case: I
+      poly: "s^3 + m s^2 + b s + c"
     questions:
       rhp: 1
       jw: 1
@@ -193,43 +216,52 @@ exercises:
       en: |
         Apply the Routh-Hurwitz criterion to the polynomial $${{ equation }}.$$
 
-  # Special case II with a one-element row of zeros: (s + a)(s^2 + b), the notes' s^3 + 2s^2 + s + 2.
+  # A cubic (s + v)(c s^2 + m s + b), v = ±a, of one of six structures: m = 0 is special case II
+  # (a one-element row of zeros, the notes' s^3 + 2s^2 + s + 2), marginally stable for v > 0 and
+  # unstable for v < 0; m = -cv zeroes the s^2 coefficient: special case I (epsilon), 2 RHP roots
+  # (v > 0) or 1 (v < 0); m = q > 0: no special case, stable for v > 0, 1 RHP root for v < 0.
   - id: routh_zero_row
     kind: routh
-    title: {pt: Caso especial II (linha de zeros), en: Special case II (a row of zeros)}
+    title: {pt: Estabilidade de um polinômio de terceiro grau, en: Stability of a third-degree polynomial}
     params:
       a: {int: [1, 8]}
-      b: {int: [1, 12]}
+      b: {int: [1, 15]}
+      c: {int: [1, 3]}
+      q: {int: [1, 6]}
+      v: {choice: [a, a, -a]}
+      m: {choice: [q, q, 0, 0, 0, -c v, -c v]}
     setup:
-      poly: "(s + a) (s^2 + b)"
-    filters:
-      special_case: II
+      poly: "(s + v) (c s^2 + m s + b)"
     questions:
       rhp: 1
       jw: 1
-      verdict: 2
+      verdict: 1
       special_case: 1
-      table: 1
+      table: 2
     statement:
       pt: |
         Considere o polinômio característico $${{ equation }}.$$
-        Monte a tabela de Routh e classifique o sistema.
+        Monte a tabela de Routh (tratando um caso especial, se ocorrer) e classifique o sistema.
       en: |
         Consider the characteristic polynomial $${{ equation }}.$$
-        Build the Routh table and classify the system.
+        Build the Routh table (handling a special case, if one occurs) and classify the system.
 
-  # Special case II of the notes: s^5 + 2s^4 + 24s^3 + 48s^2 - 25s - 50 = (s + 2)(s^2 + 25)(s^2 - 1).
+  # Special case II of the notes: s^5 + 2s^4 + 24s^3 + 48s^2 - 25s - 50 = (s + 2)(s^2 + 25)(s^2 - 1),
+  # and its relatives (s + v)(s^2 + w)(s^2 + y) with the signs drawn: a pair on the imaginary axis
+  # for each positive w, y (repeated when w = y: unstable), symmetric real roots for each negative
+  # one, the real root v on either side.
   - id: routh_zero_row_unstable
     kind: routh
-    title: {pt: Linha de zeros com raízes reais simétricas, en: A row of zeros with symmetric real roots}
+    title: {pt: Contagem de raízes com o polinômio auxiliar, en: Counting roots with the auxiliary polynomial}
     params:
       a: {int: [1, 5]}
       b: {choice: [1, 4, 9, 16, 25, 2, 3]}
       c: {choice: [1, 4, 9, 2]}
-    constraints:
-      - b != c
+      v: {choice: [a, a, a, a, -a]}
+      w: {choice: [b, b, b, b, -b]}
+      y: {choice: [c, c, -c]}
     setup:
-      poly: "(s + a) (s^2 + b) (s^2 - c)"
+      poly: "(s + v) (s^2 + w) (s^2 + y)"
       table_compare: signs
     filters:
       special_case: II
@@ -247,17 +279,19 @@ exercises:
         For the polynomial $${{ equation }},$$
         build the Routh table (use the auxiliary polynomial where needed) and count the roots in each region of the $s$-plane.
 
-  # Completing a regular table.
+  # Completing a regular table: (s^2 + m s + p)(s^2 + n s + r), stable for n = q > 0, two roots in
+  # the right half plane for n = -q.
   - id: routh_table
     kind: routh
     title: {pt: Completar a tabela de Routh, en: Completing a Routh table}
     params:
-      a: {int: [1, 6]}
-      b: {int: [1, 9]}
-      c: {int: [-4, 9]}
-      d: {int: [1, 8]}
+      m: {int: [1, 5]}
+      p: {int: [1, 9]}
+      q: {int: [1, 5]}
+      r: {int: [1, 9]}
+      n: {choice: [q, -q]}
     setup:
-      poly: "s^4 + a s^3 + b s^2 + c s + d"
+      poly: "(s^2 + m s + p) (s^2 + n s + r)"
     filters:
       special_case: none
       max_denominator: 12

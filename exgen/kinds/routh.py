@@ -10,9 +10,12 @@ Two setups:
   imaginary axis, in the left half plane; stable / marginally stable / unstable; which special
   case occurs (none, I: a zero first element, II: a row of zeros); the Routh table (with epsilon).
 
-Exact values come from `exgen.engine.stability` / `exgen.engine.routh`; every variant is checked by the numeric
-oracles of `exgen.oracle` (root counts, the stability set over sampled gains, the roots at the
-critical gain, the table in K against numeric root counts at sample gains). Known wrong answers
+Exact values come from `exgen.engine.stability` / `exgen.engine.routh`; the range is the exact set
+(a gain where the leading coefficient vanishes is decided on its own and explained in a step).
+Every variant is checked by the numeric oracles of `exgen.oracle` (root counts, the special case
+against the roots symmetric about the origin and the first event of a plain Routh array, the
+stability set over sampled gains, the roots at the critical gain, the table in K against numeric
+root counts at sample gains). Known wrong answers
 (only-positive-coefficients, an isolated excluded point ignored, the condition of one row only,
 "stable" for a row of zeros, axis roots counted as RHP roots, the epsilon row ignored, ...) are
 listed with feedback in Portuguese and English (routh.yaml); each is kept only if the grader
@@ -21,10 +24,11 @@ tells it apart from the right answer and from the mistakes before it.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, ClassVar
 
 import sympy
 from sympy import I, Poly, Symbol, oo
@@ -47,7 +51,13 @@ from exgen.kinds.kit.notation import (
     simple,
 )
 from exgen.kinds.kit.setup import filters_schema, where
-from exgen.kinds.kit.tables import blank_table, entry, table_expected, table_solution, table_view
+from exgen.kinds.kit.tables import (
+    blank_table,
+    entry,
+    table_expected,
+    table_solution,
+    table_view,
+)
 from exgen.kinds.kit.text import Catalogue
 from exgen.model.errors import UserError
 from exgen.model.variant import OracleCheck, Step
@@ -268,7 +278,7 @@ def _table_in_K_check(res, poly):
         if coeffs is None or coeffs[0] == 0:
             continue
         signs = [1 if v > 0 else -1 for v in vals]
-        changes = sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+        changes = sum(1 for a, b in itertools.pairwise(signs) if a != b)
         try:
             nc = count_roots_numeric(coeffs)
         except OracleInconclusive:
@@ -291,7 +301,7 @@ def _loop_latex(g, h) -> str:
 
 
 def _changes(signs) -> int:
-    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+    return sum(1 for a, b in itertools.pairwise(signs) if a != b)
 
 
 def _naive_epsilon_signs(tab):
@@ -313,6 +323,36 @@ def _naive_epsilon_signs(tab):
     return out
 
 
+def _special_case_check(sol: PolynomialSolution) -> OracleCheck:
+    """Independent check of the special case: a row of zeros (II) comes with nonzero roots
+    symmetric about the origin (numeric roots) and none without it; the first event of the plain
+    Routh array, recomputed in exact Fractions by the oracle, is the engine's first one."""
+    from exgen.oracle import routh_first_event, symmetric_roots_numeric
+
+    coeffs = sol.P.all_coeffs()
+    symmetric = symmetric_roots_numeric(coeffs)
+    first = routh_first_event(coeffs)
+    engine_first = (None if not sol.table.special_cases
+                    else "I" if isinstance(sol.table.special_cases[0], CaseI) else "II")
+    if first != engine_first or symmetric != (sol.case in ("II", "both")):
+        raise OracleDisagreement(f"special case {sol.case} (first {engine_first}) but the oracle finds first "
+                                 f"{first}, {'' if symmetric else 'no '}roots symmetric about the origin")
+    return OracleCheck("special-case", f"first event of the Routh array: {first or 'none'}; roots symmetric "
+                       f"about the origin: {'yes' if symmetric else 'no'} (numeric roots)")
+
+
+def _times_s_plus_a(t, sol: PolynomialSolution) -> list:
+    """The other way of the notes for a zero first element: multiply p(s) by (s + a), a root in the
+    left half plane, so that the table is regular; its sign changes count the same RHP roots.
+    The first a = 1, 2, 3 that gives a regular table, or nothing when none does."""
+    for a in (1, 2, 3):
+        other = routh_table(Poly(sympy.expand((S + a) * sol.poly), S), S)
+        if not other.special_cases and not other.origin_multiplicity:
+            first = ",\\ ".join(latex(e) for e in other.first_column)
+            return [t("explain.table.times_s_plus_a", a=a, first=first, changes=other.sign_changes)]
+    return []
+
+
 def _case(special_cases) -> str:
     """Which special case a table meets: none, I, II or both."""
     has1 = any(isinstance(c, CaseI) for c in special_cases)
@@ -323,7 +363,7 @@ def _case(special_cases) -> str:
 class Routh(Kind):
     NAME = "routh"
     TEXTS = Catalogue.beside(__file__)
-    SETUP_SCHEMA = {
+    SETUP_SCHEMA: ClassVar[dict] = {
         "type": "object",
         "properties": {
             "G": {"type": ["string", "number"], "x-variables": ["s"],
@@ -446,7 +486,7 @@ class Routh(Kind):
         Kstar = omega = aux = None
         if crit is not None:
             Kstar = simple(crit.K)
-            omega = simple([w for w in crit.omegas if _float(w) > 0][0])
+            omega = simple(next(w for w in crit.omegas if _float(w) > 0))
             aux = _aux_at(tab, Kstar)
         return GainSolution(poly=poly, g=g, h=h, zeros=zeros_expr, kterm=kterm, res=res,
                             positive=res.positive_coefficients(), crit=crit,
@@ -491,7 +531,8 @@ class Routh(Kind):
             if (nc.rhp, nc.jw, nc.lhp, nc.jw_simple) != (counts.rhp, counts.jw, counts.lhp, counts.jw_simple):
                 raise OracleDisagreement(f"Routh counts {counts} but numeric roots give rhp={nc.rhp}, jw={nc.jw}, "
                                          f"lhp={nc.lhp}, simple={nc.jw_simple}")
-            return [OracleCheck("roots", f"numeric roots: {nc.rhp} in the RHP, {nc.jw} on the axis, {nc.lhp} in the LHP")]
+            return [OracleCheck("roots", f"numeric roots: {nc.rhp} in the RHP, {nc.jw} on the axis, {nc.lhp} in the LHP"),
+                    _special_case_check(sol)]
 
         from exgen.oracle import check_stability_set
 
@@ -585,6 +626,7 @@ class Routh(Kind):
             m["expected"] = fmt_set(candidate)
             ms.append(m)
 
+        add(res.generic_set, mistake("degree-drop", None, t("ask.range.mistakes.degree-drop")))
         add(res.ignoring_isolated(), mistake("isolated-point", None, t("ask.range.mistakes.isolated-point")))
         add(sol.positive,
             mistake("positive-coefficients", None, t("ask.range.mistakes.positive-coefficients")))
@@ -686,7 +728,7 @@ class Routh(Kind):
 
     def tables(self, ctx, sol) -> tuple:
         if ctx.asked("table"):
-            return (blank_table(ctx.languages, sol.table),)
+            return (blank_table(ctx.languages, sol.table, coefficients=not ctx.asked("char_poly")),)
         return ()
 
     # ------------------------------------------------------------------ explain
@@ -735,8 +777,9 @@ class Routh(Kind):
         else:
             body = t("explain.conditions.body_none", first=first)
         steps.append(Step(title=t("explain.conditions.title"), body=body))
+        steps += self._degree_drop_steps(t, sol)
         excluded = [c for c in res.critical
-                    if c.boundary and any(sp.lo == c.K for sp in spans) and any(sp.hi == c.K for sp in spans)]
+                    if c.boundary and not c.in_set and any(sp.lo == c.K for sp in spans) and any(sp.hi == c.K for sp in spans)]
         if spans:
             extra = ""
             if excluded:
@@ -759,6 +802,20 @@ class Routh(Kind):
                               body=t("explain.picture.body", K=latex(_sample_gain(spans))), figure="pz"))
         return steps
 
+    @staticmethod
+    def _degree_drop_steps(t, sol: GainSolution) -> list:
+        """One step per gain at which the leading coefficient vanishes: the table in K divides by
+        that coefficient, so the point is decided on its own (the polynomial of lower degree)."""
+        steps = []
+        lead_power = Poly(sol.poly, S).degree()
+        for d in sol.res.degree_drops:
+            k = latex(simple(d.K))
+            what = "constant" if d.degree == 0 else "stable" if d.stable else "unstable"
+            body = t("explain.degree_drop.body", K=k, n=lead_power, m=d.degree, poly=latex_poly(sympy.expand(d.poly)),
+                     verdict=t(f"explain.degree_drop.{what}", K=k))
+            steps.append(Step(title=t("explain.degree_drop.title"), body=body))
+        return steps
+
     def _explain_polynomial(self, ctx, sol: PolynomialSolution) -> list:
         t = self.texts(ctx)
         tab, counts = sol.table, sol.counts
@@ -777,6 +834,7 @@ class Routh(Kind):
         for c in tab.special_cases:
             if isinstance(c, CaseI):
                 notes.append(t("explain.table.case_I", power=c.power))
+                notes += _times_s_plus_a(t, sol)
             elif isinstance(c, CaseII):
                 roots = ""
                 if c.roots:

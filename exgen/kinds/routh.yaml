@@ -109,6 +109,9 @@ ask:
       pt: 'Para que valores de $K$ a malha fechada é estável? (Responda com um intervalo, uma desigualdade ou uma união.)'
       en: 'For which values of $K$ is the closed loop stable? (Answer with an interval, an inequality or a union.)'
     mistakes:
+      degree-drop:
+        pt: 'Onde o coeficiente dominante se anula o grau do polinômio cai: decida esse valor de K à parte (as raízes do polinômio de grau menor); aqui ele pertence ao conjunto.'
+        en: 'Where the leading coefficient vanishes the degree of the polynomial drops: decide that value of K on its own (the roots of the lower-degree polynomial); here it belongs to the set.'
       isolated-point:
         pt: 'Há um valor isolado de K em que uma entrada da primeira coluna se anula (raízes sobre o eixo imaginário): ele deve ser excluído.'
         en: 'At an isolated value of K an entry of the first column vanishes (roots on the imaginary axis): it must be excluded.'
@@ -194,7 +197,7 @@ ask:
     solutions:
       none:
         pt: 'Nenhum: a tabela é regular.'
-        en: 'None: the table is regular.'
+        en: 'No special case: the table is regular.'
       I:
         pt: 'Caso especial I: um zero na primeira coluna, trocado por $\varepsilon$.'
         en: 'Special case I: a zero in the first column, replaced by $\varepsilon$.'
@@ -248,6 +251,22 @@ explain:
     body_none:
       pt: 'Primeira coluna: ${{first}}$. Para que não haja troca de sinal, todas devem ser positivas: não há condição em $K$.'
       en: 'First column: ${{first}}$. For no sign change, all must be positive: there is no condition on $K$.'
+  degree_drop:
+    title:
+      pt: 'Queda de grau'
+      en: 'A degree drop'
+    body:
+      pt: 'Em $K = {{K}}$ o coeficiente de $s^{{{n}}}$ se anula e o grau cai para {{m}}: $$p(s) = {{poly}}.$$ A tabela em $K$ divide por esse coeficiente e não vale ali; decide-se o ponto à parte. {{verdict}}'
+      en: 'At $K = {{K}}$ the coefficient of $s^{{{n}}}$ vanishes and the degree drops to {{m}}: $$p(s) = {{poly}}.$$ The table in $K$ divides by that coefficient and does not hold there; the point is decided on its own. {{verdict}}'
+    stable:
+      pt: 'Pela tabela de Routh desse polinômio, todas as suas raízes estão no semiplano esquerdo aberto: $K = {{K}}$ pertence ao conjunto.'
+      en: 'By the Routh table of that polynomial every root of it is in the open left half plane: $K = {{K}}$ belongs to the set.'
+    constant:
+      pt: 'Uma constante não nula não tem raízes (nenhuma fora do semiplano esquerdo aberto): $K = {{K}}$ pertence ao conjunto.'
+      en: 'A nonzero constant has no roots (none outside the open left half plane): $K = {{K}}$ belongs to the set.'
+    unstable:
+      pt: 'Nem todas as raízes desse polinômio estão no semiplano esquerdo aberto: $K = {{K}}$ fica fora do conjunto.'
+      en: 'Not every root of that polynomial is in the open left half plane: $K = {{K}}$ is not in the set.'
   range:
     title:
       pt: 'Conclusão'
@@ -301,6 +320,9 @@ explain:
     case_I:
       pt: 'Na linha $s^{{{power}}}$ o primeiro elemento é zero (o resto não): caso especial I, troca-se o zero por $\varepsilon > 0$ pequeno e os sinais são os limites $\varepsilon \to 0^+$.'
       en: 'In row $s^{{{power}}}$ the first element is zero (the rest is not): special case I, the zero becomes a small $\varepsilon > 0$ and the signs are the limits $\varepsilon \to 0^+$.'
+    times_s_plus_a:
+      pt: 'Outra saída: multiplicar $p(s)$ por $(s + {{a}})$, que só acrescenta uma raiz no semiplano esquerdo; a tabela de $(s + {{a}})\,p(s)$ é regular, com primeira coluna ${{first}}$ e {{changes}} troca(s) de sinal, o mesmo número de raízes no semiplano direito.'
+      en: 'Another way: multiply $p(s)$ by $(s + {{a}})$, which only adds a root in the left half plane; the table of $(s + {{a}})\,p(s)$ is regular, with first column ${{first}}$ and {{changes}} sign change(s), the same number of roots in the right half plane.'
     case_II:
       pt: 'A linha $s^{{{power}}}$ é toda nula{{limit}}: caso especial II. O polinômio auxiliar da linha de cima é $A(s) = {{A}}$; os coeficientes de sua derivada, $A''(s) = {{dA}}$, substituem a linha de zeros. As raízes de $A(s)$ são raízes do polinômio, simétricas em relação à origem: ${{roots}}$.'
       en: 'Row $s^{{{power}}}$ is entirely zero{{limit}}: special case II. The auxiliary polynomial of the row above is $A(s) = {{A}}$; the coefficients of its derivative, $A''(s) = {{dA}}$, replace the row of zeros. The roots of $A(s)$ are roots of the polynomial, symmetric about the origin: ${{roots}}$.'

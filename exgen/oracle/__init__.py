@@ -6,7 +6,8 @@ another way -- floating-point polynomial roots (numpy; mpmath where precision ma
 python-control (feedback, dcgain, simulation) -- so that an error in the exact engine
 cannot hide behind the same error in its check.
 
-- ``roots``: root counts of a polynomial (RHP, axis, LHP);
+- ``roots``: root counts of a polynomial (RHP, axis, LHP), roots symmetric about the origin,
+  the first special case of a plain Routh array;
 - ``ranges``: the stable set of a gain K and its axis crossings;
 - ``loops``: closed loops, steady-state errors, PD/PID and disturbances (python-control);
 - ``specs``: second-order step-response specifications, simulated.
@@ -21,8 +22,19 @@ from .loops import (
     python_control,
     simulate_final_value,
 )
-from .ranges import StabilityCheck, axis_frequencies_numeric, check_crossings, check_stability_set
-from .roots import NumericCounts, OracleInconclusive, count_roots_numeric
+from .ranges import (
+    StabilityCheck,
+    axis_frequencies_numeric,
+    check_crossings,
+    check_stability_set,
+)
+from .roots import (
+    NumericCounts,
+    OracleInconclusive,
+    count_roots_numeric,
+    routh_first_event,
+    symmetric_roots_numeric,
+)
 from .specs import desired_poles, oracle_step_specs, step_specs_batch
 
 __all__ = [
@@ -41,6 +53,8 @@ __all__ = [
     "oracle_pid",
     "oracle_step_specs",
     "python_control",
+    "routh_first_event",
     "simulate_final_value",
     "step_specs_batch",
+    "symmetric_roots_numeric",
 ]

@@ -213,3 +213,41 @@ def count_roots_numeric(coeffs, *, dps: int = 150) -> NumericCounts:
     if rhp + jw + lhp != n:
         raise OracleInconclusive("root count mismatch")
     return NumericCounts(rhp=rhp, jw=jw, lhp=lhp, jw_simple=simple, method="mpmath")
+
+
+def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:
+    """Whether the polynomial with exact rational `coeffs` (highest power first) has two nonzero
+    roots z and -z (a pair ±jω on the axis, ±σ on the real axis or a quadruple ±σ ± jω): what a
+    row of zeros in the Routh table (special case II) announces. Roots at s = 0 are left out, as
+    the table leaves them out. From the roots at `dps` digits: a root z pairs with -z when they
+    are closer than 1e-12 · max(1, |z|) (a double root keeps about dps/2 digits)."""
+    fr = strip_leading_zeros([as_fraction(c) for c in coeffs])
+    while len(fr) > 1 and fr[-1] == 0:
+        fr = fr[:-1]
+    if len(fr) < 3:
+        return False
+    with mp.workdps(dps):
+        roots = mp_roots([mp.mpf(c.numerator) / c.denominator for c in fr], dps)
+        tol = mp.mpf(10) ** -12
+        return any(abs(z + y) <= tol * max(1, abs(z)) for i, z in enumerate(roots) for y in roots[i + 1:])
+
+
+def routh_first_event(coeffs) -> str | None:
+    """The first special case the plain Routh array of the polynomial meets, recomputed here in
+    exact Fraction arithmetic (roots at s = 0 removed first, as the course notes do): "I" when a
+    row's first element is zero and the row is not, "II" when a whole row is zero, None when the
+    table is regular."""
+    fr = strip_leading_zeros([as_fraction(c) for c in coeffs])
+    while len(fr) > 1 and fr[-1] == 0:
+        fr = fr[:-1]
+    n = len(fr) - 1
+    width = n // 2 + 1
+    top = fr[0::2] + [Fraction(0)] * (width - len(fr[0::2]))
+    bot = fr[1::2] + [Fraction(0)] * (width - len(fr[1::2]))
+    for _ in range(n):
+        if all(x == 0 for x in bot):
+            return "II"
+        if bot[0] == 0:
+            return "I"
+        top, bot = bot, [(bot[0] * top[j + 1] - top[0] * bot[j + 1]) / bot[0] for j in range(width - 1)] + [Fraction(0)]
+    return None

@@ -199,6 +199,9 @@ def latex_set(spans, lang: str = "en") -> str:
     sep = r";\ " if lang == "pt" else ", "
     parts = []
     for sp in spans:
+        if sp.lo == sp.hi:  # an isolated point of the set (a degree drop)
+            parts.append(rf"\left\{{{value_tex(sp.lo)}\right\}}")
+            continue
         left = "[" if sp.lo_closed else "("
         right = "]" if sp.hi_closed else ")"
         parts.append(rf"\left{left}{value_tex(sp.lo)}{sep}{value_tex(sp.hi)}\right{right}")

@@ -42,11 +42,12 @@ def table_view(languages, tab, caption: dict | None = None) -> Table:
     return Table(rows=tuple(rows), caption=caption)
 
 
-def blank_table(languages, tab) -> Table:
-    """The table to complete: the two coefficient rows, the other rows blank."""
+def blank_table(languages, tab, *, coefficients: bool = True) -> Table:
+    """The table to complete: the two coefficient rows (only with `coefficients`: they give the
+    characteristic polynomial away where that is asked), the other rows blank."""
     rows = []
     for i, r in enumerate(tab.rows):
-        cells = r.computed if i < 2 else ("",) * len(r.entries)
+        cells = r.computed if i < 2 and coefficients else ("",) * len(r.entries)
         rows.append(TableRow(row_label(r.power), tuple(latex(c) if c != "" else "" for c in cells)))
     return Table(rows=tuple(rows), caption=TEXTS.text("to_complete", languages))
 
