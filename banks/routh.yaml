@@ -259,7 +259,7 @@ exercises:
       c: {choice: [1, 4, 9, 2]}
       v: {choice: [a, a, a, a, -a]}
       w: {choice: [b, b, b, b, -b]}
-      y: {choice: [c, c, -c]}
+      y: {choice: [c, c, c, -c]}
     setup:
       poly: "(s + v) (s^2 + w) (s^2 + y)"
       table_compare: signs
@@ -289,7 +289,7 @@ exercises:
       p: {int: [1, 9]}
       q: {int: [1, 5]}
       r: {int: [1, 9]}
-      n: {choice: [q, -q]}
+      n: {choice: [q, q, -q]}
     setup:
       poly: "(s^2 + m s + p) (s^2 + n s + r)"
     filters:

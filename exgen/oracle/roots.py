@@ -215,15 +215,21 @@ def count_roots_numeric(coeffs, *, dps: int = 150) -> NumericCounts:
     return NumericCounts(rhp=rhp, jw=jw, lhp=lhp, jw_simple=simple, method="mpmath")
 
 
+def _without_origin_roots(coeffs) -> list[Fraction]:
+    """The coefficients as Fractions, leading zeros and the roots at s = 0 (trailing zeros) removed."""
+    fr = strip_leading_zeros([as_fraction(c) for c in coeffs])
+    while len(fr) > 1 and fr[-1] == 0:
+        fr = fr[:-1]
+    return fr
+
+
 def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:
     """Whether the polynomial with exact rational `coeffs` (highest power first) has two nonzero
     roots z and -z (a pair ±jω on the axis, ±σ on the real axis or a quadruple ±σ ± jω): what a
     row of zeros in the Routh table (special case II) announces. Roots at s = 0 are left out, as
     the table leaves them out. From the roots at `dps` digits: a root z pairs with -z when they
     are closer than 1e-12 · max(1, |z|) (a double root keeps about dps/2 digits)."""
-    fr = strip_leading_zeros([as_fraction(c) for c in coeffs])
-    while len(fr) > 1 and fr[-1] == 0:
-        fr = fr[:-1]
+    fr = _without_origin_roots(coeffs)
     if len(fr) < 3:
         return False
     with mp.workdps(dps):
@@ -237,9 +243,7 @@ def routh_first_event(coeffs) -> str | None:
     exact Fraction arithmetic (roots at s = 0 removed first, as the course notes do): "I" when a
     row's first element is zero and the row is not, "II" when a whole row is zero, None when the
     table is regular."""
-    fr = strip_leading_zeros([as_fraction(c) for c in coeffs])
-    while len(fr) > 1 and fr[-1] == 0:
-        fr = fr[:-1]
+    fr = _without_origin_roots(coeffs)
     n = len(fr) - 1
     width = n // 2 + 1
     top = fr[0::2] + [Fraction(0)] * (width - len(fr[0::2]))
