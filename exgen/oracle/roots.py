@@ -227,10 +227,17 @@ def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:
     """Whether the polynomial with exact rational `coeffs` (highest power first) has two nonzero
     roots z and -z (a pair ±jω on the axis, ±σ on the real axis or a quadruple ±σ ± jω): what a
     row of zeros in the Routh table (special case II) announces. Roots at s = 0 are left out, as
-    the table leaves them out. From the roots at `dps` digits: a root z pairs with -z when they
-    are closer than 1e-12 · max(1, |z|) (a double root keeps about dps/2 digits)."""
+    the table leaves them out. Screened with float64 roots, decided with the roots at `dps`
+    digits: a root z pairs with -z when they are closer than 1e-12 · max(1, |z|) (a double root
+    keeps about dps/2 digits)."""
     fr = _without_origin_roots(coeffs)
     if len(fr) < 3:
+        return False
+    # float64 roots screen (a root of multiplicity m is off by about 1e-16^(1/m)): no two of them
+    # nearly opposite means no symmetric pair; otherwise the precise roots decide
+    scale = max(abs(c) for c in fr)
+    rough = np.roots([float(c / scale) for c in fr])
+    if not any(abs(z + y) <= 1e-3 * max(1.0, abs(z)) for i, z in enumerate(rough) for y in rough[i + 1:]):
         return False
     with mp.workdps(dps):
         roots = mp_roots([mp.mpf(c.numerator) / c.denominator for c in fr], dps)
