@@ -95,5 +95,7 @@ def test_own_answers_earn_everything_and_a_classmates_little(class_key, tmp_path
                 exercise_shares[ex].append(share)
     mean = sum(shares) / len(shares)
     per = {ex: sum(v) / len(v) for ex, v in exercise_shares.items()}
-    assert mean <= MAX_OVERALL, (f"{mean:.1%} of the points overall", per)
-    assert max(per.values()) <= MAX_EXERCISE, {ex: f"{v:.0%}" for ex, v in per.items()}
+    shown = ", ".join(f"{ex} {v:.0%}" for ex, v in sorted(per.items()))
+    print(f"a classmate's answers: {mean:.1%} of the points overall ({shown})")
+    assert mean <= MAX_OVERALL, f"{mean:.1%} of the points overall ({shown})"
+    assert max(per.values()) <= MAX_EXERCISE, shown
