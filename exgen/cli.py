@@ -92,10 +92,31 @@ def build_parser() -> argparse.ArgumentParser:
     nbg.add_argument("--lang", choices=("pt", "en"), help="language of the notebook (default: the set's first)")
     nbg.add_argument("--course-id", help="nbgrader course id for a new config (default: the folder's name)")
     nbg.add_argument("--check-ids", type=int, default=12, help="sample students verified before writing")
+    nbg.add_argument("--students", metavar="ROSTER.csv",
+                     help="roster: the notebook learns its id format; writes nbgrader_students.csv")
+    nbg.epilog = "also: exgen nbgrader autograde --help, exgen nbgrader solutions --help"
 
     lst = sub.add_parser("list", help="banks, exercises and kinds")
     lst.add_argument("banks", nargs="*", metavar="BANK")
     return parser
+
+
+def nbgrader_step_parser(step: str) -> argparse.ArgumentParser:
+    """`exgen nbgrader autograde` / `exgen nbgrader solutions` (the steps after `exgen nbgrader`)."""
+    p = _OneLineParser(prog=f"exgen nbgrader {step}", description=(
+        "grade submissions from their text, then run nbgrader autograde for feedback" if step == "autograde"
+        else "each student's worked solutions for their nbgrader variant, and answers.json"))
+    p.add_argument("--course", required=True, metavar="DIR", help="the nbgrader course folder")
+    p.add_argument("--assignment", required=True, metavar="NAME")
+    if step == "autograde":
+        p.add_argument("--student", help="only this student")
+        p.add_argument("--force", action="store_true", help="passed to nbgrader autograde")
+        p.add_argument("nbgrader_args", nargs=argparse.REMAINDER, metavar="-- NBGRADER_ARGS",
+                       help="more arguments for nbgrader autograde, after --")
+    else:
+        p.add_argument("--students", metavar="ROSTER.csv", help="the roster (default: the students who submitted)")
+        p.add_argument("--no-pdf", action="store_true", help="Markdown only")
+    return p
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -123,7 +144,12 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
+        if argv[:1] == ["nbgrader"] and argv[1:2] and argv[1] in ("autograde", "solutions"):
+            from exgen.nbgrader.command import step_command
+
+            return step_command(argv[1], nbgrader_step_parser(argv[1]).parse_args(argv[2:]))
         args = build_parser().parse_args(argv)
         return _run(args)
     except UserError as exc:

@@ -34,7 +34,7 @@ from grader import pyvalues
 from grader.compare import Verdict, check
 from grader.pyvalues import MAX_TEXT
 
-__all__ = ["Identity", "resolve_student", "answer_text", "score_cell", "self_check",
+__all__ = ["Identity", "resolve_student", "answer_text", "grade_answer", "CellGrade", "score_cell", "self_check",
            "NoCredit", "CouldNotGrade", "MISSING", "IdentityError", "GRADE_NOTE_PREFIX", "MAX_TEXT"]
 
 # a line every test cell prints first, so that an instructor can grep the feedback for notes
@@ -45,15 +45,23 @@ MAX_ID = 200  # characters of a typed student id that are kept (it is echoed in 
 _TEXTS = M.catalogue("notebook")
 
 
-class NoCredit(AssertionError):
+class _ShortError:
+    """An exception a notebook shows as one line: IPython renders ``_render_traceback_``
+    instead of a traceback (which would show the server's file paths in nbgrader's feedback)."""
+
+    def _render_traceback_(self) -> list[str]:
+        return [str(self)]
+
+
+class NoCredit(_ShortError, AssertionError):
     """Raised by a test cell that gives no points (nbgrader scores an exception as 0)."""
 
 
-class CouldNotGrade(RuntimeError):
+class CouldNotGrade(_ShortError, RuntimeError):
     """Raised by a test cell whose answer could not be graded in time (not a wrong answer)."""
 
 
-class IdentityError(RuntimeError):
+class IdentityError(_ShortError, RuntimeError):
     """The student cannot be identified (nothing typed, or an autograde folder out of shape)."""
 
 
@@ -174,34 +182,52 @@ def _points_text(x: float, lang: str) -> str:
     return text.replace(".", ",") if M.norm_lang(lang) == "pt" else text
 
 
+@dataclass(frozen=True)
+class CellGrade:
+    """One answer graded for an nbgrader test cell: the points got, whether an instructor must
+    look at it (it could not be graded), and the lines the cell shows."""
+
+    got: float
+    review: bool
+    lines: tuple[str, ...]
+
+
+def grade_answer(spec: dict, value: Any, *, points: float, lang: str = "en", name: str = "",
+                 notices: tuple[str, ...] = (), timeout: float = 2.0) -> CellGrade:
+    """Grade one answer worth ``points``: the notices (e.g. an id mismatch), what was
+    understood, the feedback and the points, as lines; ``MISSING`` is "no answer" (0)."""
+    lang = M.norm_lang(lang)
+    points = float(points)
+    lines = [line for line in notices if line]
+    if value is MISSING:
+        return CellGrade(0.0, False, (*lines, _TEXTS.text("no-answer", lang, name=name or "?")))
+    verdict = _verdict(spec, value, lang, timeout)
+    if verdict.note in ("timeout", "worker-error"):
+        return CellGrade(0.0, True, (*lines, f"{GRADE_NOTE_PREFIX} could-not-grade ({verdict.note})",
+                                     _TEXTS.text("could-not-grade", lang)))
+    if verdict.understood:
+        lines.append(verdict.understood)
+    lines.append(verdict.feedback)
+    got = min(points, max(0.0, round(points * float(verdict.score), 4)))
+    lines.append(_TEXTS.text("points", lang, got=_points_text(got, lang), total=_points_text(points, lang)))
+    return CellGrade(float(got), False, tuple(lines))
+
+
 def score_cell(spec: dict, value: Any, *, points: float, lang: str = "en", name: str = "",
                notices: tuple[str, ...] = (), timeout: float = 2.0) -> float:
     """Grade one answer in an nbgrader test cell worth ``points``.
 
-    Prints the notices (e.g. an id mismatch), what was understood and the feedback on stdout.
-    Returns ``float(points * score)`` when the score is positive (nbgrader's partial credit:
-    a plain float, never above ``points``); raises NoCredit for zero and CouldNotGrade when
-    the answer could not be graded in time."""
-    lang = M.norm_lang(lang)
-    points = float(points)
-    for line in notices:
-        if line:
-            print(line)
-    if value is MISSING:
-        print(_TEXTS.text("no-answer", lang, name=name or "?"))
-        raise NoCredit(_TEXTS.text("no-credit", lang))
-    verdict = _verdict(spec, value, lang, timeout)
-    if verdict.note in ("timeout", "worker-error"):
-        print(f"{GRADE_NOTE_PREFIX} could-not-grade ({verdict.note})")
-        raise CouldNotGrade(_TEXTS.text("could-not-grade", lang))
-    if verdict.understood:
-        print(verdict.understood)
-    print(verdict.feedback)
-    got = min(points, max(0.0, round(points * float(verdict.score), 4)))
-    print(_TEXTS.text("points", lang, got=_points_text(got, lang), total=_points_text(points, lang)))
-    if got <= 0:
-        raise NoCredit(_TEXTS.text("no-credit", lang))
-    return float(got)
+    Prints :func:`grade_answer`'s lines on stdout. Returns ``float(points * score)`` when the
+    score is positive (nbgrader's partial credit: a plain float, never above ``points``);
+    raises NoCredit for zero and CouldNotGrade when the answer could not be graded in time."""
+    result = grade_answer(spec, value, points=points, lang=lang, name=name, notices=notices, timeout=timeout)
+    for line in result.lines:
+        print(line)
+    if result.review:
+        raise CouldNotGrade(_TEXTS.text("could-not-grade", M.norm_lang(lang)))
+    if result.got <= 0:
+        raise NoCredit(_TEXTS.text("no-credit", M.norm_lang(lang)))
+    return result.got
 
 
 def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", notices: tuple[str, ...] = (),

@@ -44,24 +44,27 @@ def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
     generator's, and every solution cell's answer grades as right."""
     from grader.compare import evaluate
 
+    from grader.notebook import answer_text
+
     from exgen.bank import load_set
+    from exgen.nbgrader.assignment import Assignment
     from exgen.nbgrader.interface import DATA_FILE
-    from exgen.nbgrader.runtime import Assignment
+    from exgen.nbgrader.solutions import answer_value
 
     # the kernel loads these files without the schema checks: check them here, once
     load_set(folder / json.loads((folder / DATA_FILE).read_text(encoding="utf-8"))["set_file"])
     for sid in ids:
-        hw = Assignment.load(sid, folder=folder, environ={})
+        hw = Assignment.of_student(sid, folder)
         for eid, full in first_draws(recipe, seed, sid).items():
             mine = hw.variant(eid)
             if mine.key != full.key or mine.questions != full.questions:
                 raise UserError(f"exercise {eid}: the notebook kernel's draw for {sid} differs from the "
                                 "generator's (a bug: the kernel skips only the python-control checks)")
         for qid in hw.questions:
-            spec = hw.spec(qid)
-            verdict = evaluate(spec, hw.solution(qid), hw.lang)
+            spec = hw.answer_spec(qid)
+            verdict = evaluate(spec, answer_text(answer_value(hw, qid), hw.lang, kind=spec.get("type")), hw.lang)
             if not verdict.correct or verdict.score < 1:
-                raise UserError(f"question {qid}: the solution cell's answer for {sid} does not grade as "
+                raise UserError(f"question {qid}: the right answer's literal for {sid} does not grade as "
                                 f"right ({verdict.note}: {verdict.feedback})")
 
 
@@ -108,14 +111,25 @@ def nbgrader_command(args) -> int:
     seed = assignment_seed(str(course_seed), name)
     course_id = args.course_id or re.sub(r"[^A-Za-z0-9_-]+", "-", course.resolve().name).strip("-") or "course"
     ids = _sample_ids(max(1, args.check_ids))
+    roster, id_format = [], None
+    if args.students:
+        from exgen.commands.generate import read_roster
+        from exgen.nbgrader.idformat import learn
+
+        roster = read_roster(args.students)
+        shape = learn([s.id for s in roster])
+        id_format = {"pattern": shape.pattern, "example": shape.example}
     questions = nbr.questions_of(recipe, first_draws(recipe, seed, ids[0]))
     # everything is written to a staging folder and checked there, through the runtime a kernel
     # uses; only then copied into place: a failure leaves the course as it was
     with tempfile.TemporaryDirectory(prefix="exgen-nbgrader-") as stage:
-        staged = nbr.write_files(Path(stage), name, recipe, seed=seed, lang=lang, questions=questions)
+        staged = nbr.write_files(Path(stage), name, recipe, seed=seed, lang=lang, questions=questions,
+                                 id_format=id_format)
         verify(recipe, seed, Path(stage), ids)
         try:
             written = nbr.install(staged, target)
+            if roster:
+                written.append(atomic_write_text(course / STUDENTS_CSV, nbgrader_students_csv(roster)))
             config = course / "nbgrader_config.py"
             if not config.exists():
                 written.insert(0, atomic_write_text(config, nbr.config_text(course_id)))
@@ -133,5 +147,44 @@ def nbgrader_command(args) -> int:
     for line in missing:
         print(f"note: {course / 'nbgrader_config.py'} exists and lacks a setting these notebooks rely on: {line}",
               file=sys.stderr)
-    print(f"next: cd {course} && nbgrader generate_assignment {name}")
+    if id_format:
+        print(f"student ids of the roster look like {id_format['example']} ({id_format['pattern']}): the notebook "
+              "warns on an id of another shape")
+    if roster:
+        print(f"next: cd {course} && nbgrader db student import {STUDENTS_CSV} && nbgrader generate_assignment {name}")
+    else:
+        print(f"next: cd {course} && nbgrader generate_assignment {name}")
     return 0
+
+
+STUDENTS_CSV = "nbgrader_students.csv"
+
+
+def nbgrader_students_csv(roster) -> str:
+    """The CSV `nbgrader db student import` reads (id, first_name, last_name, email), so that
+    `nbgrader export` carries names. The roster has one name: its last word is the last name."""
+    import csv
+    import io
+
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["id", "first_name", "last_name", "email"])
+    for student in roster:
+        first, _, last = student.name.strip().rpartition(" ")
+        if not first:
+            first, last = last, ""
+        writer.writerow([student.id, first, last, student.email])
+    return out.getvalue()
+
+
+
+def step_command(step: str, args) -> int:
+    """`exgen nbgrader autograde` or `exgen nbgrader solutions` (parsed by exgen.cli)."""
+    if step == "autograde":
+        from exgen.nbgrader.autograde import autograde_command
+
+        args.nbgrader_args = [a for a in args.nbgrader_args if a != "--"]
+        return autograde_command(args)
+    from exgen.nbgrader.solutions import solutions_command
+
+    return solutions_command(args)

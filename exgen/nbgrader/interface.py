@@ -24,12 +24,17 @@ def variable_name(qid: str) -> str:
     return name if name[:1].isalpha() else f"q_{name}"
 
 
-def assignment_data(*, assignment: str, set_id: str, seed: str, lang: str, questions: dict) -> dict:
-    """The data file's content; ``questions``: qid -> {exercise, variable, points}."""
-    return {
+def assignment_data(*, assignment: str, set_id: str, seed: str, lang: str, questions: dict,
+                    id_format: dict | None = None) -> dict:
+    """The data file's content; ``questions``: qid -> {exercise, variable, points};
+    ``id_format``: {pattern, example} learned from the roster (exgen.nbgrader.idformat), or None."""
+    data = {
         "format": FORMAT, "version": VERSION, "assignment": assignment, "set": set_id,
         "set_file": SET_FILE, "seed": seed, "lang": lang, "questions": questions,
     }
+    if id_format:
+        data["id_format"] = id_format
+    return data
 
 
 def data_text(data: dict) -> str:
@@ -44,7 +49,7 @@ def is_assignment_data(data) -> bool:
 
 
 def setup_source() -> str:
-    return f"from {RUNTIME} import start, show, check\n\nhw = start(globals().get(\"{ID_VARIABLE}\", \"\"))"
+    return f"from {RUNTIME} import start, show, check\n\nstart(globals().get(\"{ID_VARIABLE}\", \"\"))"
 
 
 def show_source(exercise: str) -> str:
@@ -52,10 +57,14 @@ def show_source(exercise: str) -> str:
 
 
 def solution_source(variable: str, qid: str) -> str:
-    """The solution part of an answer cell, then its self-check."""
-    return (f"### BEGIN SOLUTION\nfrom {RUNTIME} import solution\n\n"
-            f"{variable} = solution({json.dumps(qid)})\n### END SOLUTION\n\n"
+    """The solution part of an answer cell (in the instructor's copy a placeholder: each
+    student's value is in `exgen nbgrader solutions`), then its self-check. The release has
+    nbgrader's stub instead, which assigns nothing: blank."""
+    return (f"### BEGIN SOLUTION\n{variable} = ...  # {SOLUTIONS_HINT}\n### END SOLUTION\n\n"
             f"check({json.dumps(qid)})")
+
+
+SOLUTIONS_HINT = "each student's own value: exgen nbgrader solutions"
 
 
 def test_source(qid: str) -> str:

@@ -16,11 +16,11 @@ The notebook (see exgen.nbgrader.interface for what its cells call):
 1. a read-only introduction; an editable cell ``STUDENT_ID = ""``;
 2. a locked setup cell that resolves the student and shows who is graded;
 3. per exercise a locked cell that shows the student's statement, tables, figures and questions;
-4. per question an autograded answer cell (the solution, between ``### BEGIN SOLUTION`` and
-   ``### END SOLUTION``, computes the right answer for whoever runs it, so the source notebook
-   is a valid submission for any student id) ending with a self-check, and a locked test cell
-   worth the question's points that grades the answer against the expected one recomputed
-   from the student id inside the library: no value in the notebook is expected or trusted.
+4. per question an autograded answer cell (a placeholder between ``### BEGIN SOLUTION`` and
+   ``### END SOLUTION``, nbgrader's stub in the release; the student writes a literal there)
+   ending with a self-check, and a locked test cell worth the question's points that gives
+   feedback in the kernel. The grade is `exgen nbgrader autograde`'s, from the notebook's text
+   (exgen.nbgrader.autograde): no value in the notebook is expected or trusted.
 
 Same set, seed and language give the same bytes (cell ids are derived from question ids).
 """
@@ -54,9 +54,12 @@ _TEXT = {
             "os seus. Escreva cada resposta na variável indicada, como texto na sintaxe do "
             "corretor (por exemplo `\"7,5\"`, `\"]0; 5[ U ]7; +∞[\"`, `\"K_P = 9; K_D = 2\"`, "
             "`\"(s + 1)/(s^2 + 2s + 5)\"`) ou como número, e execute a célula: ela confere a "
-            "resposta e diz o que está errado, sem revelar o valor esperado.\n\n"
+            "resposta e diz o que está errado, sem revelar o valor esperado. Escreva o valor "
+            "em si (`x = \"55/4\"`): a nota vem do texto do notebook enviado, e um código que "
+            "calcula a resposta não é corrigido automaticamente.\n\n"
             "Fora do JupyterHub, digite sua identificação na célula abaixo antes de executar o "
-            "notebook. Na correção vale a identificação do envio."
+            "notebook e confira a identificação mostrada logo abaixo dela. Na correção vale a "
+            "identificação do envio. Não renomeie o notebook."
         ),
         "id_cell": "{var} = \"\"  # sua identificação (ex.: RA ou usuário), entre aspas",
         "answer": "resposta em {var}; formato, por exemplo: {example}",
@@ -68,9 +71,12 @@ _TEXT = {
             "Put each answer in the variable named, as a string in the grader's syntax (for "
             "example `\"15/2\"`, `\"(0, 5) U (7, oo)\"`, `\"K_P = 9, K_D = 2\"`, "
             "`\"(s + 1)/(s^2 + 2s + 5)\"`) or as a number, and run the cell: it checks the "
-            "answer and says what is wrong, without revealing the expected value.\n\n"
+            "answer and says what is wrong, without revealing the expected value. Write the "
+            "value itself (`x = \"55/4\"`): the grade comes from the text of the notebook you "
+            "submit, and code that computes an answer is not graded automatically.\n\n"
             "Outside JupyterHub, type your student id in the cell below before running the "
-            "notebook. When grading, the id of the submission is what counts."
+            "notebook, and check the id shown under it. When grading, the id of the "
+            "submission is what counts. Do not rename the notebook."
         ),
         "id_cell": "{var} = \"\"  # your student id (e.g. your username), in quotes",
         "answer": "answer in {var}; format, for example: {example}",
@@ -263,7 +269,7 @@ c.Autograde.sanitize_preprocessors = [ClearOutput, DeduplicateIds, OverwriteKern
 
 
 def write_files(folder: Path, name: str, recipe: SetRecipe, *, seed: str, lang: str,
-                questions: list[QuestionCell]) -> list[Path]:
+                questions: list[QuestionCell], id_format: dict | None = None) -> list[Path]:
     """The notebook and its data files, in `folder` (a staging folder: see exgen.nbgrader.command)."""
     import nbformat
 
@@ -274,6 +280,7 @@ def write_files(folder: Path, name: str, recipe: SetRecipe, *, seed: str, lang: 
         assignment=name, set_id=recipe.id, seed=seed, lang=lang,
         questions={q.qid: {"exercise": q.exercise, "variable": q.variable, "points": json_number(q.points)}
                    for q in questions},
+        id_format=id_format,
     )
     nb = build_notebook(recipe, questions, lang, {})
     nbformat.validate(nb)
