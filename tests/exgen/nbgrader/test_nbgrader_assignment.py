@@ -13,23 +13,16 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from exgen.nbgrader import runtime as nbruntime
+from exgen.nbgrader import assignment as nbassignment
+from exgen.nbgrader import interface as nbinterface
 from exgen.nbgrader.command import assignment_seed
 from exgen.cli import main
-from exgen.nbgrader.runtime import Assignment
+from exgen.nbgrader.assignment import Assignment
+from exgen.nbgrader.solutions import answer_value
+from grader.notebook import answer_text
 from exgen.render.common import question_id
 from exgen.sampling import draw_variant
 from grader.compare import evaluate
-
-ARGS = ["--assignment", "week01", "--seed", "s3cret", "--course-id", "em707", "--check-ids", "2"]
-
-
-@pytest.fixture(scope="module")
-def course(tmp_path_factory):
-    root = tmp_path_factory.mktemp("assign")
-    assert main(["nbgrader", "--course", str(root / "c1"), *ARGS]) == 0
-    return root / "c1"
-
 
 def _files(folder: Path) -> dict[str, bytes]:
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
@@ -47,11 +40,11 @@ def test_writes_config_notebook_and_data_files(course):
     compile(config, "nbgrader_config.py", "exec")
 
 
-def test_same_arguments_same_bytes_and_config_kept(course, tmp_path):
-    assert main(["nbgrader", "--course", str(tmp_path / "c2"), *ARGS]) == 0
+def test_same_arguments_same_bytes_and_config_kept(course_args, course, tmp_path):
+    assert main(["nbgrader", "--course", str(tmp_path / "c2"), *course_args]) == 0
     assert _files(tmp_path / "c2") == _files(course)
     (tmp_path / "c2" / "nbgrader_config.py").write_text("c = get_config()  # mine\n")
-    assert main(["nbgrader", "--course", str(tmp_path / "c2"), *ARGS[:2], "--seed", "other", *ARGS[4:]]) == 0
+    assert main(["nbgrader", "--course", str(tmp_path / "c2"), *course_args[:2], "--seed", "other", *course_args[4:]]) == 0
     assert (tmp_path / "c2" / "nbgrader_config.py").read_text() == "c = get_config()  # mine\n"
     data = json.loads((tmp_path / "c2" / "source" / "week01" / "exgen_assignment.json").read_text())
     assert data["seed"] == assignment_seed("other", "week01")
@@ -85,19 +78,20 @@ def test_notebook_cells_follow_the_nbgrader_schema(course):
 
 
 @pytest.mark.parametrize("lang", ["pt", "en"])
-def test_solution_cells_answer_right_for_any_student(course, lang, tmp_path):
+def test_the_right_literal_of_answers_json_grades_right_for_any_student(course, lang, tmp_path):
     folder = course / "source" / "week01"
-    data = json.loads((folder / nbruntime.DATA_FILE).read_text())
+    data = json.loads((folder / nbinterface.DATA_FILE).read_text())
     data["lang"] = lang
     for f in folder.iterdir():
         (tmp_path / f.name).write_bytes(f.read_bytes())
-    (tmp_path / nbruntime.DATA_FILE).write_text(json.dumps(data))
+    (tmp_path / nbinterface.DATA_FILE).write_text(json.dumps(data))
     for i in range(15):
         hw = Assignment.load(f"student-{lang}-{i}", folder=tmp_path, environ={})
         for qid in hw.questions:
-            spec = hw.spec(qid)
-            v = evaluate(spec, hw.solution(qid), lang)
-            assert v.correct and v.score == 1, (hw.student_id, qid, hw.solution(qid), v)
+            spec = hw.answer_spec(qid)
+            value = answer_value(hw, qid)
+            v = evaluate(spec, answer_text(value, lang, kind=spec["type"]), lang)
+            assert v.correct and v.score == 1, (hw.student_id, qid, value, v)
 
 
 def test_kernel_draw_is_the_generators_first_draw(course):
@@ -110,16 +104,17 @@ def test_kernel_draw_is_the_generators_first_draw(course):
             mine = hw.variant(entry.exercise.spec.id)
             assert mine.key == full.key and mine.questions == full.variant.questions
             for q in full.variant.questions:
-                assert hw.spec(question_id(full.variant, q))["expected"] == q.answer["expected"]
+                assert hw.answer_spec(question_id(full.variant, q))["expected"] == q.answer["expected"]
 
 
 def test_grading_in_a_kernel_never_imports_python_control(course):
     folder = course / "source" / "week01"
+    right = answer_value(Assignment.of_student("zoe", folder), "routh_loop.range")
     code = (
         "import sys\n"
-        "from exgen.nbgrader.runtime import start, grade, solution\n"
-        "hw = start('zoe', show=False)\n"
-        "routh_loop_range = solution('routh_loop.range')\n"
+        "from exgen.nbgrader.runtime import start, grade\n"
+        "start('zoe')\n"
+        f"routh_loop_range = {right!r}\n"
         "assert grade('routh_loop.range') == 2.0\n"
         "print(sorted(m for m in ('control', 'matplotlib', 'scipy.signal') if m in sys.modules))\n"
     )
@@ -135,7 +130,8 @@ def test_show_renders_the_students_own_statement(course):
     text = hw.exercise_markdown("routh_loop")
     assert text.startswith("## 1. ") and "`routh_loop_range`" in text and "(b)" in text
     assert text != other.exercise_markdown("routh_loop")
-    assert "`ana`" in hw.header_markdown()
+    assert "`ana`" in hw.header_markdown() and f"`{hw.fingerprint()}`" in hw.header_markdown()
+    assert hw.fingerprint() != other.fingerprint()
 
 
 def test_statement_figures_are_drawn_as_png(course, monkeypatch):
@@ -175,7 +171,7 @@ def test_bad_input_is_one_line_and_exit_2(args, message, tmp_path):
 
 
 def test_runtime_without_data_file_or_id_says_what_to_do(tmp_path, course):
-    with pytest.raises(nbruntime.AssignmentError, match="exgen_assignment.json"):
+    with pytest.raises(nbassignment.AssignmentError, match="exgen_assignment.json"):
         Assignment.load("ana", folder=tmp_path, environ={})
     from grader.notebook import IdentityError
 
@@ -183,7 +179,7 @@ def test_runtime_without_data_file_or_id_says_what_to_do(tmp_path, course):
         Assignment.load("", folder=course / "source" / "week01", environ={})
 
 
-def test_a_failed_verification_leaves_the_course_as_it_was(tmp_path, monkeypatch):
+def test_a_failed_verification_leaves_the_course_as_it_was(course_args, tmp_path, monkeypatch):
     from exgen.nbgrader import command as assignment
     from exgen.model.errors import UserError
 
@@ -191,7 +187,7 @@ def test_a_failed_verification_leaves_the_course_as_it_was(tmp_path, monkeypatch
         raise UserError("question x: the solution cell's answer does not grade as right")
 
     monkeypatch.setattr(assignment, "verify", fail)
-    assert main(["nbgrader", "--course", str(tmp_path / "c"), *ARGS]) == 2
+    assert main(["nbgrader", "--course", str(tmp_path / "c"), *course_args]) == 2
     leftovers = [p for p in (tmp_path / "c").rglob("*") if p.is_file()] if (tmp_path / "c").exists() else []
     assert leftovers == []
 
@@ -214,7 +210,7 @@ def test_banks_instead_of_a_set(tmp_path):
     assert main(["nbgrader", *banks, "--course", str(tmp_path / "c"), "--assignment", "mix", "--seed", "1",
                  "--check-ids", "1"]) == 0
     folder = tmp_path / "c" / "source" / "mix"
-    data = json.loads((folder / nbruntime.DATA_FILE).read_text())
+    data = json.loads((folder / nbinterface.DATA_FILE).read_text())
     assert data["set"] == "pd+disturbance"  # the generator's set id, which seeds the draws
     hw = Assignment.load("ana", folder=folder, environ={})
     entry = hw.recipe.entries[0]
@@ -225,7 +221,7 @@ def test_banks_instead_of_a_set(tmp_path):
 
 def test_the_release_carries_a_derived_seed_never_the_course_seed(course):
     folder = course / "source" / "week01"
-    data = json.loads((folder / nbruntime.DATA_FILE).read_text())
+    data = json.loads((folder / nbinterface.DATA_FILE).read_text())
     assert data["seed"] == assignment_seed("s3cret", "week01") != "s3cret"
     for f in folder.iterdir():
         assert b"s3cret" not in f.read_bytes(), f.name
@@ -238,10 +234,10 @@ def test_an_empty_seed_is_no_seed(tmp_path, capsys):
     assert "no course seed given" in capsys.readouterr().err
 
 
-def test_an_existing_config_is_kept_and_missing_settings_are_named(tmp_path, capsys):
+def test_an_existing_config_is_kept_and_missing_settings_are_named(course_args, tmp_path, capsys):
     (tmp_path / "c").mkdir()
     (tmp_path / "c" / "nbgrader_config.py").write_text("c = get_config()\nc.CourseDirectory.course_id = 'x'\n")
-    assert main(["nbgrader", "--course", str(tmp_path / "c"), *ARGS]) == 0
+    assert main(["nbgrader", "--course", str(tmp_path / "c"), *course_args]) == 0
     err = capsys.readouterr().err
     for setting in ("add_missing_cells", "IgnorePattern.enabled", "CourseDirectory.ignore", "sanitize_preprocessors"):
         assert setting in err
