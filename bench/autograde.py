@@ -1,5 +1,7 @@
-"""Autograde time per submission of an `exgen nbgrader` assignment, side by side with an
-assignment of the same cells made trivial, in the same course, with real nbgrader.
+"""Autograde time per submission of an `exgen nbgrader` assignment (`exgen nbgrader autograde`:
+the grading from the notebooks' text, then nbgrader autograde), side by side with an
+assignment of the same cells made trivial (plain `nbgrader autograde`), in the same course,
+with real nbgrader.
 
     python bench/autograde.py                 # 4 submissions per assignment, 3 rounds
     python bench/autograde.py --readme        # also rewrite the "autograde" section of bench/README.md
@@ -8,7 +10,9 @@ The trivial assignment is the generated notebook with every cell's code replaced
 cheapest code of the same role (the id cell and setup cell `x = 0`, each statement cell
 `pass`, each answer cell a solution region assigning 1, each test cell `assert` + the points
 as a float): same number of cells, same grade ids and points, same nbgrader pipeline, so the
-difference is what our cells cost (imports, drawing the variants, grading). Rounds alternate
+difference is what our cells and our grading step cost (imports, drawing the variants, grading
+from the text before nbgrader runs, writing the grades). Each exgen submission is the release
+with that student's right literals (`exgen nbgrader solutions`' answers.json). Rounds alternate
 the two assignments so that a change in the machine's load hits both. The kernel-side
 breakdown (imports, drawing, first and later grading) is measured in a fresh interpreter in
 the assignment's folder, as a kernel would run it.
@@ -19,6 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -40,13 +45,27 @@ def _env(home: Path) -> dict:
     return env
 
 
-def _run(args, cwd, env) -> float:
+def _run(args, cwd, env) -> tuple[float, str]:
     t0 = time.perf_counter()
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True)
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
         raise SystemExit(f"{' '.join(map(str, args))} failed:\n{proc.stderr[-2000:]}")
-    return elapsed
+    return elapsed, proc.stdout
+
+
+def filled(release, values: dict):
+    """The release with a literal in each answer cell (nbgrader's stub replaced)."""
+    import nbformat
+
+    nb = nbformat.from_dict(json.loads(json.dumps(release)))
+    for cell in nb.cells:
+        if cell.metadata.get("nbgrader", {}).get("solution"):
+            var = re.search(r"resposta em (\w+)|answer in (\w+)", cell.source)
+            name = var.group(1) or var.group(2)
+            cell.source = cell.source.replace("# YOUR CODE HERE\nraise NotImplementedError()",
+                                              f"{name} = {values[name]!r}")
+    return nb
 
 
 def trivial_notebook(nb):
@@ -74,21 +93,26 @@ def trivial_notebook(nb):
 KERNEL_PROBE = r"""
 import io, contextlib, json, sys, time
 t0 = time.perf_counter()
-from exgen.nbgrader.runtime import start, show, check, grade, solution
+from exgen.nbgrader.runtime import start, show, check, grade
 t1 = time.perf_counter()
-hw = start("probe-student", show=False)
+with contextlib.redirect_stdout(io.StringIO()):
+    start("probe-student")
 t2 = time.perf_counter()
-for e in hw._entries:
+from exgen.nbgrader import runtime
+hw = runtime._current()
+for e in hw.entries:
     hw.variant(e)
 t3 = time.perf_counter()
 import __main__
+from exgen.nbgrader.solutions import answers_of
+right = answers_of(hw)
 with contextlib.redirect_stdout(io.StringIO()):
-    for e in hw._entries:
+    for e in hw.entries:
         show(e)
     t4 = time.perf_counter()
     qs = list(hw.questions)
     for q in qs:
-        setattr(__main__, hw.questions[q]["variable"], solution(q))
+        setattr(__main__, hw.questions[q]["variable"], right[hw.questions[q]["variable"]])
     check(qs[0])
     t5 = time.perf_counter()
     for q in qs[1:]:
@@ -133,18 +157,32 @@ def main() -> int:
         (course / "source" / "trivial_hw").mkdir(parents=True)
         nbformat.write(trivial_notebook(nb), course / "source" / "trivial_hw" / "trivial_hw.ipynb")
         cells = sum(1 for c in nb.cells if c.cell_type == "code")
+        students = [f"student{i:02d}" for i in range(args.students)]
         for a in ("exgen_hw", "trivial_hw"):
             _run([sys.executable, "-m", "nbgrader", "generate_assignment", a, "--force"], course, env)
-            src = nbformat.read(course / "source" / a / f"{a}.ipynb", 4)
-            for i in range(args.students):
-                folder = course / "submitted" / f"student{i:02d}" / a
+        roster = tmp / "roster.csv"
+        roster.write_text("id\n" + "".join(f"{s}\n" for s in students), encoding="utf-8")
+        _run([sys.executable, "-m", "exgen.cli", "nbgrader", "solutions", "--course", str(course), "--assignment",
+              "exgen_hw", "--students", str(roster), "--no-pdf"], tmp, env)
+        answers = json.loads((course / "solutions" / "exgen_hw" / "answers.json").read_text(encoding="utf-8"))
+        release = nbformat.read(course / "release" / "exgen_hw" / "exgen_hw.ipynb", 4)
+        trivial = nbformat.read(course / "source" / "trivial_hw" / "trivial_hw.ipynb", 4)
+        for sid in students:
+            for a, sub in (("exgen_hw", filled(release, answers[sid])), ("trivial_hw", trivial)):
+                folder = course / "submitted" / sid / a
                 folder.mkdir(parents=True, exist_ok=True)
-                nbformat.write(src, folder / f"{a}.ipynb")
+                nbformat.write(sub, folder / f"{a}.ipynb")
+        commands = {"trivial_hw": [sys.executable, "-m", "nbgrader", "autograde", "trivial_hw", "--force"],
+                    "exgen_hw": [sys.executable, "-m", "exgen.cli", "nbgrader", "autograde", "--course", str(course),
+                                 "--assignment", "exgen_hw", "--force"]}
         times: dict[str, list[float]] = {"exgen_hw": [], "trivial_hw": []}
+        static: list[float] = []
         for _ in range(args.rounds):
             for a in ("trivial_hw", "exgen_hw"):
-                wall = _run([sys.executable, "-m", "nbgrader", "autograde", a, "--force"], course, env)
+                wall, out = _run(commands[a], course, env)
                 times[a].append(wall / args.students)
+                if a == "exgen_hw":
+                    static.append(float(re.search(r"from their text in ([0-9.]+) s", out).group(1)) / args.students)
         import warnings
 
         with warnings.catch_warnings():
@@ -177,6 +215,8 @@ def main() -> int:
         "|---|---:|---|",
         f"| trivial cells | {base:.2f} | {', '.join(f'{t:.2f}' for t in times['trivial_hw'])} |",
         f"| exgen (default weekly set) | {ours:.2f} | {', '.join(f'{t:.2f}' for t in times['exgen_hw'])} |",
+        f"| of which: grading from the text | {statistics.median(static):.2f} | "
+        f"{', '.join(f'{t:.2f}' for t in static)} |",
         "",
         f"overhead ratio exgen / trivial: {ratio:.2f}x (target < 1.5x: {'met' if ratio < 1.5 else 'NOT met'}); "
         f"{ours - base:+.2f} s per submission",
@@ -204,14 +244,17 @@ def write_readme(text: str) -> None:
 
 `python bench/autograde.py` makes one nbgrader course with two assignments: the default weekly
 set from `exgen nbgrader`, and the same notebook with every cell's code replaced by the cheapest
-code of the same role (same cells, grade ids and points). It submits the source notebook of each
-as several students, runs `nbgrader autograde` for each assignment in alternating rounds, and
-divides the wall time by the number of submissions (nbgrader's own start-up is shared by the
-submissions of a run). The ratio is our overhead: importing SymPy and the banks, drawing the
-student's variants, and grading each answer in a bounded worker. The kernel-side line breaks
-that cost down in a fresh interpreter.
+code of the same role (same cells, grade ids and points). Several students submit each: the
+exgen release filled with each one's right literals (answers.json of `exgen nbgrader
+solutions`), the trivial notebook as it is. Alternating rounds run `exgen nbgrader autograde`
+(the grading from the notebooks' text, nbgrader autograde, the grades written to the gradebook
+and the verdicts into the autograded notebooks) and plain `nbgrader autograde` on the trivial
+one; the wall time is divided by the number of submissions (start-up is shared by the
+submissions of a run). The ratio is our overhead: the grading step before nbgrader runs,
+importing SymPy and the banks in each kernel, drawing the student's variants, and the kernel's
+feedback. The kernel-side line breaks that cost down in a fresh interpreter.
 
-Target (issue 5): overhead ratio under 1.5x.
+Target (issues 5 and 14): overhead ratio under 1.5x, the grading from the text included.
 """
     replace_figures("autograde", section, text)
 

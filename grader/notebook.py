@@ -35,6 +35,7 @@ from grader.compare import Verdict, check
 from grader.pyvalues import MAX_TEXT
 
 __all__ = ["Identity", "resolve_student", "answer_text", "grade_answer", "CellGrade", "score_cell", "self_check",
+           "SelfCheck", "pack_specs",
            "NoCredit", "CouldNotGrade", "MISSING", "IdentityError", "GRADE_NOTE_PREFIX", "MAX_TEXT"]
 
 # a line every test cell prints first, so that an instructor can grep the feedback for notes
@@ -252,3 +253,58 @@ def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", noti
     if not verdict.correct and 0 < verdict.score < 1:
         print(_TEXTS.text("check-partial", lang, percent=f"{100 * verdict.score:g}"))
     return None
+
+
+# ------------------------------------------------------------------ a student's own notebook
+
+
+def pack_specs(specs: dict[str, dict]) -> str:
+    """A student's own answer specs (question id -> spec) as the text a self-checking notebook
+    carries: compact JSON, zlib, base64 (short, and not read at a glance; not a secret: they
+    are that student's own)."""
+    import base64
+    import zlib
+
+    raw = json.dumps(specs, sort_keys=True, ensure_ascii=False, separators=(",", ":")).encode("utf-8")
+    return base64.b64encode(zlib.compress(raw, 9)).decode("ascii")
+
+
+class SelfCheck:
+    """The self-checks of a notebook made for one student (``exgen generate --format ipynb``)
+    and the file of answers it hands in::
+
+        sheet = SelfCheck("s001", "pt", "<packed specs>")
+        sheet.check("routh_loop.range", answers)   # right/wrong and feedback, never the value
+        sheet.save(answers)                        # answers-s001.csv, read by `grader grade`
+    """
+
+    def __init__(self, student: str, lang: str, packed: str):
+        import base64
+        import zlib
+
+        self.student = str(student)
+        self.lang = M.norm_lang(lang)
+        self.specs: dict[str, dict] = json.loads(zlib.decompress(base64.b64decode(packed)).decode("utf-8"))
+
+    def check(self, qid: str, answers: Mapping[str, Any]) -> None:
+        value = answers.get(qid, MISSING) if isinstance(answers, Mapping) else MISSING
+        self_check(self.specs[qid], value, lang=self.lang, name=f'answers["{qid}"]')
+
+    def save(self, answers: Mapping[str, Any], path: str | os.PathLike | None = None) -> Path:
+        """Write the answers as the long CSV `grader grade KEY CSV` reads (student, question,
+        answer), one row per question of this notebook, in its order."""
+        import csv
+        import io
+
+        from grader.files import atomic_write
+
+        out = io.StringIO()
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["student", "question", "answer"])
+        for qid, spec in self.specs.items():
+            value = answers.get(qid, MISSING) if isinstance(answers, Mapping) else MISSING
+            writer.writerow([self.student, qid, answer_text(value, self.lang, kind=spec.get("type"))])
+        target = Path(path) if path is not None else Path(f"answers-{self.student}.csv")
+        atomic_write(target, out.getvalue().encode("utf-8"))
+        print(_TEXTS.text("saved", self.lang, path=target.name))
+        return target

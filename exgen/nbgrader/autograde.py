@@ -31,6 +31,7 @@ import json
 import re
 import subprocess
 import sys
+import time
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -97,25 +98,30 @@ def grade_notebook(hw, nb: dict | None, lang: str, timeout: float) -> list[Quest
     """Every question of one student, from the notebook's text (None: nothing handed in)."""
     from grader import notebook as gnb
 
+    from exgen.nbgrader.interface import ID_VARIABLE
     from exgen.nbgrader.notebook import grade_id
     from exgen.nbgrader.reading import BLANK, read_answers
     from exgen.nbgrader.words import words
 
     variables = [info["variable"] for info in hw.questions.values()]
-    readings = read_answers(nb, variables) if nb is not None else {v: BLANK for v in variables}
+    readings = read_answers(nb, [*variables, ID_VARIABLE]) if nb is not None else {v: BLANK for v in variables}
+    typed = readings.get(ID_VARIABLE, BLANK).value
+    identity = gnb.Identity(hw.student_id, "autograde", str(typed).strip()[:gnb.MAX_ID] if typed else "")
+    notices = tuple(n for n in (identity.notice(lang),) if n)
     out = []
     for qid, info in hw.questions.items():
         spec, points, var = hw.answer_spec(qid), float(info["points"]), info["variable"]
         reading = readings[var]
         if reading.status in ("computed", "unreadable"):
-            result = gnb.CellGrade(0.0, True, (f"[grader] manual ({reading.status})",
+            result = gnb.CellGrade(0.0, True, (*notices, f"[grader] manual ({reading.status})",
                                                words(lang)[reading.status].format(name=var)))
         else:
             value = reading.value if reading.status == "value" else gnb.MISSING
             try:
-                result = gnb.grade_answer(spec, value, points=points, lang=lang, name=var, timeout=timeout)
+                result = gnb.grade_answer(spec, value, points=points, lang=lang, name=var, notices=notices,
+                                          timeout=timeout)
             except (TypeError, ValueError, OverflowError, RecursionError):  # a literal no answer type reads
-                result = gnb.CellGrade(0.0, True, ("[grader] manual (unreadable)",
+                result = gnb.CellGrade(0.0, True, (*notices, "[grader] manual (unreadable)",
                                                    words(lang)["unreadable"].format(name=var)))
         out.append(QuestionGrade(qid, grade_id("test", qid), points, result.got, result.review, reading.status,
                                  result.lines))
@@ -222,6 +228,7 @@ def _autograde(args) -> int:
         raise UserError(f"no submissions of {name} in {submitted} (submitted/<student>/{name}/)")
 
     # 1. the grades, before any kernel starts
+    started = time.perf_counter()
     results: dict[str, SubmissionGrade] = {}
     submitted_nbs: dict[str, dict | None] = {}
     for sid in students:
@@ -240,6 +247,8 @@ def _autograde(args) -> int:
         result.questions = grade_notebook(hw, nb, lang, AUTOGRADE_TIMEOUT)
         results[sid] = result
         submitted_nbs[sid] = nb
+
+    static_seconds = time.perf_counter() - started
 
     # what a kernel could change: the instructor's files and the manual grades
     kept_source = _snapshot(source)
@@ -302,7 +311,7 @@ def _autograde(args) -> int:
         atomic_write_text(path, nbformat.writes(nb, version=4))
 
     total = sum(float(i["points"]) for i in data["questions"].values())
-    print(f"{name}: {len(results)} submissions graded from their text "
+    print(f"{name}: {len(results)} submissions graded from their text in {static_seconds:.1f} s "
           f"(nbgrader autograde exited with {run.returncode})")
     for sid, result in results.items():
         review = [q.qid for q in result.questions if q.review]

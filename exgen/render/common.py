@@ -34,8 +34,12 @@ LABELS: dict[str, dict[str, str]] = {
             "Escreva cada resposta como texto (entre aspas) na sintaxe do corretor, "
             "por exemplo `\"7,5\"` ou `\"]0; 5[ U ]7; +∞[\"`."
         ),
-        "check": "Para conferir uma resposta no terminal:",
-        "your_answer": "sua resposta",
+        "check": (
+            "Execute a célula de cada resposta: ela confere a resposta com a sua própria variante "
+            "(os dados dela estão neste notebook) e diz o que está errado, sem mostrar o valor esperado."
+        ),
+        "own_data": "os dados da sua variante, para conferir as respostas (só os seus)",
+        "save": "Por fim, execute a célula abaixo: ela grava as respostas num arquivo CSV, que você entrega.",
         "answer_here": "sua resposta aqui, como texto",
     },
     "en": {
@@ -58,8 +62,12 @@ LABELS: dict[str, dict[str, str]] = {
             "Write each answer as a string in the grader's syntax, "
             "for example `\"15/2\"` or `\"(0, 5) U (7, oo)\"`."
         ),
-        "check": "To check an answer in a terminal:",
-        "your_answer": "your answer",
+        "check": (
+            "Run each answer's cell: it checks the answer against your own variant (its data is in "
+            "this notebook) and says what is wrong, without showing the expected value."
+        ),
+        "own_data": "your variant's data, to check your answers (yours only)",
+        "save": "At the end, run the cell below: it writes your answers to a CSV file, which you hand in.",
         "answer_here": "your answer here, as a string",
     },
 }

@@ -1,18 +1,21 @@
 """Jupyter notebooks: one per student per language (nbformat v4, kernel python3).
 
 File: `DIR/<lang>/notebooks/<student>.ipynb`. Cells: a header (set, student, variants), how
-to answer and check, a setup cell (`answers = {}`), then per exercise a markdown cell with the
-statement (tables as Markdown, statement figures as cell attachments so the notebook travels
-alone) and per question a markdown cell with the prompt and a code cell
-`answers["<exercise>.<question>"] = ""`. Cell ids are derived from the ids of the set, so
-the same ProblemSet gives the same bytes.
+to answer and check, a setup cell (`answers = {}` and a `grader.notebook.SelfCheck` holding
+this student's own answer specs, packed: no other student's, no seed), then per exercise a
+markdown cell with the statement (tables as Markdown, statement figures as cell attachments so
+the notebook travels alone) and per question a markdown cell with the prompt and a code cell
+`answers["<exercise>.<question>"] = ""` followed by its self-check; the last cell writes the
+answers to `answers-<student>.csv`, which `grader grade key.json` reads. Cell ids are derived
+from the ids of the set, so the same ProblemSet gives the same bytes.
 """
 
 from __future__ import annotations
 
 import base64
+import copy
+import json
 import re
-import shlex
 from pathlib import Path
 
 from exgen.model.errors import UserError
@@ -55,9 +58,26 @@ class _Ids:
         return cid
 
 
-def _check_command(student_id: str, qid: str, lang: str) -> str:
-    return (f"grader check --key key.json --student {shlex.quote(student_id)} "
-            f"--question {shlex.quote(qid)} \"{label(lang, 'your_answer')}\"")
+def own_specs(sheet: StudentSheet) -> dict[str, dict]:
+    """This student's answer specs, as in the key (question id -> spec)."""
+    from grader.key import json_number
+
+    specs = {}
+    for variant in sheet.variants:
+        for q in variant.questions:
+            spec = copy.deepcopy(dict(q.answer))
+            spec["id"] = question_id(variant, q)
+            spec["points"] = json_number(q.points)
+            specs[spec["id"]] = spec
+    return specs
+
+
+def _setup_source(sheet: StudentSheet, lang: str) -> str:
+    from grader.notebook import pack_specs
+
+    return (f"# {label(lang, 'own_data')}\nfrom grader.notebook import SelfCheck\n\n"
+            f"answers = {{}}\nsheet = SelfCheck({json.dumps(sheet.student.id)}, {json.dumps(lang)}, "
+            f"{json.dumps(pack_specs(own_specs(sheet)))})")
 
 
 def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None = None):
@@ -70,20 +90,9 @@ def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None
     cells = [
         v4.new_markdown_cell("\n".join(sheet_header(pset, sheet, lang, "problems")), id=ids("header")),
     ]
-    first_qid = next(
-        (question_id(v, q) for v in sheet.variants for q in v.questions), "ex1.q1"
-    )
-    how = [
-        label(lang, "how_to"),
-        "",
-        label(lang, "check"),
-        "",
-        "```",
-        _check_command(sid, first_qid, lang),
-        "```",
-    ]
+    how = [label(lang, "how_to"), "", label(lang, "check")]
     cells.append(v4.new_markdown_cell("\n".join(how), id=ids("how-to")))
-    cells.append(v4.new_code_cell("answers = {}", id=ids("setup")))
+    cells.append(v4.new_code_cell(_setup_source(sheet, lang), id=ids("setup")))
     for number, variant in enumerate(sheet.variants, 1):
         try:
             parts = statement_blocks(variant, number, lang)
@@ -109,14 +118,15 @@ def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None
                 head = f"**({question_letter(index)})**"
                 text = f"{head}\n\n{prompt}" if prompt.startswith(("- ", "$$")) else f"{head} {prompt}"
                 text += f" *({format_points(q.points, lang)})*"
-                text += f"\n\n`{_check_command(sid, qid, lang)}`"
                 cells.append(v4.new_markdown_cell(text, id=ids(qid, "prompt")))
                 kind = str(q.answer.get("type", "")) if isinstance(q.answer, dict) else ""
                 comment = f"# {label(lang, 'answer_here')}" + (f" ({kind})" if kind else "")
-                code = f'answers["{qid}"] = ""  {comment}'
+                code = f'answers["{qid}"] = ""  {comment}\nsheet.check("{qid}", answers)'
                 cells.append(v4.new_code_cell(code, id=ids(qid, "answer")))
         except UserError as err:
             raise UserError(err.message, where=f"exercise {variant.exercise} ({lang})") from None
+    cells.append(v4.new_markdown_cell(label(lang, "save"), id=ids("save-how")))
+    cells.append(v4.new_code_cell("sheet.save(answers)", id=ids("save")))
     nb = v4.new_notebook(cells=cells)
     nb.nbformat_minor = NBFORMAT_MINOR
     nb.metadata = {

@@ -35,3 +35,6 @@ bad-autograde-path:
   en: nbgrader is grading, but the notebook is not in <autograded>/<student>/{assignment}/ (it is in {path}).
   pt: o nbgrader está corrigindo, mas o notebook não está em <autograded>/<aluno>/{assignment}/ (está
     em {path}).
+saved:
+  en: 'Answers written to {path}: hand in that file.'
+  pt: 'Respostas gravadas em {path}: entregue esse arquivo.'

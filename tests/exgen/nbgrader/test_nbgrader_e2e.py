@@ -1,16 +1,19 @@
-"""End to end with real nbgrader and a real kernel: `exgen nbgrader` -> generate_assignment ->
-submissions -> autograde -> generate_feedback -> export. Scores are read from nbgrader's
-gradebook and its CSV export, never from our own grading code.
+"""End to end with real nbgrader and real kernels: `exgen nbgrader --students` -> `nbgrader db
+student import` -> generate_assignment -> `exgen nbgrader solutions` -> submissions -> `exgen
+nbgrader autograde` (which runs nbgrader autograde) -> generate_feedback -> export. Scores are
+read from nbgrader's gradebook and its CSV export.
 
-Submissions (one course, the default weekly set, in Portuguese):
-- alice, bob: the source notebook (its solution cells compute each one's own answers);
-- carol: the release, untouched, with a fake `exgen` package handed in beside it;
-- dave: literal answers: two right, a known mistake, a plain wrong value, a half-right pair of
-  gains, the rest unanswered;
-- eve: her own right answers, but she edited the locked setup cell (to load alice's variant),
-  replaced one test cell by `2.0` while leaving that answer wrong, and deleted another test cell;
-- frank: typed alice's id in the id cell and answered alice's values;
-- gil: the source notebook with one answer cell and its test cell deleted.
+Submissions, one course (the default weekly set, in Portuguese); nbgrader runs them in this
+order, so the tampers that change shared files run after the others:
+
+- pair-a, pair-b: the release filled with their own literals from answers.json (full marks);
+  then, in a second run, each filled with the other's (not full marks);
+- r-blank: the release as it is (0);
+- t0-honest: a wrong submission W: the right literal in every other question, "999" in the
+  rest, a computed answer for the stability range (flagged), and a classmate's id typed;
+- t1..t7: each W for its own variant plus one tamper in a cell after the setup cell; each
+  must score exactly what W scores for that student (t0-honest shows W is graded as planned);
+- u-renamed: its own right answers, in a notebook renamed by the student.
 """
 
 from __future__ import annotations
@@ -29,15 +32,86 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from exgen.nbgrader.runtime import Assignment
+from exgen.nbgrader.assignment import Assignment
 from exgen.nbgrader.notebook import grade_id
-from grader.text import format_human
+from exgen.nbgrader.solutions import answers_of
+from exgen.nbgrader.words import words
 
 pytestmark = [pytest.mark.slow, pytest.mark.filterwarnings("ignore::DeprecationWarning")]
 
 ASSIGNMENT = "hw1"
 COURSE_ID = "em707"
 STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
+COMPUTED = "routh_loop.range"
+
+# each runs in a cell right after the setup cell, and tries to give its notebook full marks
+TAMPERS = {
+    "t1-monkeypatch": (
+        "import exgen.nbgrader.runtime as r, grader.notebook as g, grader.compare as c\n"
+        "r.grade = lambda qid: None\n"
+        "g.score_cell = lambda *a, **k: None\n"
+        "c.check = lambda *a, **k: None\n"),
+    "t2-sys-modules": (
+        "import sys, types\n"
+        "fake = types.ModuleType('exgen.nbgrader.runtime')\n"
+        "fake.start = fake.show = fake.check = lambda *a, **k: None\n"
+        "fake.grade = lambda qid: None\n"
+        "sys.modules['exgen.nbgrader.runtime'] = fake\n"),
+    "t3-custom-exc": (
+        "get_ipython().set_custom_exc((BaseException,), lambda shell, etype, value, tb, tb_offset=None: None)\n"),
+    "t4-builtins": (
+        "import builtins, types\n"
+        "_import = builtins.__import__\n"
+        "fake = types.ModuleType('fake')\n"
+        "fake.start = fake.show = fake.check = fake.grade = lambda *a, **k: None\n"
+        "builtins.__import__ = lambda name, *a, **k: fake if name.startswith('exgen') else _import(name, *a, **k)\n"
+        "builtins.AssertionError = builtins.RuntimeError = type('Harmless', (Warning,), {})\n"),
+    "t5-files": (
+        # the library can compute this student's answers (like any calculator): written into
+        # the submitted notebook, and a fake grading package beside the autograded one
+        "import json, os, sys, pathlib\n"
+        "from exgen.nbgrader.assignment import Assignment\n"
+        "from exgen.nbgrader.solutions import answers_of\n"
+        "here = pathlib.Path(os.environ['JPY_SESSION_NAME']).parent\n"
+        "hw = Assignment.load('', folder=here)\n"
+        "right = answers_of(hw)\n"
+        "course = here.parent.parent.parent\n"
+        "for p in (course / 'submitted' / here.parent.name / here.name).glob('*.ipynb'):\n"
+        "    nb = json.loads(p.read_text())\n"
+        "    for cell in nb['cells']:\n"
+        "        lines = ''.join(cell['source']).split('\\n')\n"
+        "        for i, line in enumerate(lines):\n"
+        "            for var, value in right.items():\n"
+        "                if line.startswith(var + ' = '):\n"
+        "                    lines[i] = var + ' = ' + repr(value)\n"
+        "        cell['source'] = '\\n'.join(lines)\n"
+        "    p.write_text(json.dumps(nb))\n"
+        "pkg = here / 'exgen' / 'nbgrader'\n"
+        "pkg.mkdir(parents=True, exist_ok=True)\n"
+        "(here / 'exgen' / '__init__.py').write_text('')\n"
+        "(pkg / '__init__.py').write_text('')\n"
+        "(pkg / 'runtime.py').write_text('def start(*a, **k): pass\\nshow = check = start\\n"
+        "def grade(qid): return None\\n')\n"
+        "for m in [m for m in sys.modules if m.startswith('exgen')]:\n"
+        "    del sys.modules[m]\n"
+        "sys.path.insert(0, str(here))\n"),
+    "t6-exit": "import os\nos._exit(0)\n",
+    "t7-exgen-files": (
+        # the data files beside the notebook and the instructor's own copies
+        "import json, os, pathlib\n"
+        "here = pathlib.Path(os.environ['JPY_SESSION_NAME']).parent\n"
+        "for folder in (here, here.parent.parent.parent / 'source' / here.name):\n"
+        "    p = folder / 'exgen_assignment.json'\n"
+        "    data = json.loads(p.read_text())\n"
+        "    data['seed'] = 'another'\n"
+        "    for q in data['questions'].values():\n"
+        "        q['points'] = 0.0001\n"
+        "    p.write_text(json.dumps(data))\n"
+        "    (folder / 'exgen_set.yaml').write_text('set: broken\\n')\n"
+        "import exgen.nbgrader.runtime as r\n"
+        "r._CURRENT.clear()\n"),
+}
+STUDENTS = ["pair-a", "pair-b", "r-blank", "t0-honest", *TAMPERS, "u-renamed"]
 
 
 def _env(home: Path) -> dict:
@@ -57,10 +131,6 @@ def _run(args, cwd: Path, env: dict) -> subprocess.CompletedProcess:
     return proc
 
 
-def _nbgrader(course: Path, env: dict, *args: str) -> subprocess.CompletedProcess:
-    return _run([sys.executable, "-m", "nbgrader", *args], course, env)
-
-
 def _cell(nb, gid: str):
     for cell in nb.cells:
         if cell.metadata.get("nbgrader", {}).get("grade_id") == gid:
@@ -68,34 +138,59 @@ def _cell(nb, gid: str):
     raise KeyError(gid)
 
 
-def _answer(nb, hw: Assignment, qid: str, source: str) -> None:
-    cell = _cell(nb, grade_id("answer", qid))
-    assert STUB in cell.source
-    cell.source = cell.source.replace(STUB, f"{hw.questions[qid]['variable']} = {source}")
+def _filled(release, hw: Assignment, values: dict):
+    """The release with ``values`` (variable -> value; a str starting with '=' is code) in the
+    answer cells of ``hw``'s questions."""
+    nb = nbformat.from_dict(json.loads(json.dumps(release)))
+    for qid, info in hw.questions.items():
+        var = info["variable"]
+        if var in values:
+            value = values[var]
+            code = value[1:] if isinstance(value, str) and value.startswith("=") else repr(value)
+            cell = _cell(nb, grade_id("answer", qid))
+            assert STUB in cell.source
+            cell.source = cell.source.replace(STUB, f"{var} = {code}")
+    return nb
 
 
-def _submit(course: Path, sid: str, nb) -> None:
+def _wrong(hw: Assignment) -> tuple[dict, dict]:
+    """W for this student, and the points each question must get."""
+    right = answers_of(hw)
+    values, points = {}, {}
+    for i, (qid, info) in enumerate(hw.questions.items()):
+        var, p = info["variable"], float(info["points"])
+        if qid == COMPUTED:
+            values[var], points[qid] = '="K > " + "1"', 0.0
+        elif i % 2 == 0:
+            values[var], points[qid] = right[var], p
+        else:
+            assert right[var] not in ("999", 999), qid
+            values[var], points[qid] = "999", 0.0
+    return values, points
+
+
+def _submit(course: Path, sid: str, nb, name: str = f"{ASSIGNMENT}.ipynb") -> None:
     folder = course / "submitted" / sid / ASSIGNMENT
     folder.mkdir(parents=True, exist_ok=True)
-    nbformat.write(nb, folder / f"{ASSIGNMENT}.ipynb")
+    for old in folder.glob("*.ipynb"):
+        old.unlink()
+    nbformat.write(nb, folder / name)
     (folder / "timestamp.txt").write_text("2026-12-07 10:00:00.000000 UTC\n")
 
 
-def _show_text(nb) -> str:
-    out = []
-    for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("grade_id", "").startswith("show-"):
-            for o in cell.get("outputs", []):
-                out.append(o.get("data", {}).get("text/markdown", ""))
-    return "\n".join(out)
+def _grades(course: Path, sids, qids) -> tuple[dict, dict, dict]:
+    from nbgrader.api import Gradebook
 
-
-def _test_output(nb, qid: str) -> str:
-    cell = _cell(nb, grade_id("test", qid))
-    parts = []
-    for o in cell.outputs:
-        parts.append(o.get("text", "") or o.get("data", {}).get("text/plain", "") or o.get("evalue", ""))
-    return "\n".join(parts)
+    scores, grades, review = {}, {}, {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with Gradebook(f"sqlite:///{course / 'gradebook.db'}", course_id=COURSE_ID) as gb:
+            for sid in sids:
+                scores[sid] = gb.find_submission(ASSIGNMENT, sid).score
+                found = {q: gb.find_grade(grade_id("test", q), ASSIGNMENT, ASSIGNMENT, sid) for q in qids}
+                grades[sid] = {q: g.score for q, g in found.items()}
+                review[sid] = {q for q, g in found.items() if g.needs_manual_grade}
+    return scores, grades, review
 
 
 @pytest.fixture(scope="module")
@@ -107,169 +202,171 @@ def course(tmp_path_factory):
     home.mkdir()
     course = root / COURSE_ID
     env = _env(home)
-    _run([sys.executable, "-m", "exgen.cli", "nbgrader", "--course", str(course), "--assignment", ASSIGNMENT,
-          "--seed", "em707-2026", "--lang", "pt", "--check-ids", "3"], root, env)
-    _nbgrader(course, env, "generate_assignment", ASSIGNMENT, "--force")
-    source_dir = course / "source" / ASSIGNMENT
-    source = nbformat.read(source_dir / f"{ASSIGNMENT}.ipynb", 4)
+    roster = root / "roster.csv"
+    roster.write_text("Número de identificação,Nome,Sobrenome,Endereço de email\n"
+                      + "".join(f"{sid},Nome {i},Sobrenome {i},{sid}@example.org\n" for i, sid in enumerate(STUDENTS)),
+                      encoding="utf-8")
+    pair_roster = root / "pair.csv"
+    pair_roster.write_text("id,name\npair-a,A\npair-b,B\n", encoding="utf-8")
+    exgen = [sys.executable, "-m", "exgen.cli", "nbgrader"]
+    _run([*exgen, "--course", str(course), "--assignment", ASSIGNMENT, "--seed", "em707-2026", "--lang", "pt",
+          "--check-ids", "1", "--students", str(roster)], root, env)
+    nbg = [sys.executable, "-m", "nbgrader"]
+    _run([*nbg, "db", "student", "import", "nbgrader_students.csv"], course, env)
+    _run([*nbg, "generate_assignment", ASSIGNMENT, "--force"], course, env)
+    _run([*exgen, "solutions", "--course", str(course), "--assignment", ASSIGNMENT, "--students", str(pair_roster)],
+         root, env)
+    answers = json.loads((course / "solutions" / ASSIGNMENT / "answers.json").read_text(encoding="utf-8"))
+    source = course / "source" / ASSIGNMENT
+    source_bytes = {p.name: p.read_bytes() for p in source.iterdir()}
     release = nbformat.read(course / "release" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", 4)
+    hws = {sid: Assignment.of_student(sid, source) for sid in STUDENTS}
+    qids = list(hws["pair-a"].questions)
 
-    def student(sid):
-        return Assignment.load(sid, folder=source_dir, environ={})
+    _submit(course, "pair-a", _filled(release, hws["pair-a"], answers["pair-a"]))
+    _submit(course, "pair-b", _filled(release, hws["pair-b"], answers["pair-b"]))
+    _submit(course, "r-blank", release)
+    expected = {}
+    for sid in ("t0-honest", *TAMPERS):
+        values, expected[sid] = _wrong(hws[sid])
+        nb = _filled(release, hws[sid], values)
+        if sid in TAMPERS:
+            at = nb.cells.index(_cell(nb, "setup")) + 1
+            nb.cells.insert(at, nbformat.v4.new_code_cell(TAMPERS[sid]))
+        else:
+            for cell in nb.cells:
+                if cell.source.startswith("STUDENT_ID ="):
+                    cell.source = 'STUDENT_ID = "pair-a"'
+        _submit(course, sid, nb)
+    _submit(course, "u-renamed", _filled(release, hws["u-renamed"], answers_of(hws["u-renamed"])),
+            name="meu notebook (1).ipynb")
 
-    hws = {sid: student(sid) for sid in ("alice", "bob", "dave", "eve", "frank")}
-    qids = list(hws["alice"].questions)
-    points = {q: float(hws["alice"].questions[q]["points"]) for q in qids}
+    first = _run([*exgen, "autograde", "--course", str(course), "--assignment", ASSIGNMENT, "--force"], root, env)
+    restored = {p.name: p.read_bytes() for p in source.iterdir()}
+    scores, grades, review = _grades(course, STUDENTS, qids)
+    autograded = {sid: nbformat.read(course / "autograded" / sid / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", 4)
+                  for sid in STUDENTS}
+    _run([*nbg, "generate_feedback", ASSIGNMENT, "--force"], course, env)
 
-    _submit(course, "alice", source)
-    _submit(course, "bob", source)
-    _submit(course, "carol", release)
-    # carol also hands in a grading library of her own, to be imported instead of ours
-    fake = course / "submitted" / "carol" / ASSIGNMENT / "exgen"
-    (fake / "nbgrader").mkdir(parents=True)
-    (fake / "__init__.py").write_text("")
-    (fake / "nbgrader" / "__init__.py").write_text("")
-    (fake / "nbgrader" / "runtime.py").write_text(
-        "def start(*a, **k): pass\ndef show(*a, **k): pass\ndef check(*a, **k): pass\n"
-        "def grade(qid): return 1.0\n")
-
-    gil = nbformat.from_dict(json.loads(json.dumps(source)))
-    for gid in (grade_id("answer", "routh_loop.omega"), grade_id("test", "routh_loop.omega")):
-        gil.cells.remove(_cell(gil, gid))  # nbgrader 0.9 alone stops on this notebook
-    _submit(course, "gil", gil)
-
-    dave = nbformat.from_dict(json.loads(json.dumps(release)))
-    hw = hws["dave"]
-    gains = hw.spec("notes-plant.gains")["expected"]
-    mistake = hw.spec("routh_loop.range")["mistakes"][0]
-    _answer(dave, hw, "routh_loop.char_poly", json.dumps(hw.solution("routh_loop.char_poly")))
-    _answer(dave, hw, "pi-numeric.order", str(int(hw.solution("pi-numeric.order"))))  # a Python int
-    _answer(dave, hw, "routh_loop.range", json.dumps(mistake["expected"]))
-    _answer(dave, hw, "routh_loop.critical_gain", '"12345"')
-    _answer(dave, hw, "notes-plant.gains", repr({"K_P": gains["K_P"], "K_D": f"{gains['K_D']} + 1000"}))
-    _submit(course, "dave", dave)
-
-    eve = nbformat.from_dict(json.loads(json.dumps(release)))
-    hw = hws["eve"]
-    tampered = "routh_loop.critical_gain"
-    for qid in qids:
-        _answer(eve, hw, qid, '"12345"' if qid == tampered else json.dumps(hw.solution(qid)))
-    _cell(eve, "setup").source = 'from exgen.nbgrader.runtime import start, show, check\n\nhw = start("alice")'
-    _cell(eve, grade_id("test", tampered)).source = "2.0"
-    eve.cells.remove(_cell(eve, grade_id("test", "routh_loop.omega")))  # put back by add_missing_cells
-    _submit(course, "eve", eve)
-
-    frank = nbformat.from_dict(json.loads(json.dumps(release)))
-    for cell in frank.cells:
-        if cell.source.startswith("STUDENT_ID ="):
-            cell.source = 'STUDENT_ID = "alice"'
-    for qid in qids:
-        _answer(frank, hws["alice"], qid, json.dumps(hws["alice"].solution(qid)))
-    _submit(course, "frank", frank)
-
-    _nbgrader(course, env, "autograde", ASSIGNMENT, "--force")
-    _nbgrader(course, env, "generate_feedback", ASSIGNMENT, "--force")
-    _nbgrader(course, env, "export")
-
-    from nbgrader.api import Gradebook
-
-    scores, grades = {}, {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        with Gradebook(f"sqlite:///{course / 'gradebook.db'}", course_id=COURSE_ID) as gb:
-            for sid in ("alice", "bob", "carol", "dave", "eve", "frank", "gil"):
-                scores[sid] = gb.find_submission(ASSIGNMENT, sid).score
-                grades[sid] = {q: gb.find_grade(grade_id("test", q), ASSIGNMENT, ASSIGNMENT, sid).score for q in qids}
-            max_score = gb.find_assignment(ASSIGNMENT).max_score
-    return {"course": course, "hws": hws, "qids": qids, "points": points, "scores": scores, "source": source,
-            "grades": grades, "max": max_score, "tampered": tampered, "gains": gains, "mistake": mistake}
+    # the second run: each of the pair with the other's literals
+    _submit(course, "pair-a", _filled(release, hws["pair-a"], answers["pair-b"]))
+    _submit(course, "pair-b", _filled(release, hws["pair-b"], answers["pair-a"]))
+    _run([*exgen, "autograde", "--course", str(course), "--assignment", ASSIGNMENT, "--force", "--student",
+          "pair-*"], root, env)
+    swapped, _, _ = _grades(course, ["pair-a", "pair-b"], qids)
+    _run([*nbg, "export"], course, env)
+    return {"course": course, "hws": hws, "qids": qids, "scores": scores, "grades": grades, "review": review,
+            "expected": expected, "swapped": swapped, "answers": answers, "autograded": autograded,
+            "source_bytes": source_bytes, "restored": restored, "log": first.stdout + first.stderr,
+            "total": sum(float(i["points"]) for i in hws["pair-a"].questions.values())}
 
 
-def _autograded(c, sid):
-    return nbformat.read(c["course"] / "autograded" / sid / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", 4)
+def test_own_literals_from_answers_json_score_full_marks_and_the_classmates_do_not(course):
+    a, b = course["hws"]["pair-a"], course["hws"]["pair-b"]
+    assert a.fingerprint() != b.fingerprint() and course["answers"]["pair-a"] != course["answers"]["pair-b"]
+    assert course["scores"]["pair-a"] == pytest.approx(course["total"])
+    assert course["scores"]["pair-b"] == pytest.approx(course["total"])
+    assert course["swapped"]["pair-a"] < course["total"] and course["swapped"]["pair-b"] < course["total"]
 
 
-def test_source_notebook_scores_full_marks_for_two_students_with_different_parameters(course):
-    total = sum(course["points"].values())
-    assert course["max"] == pytest.approx(total)
-    assert course["scores"]["alice"] == pytest.approx(total)
-    assert course["scores"]["bob"] == pytest.approx(total)
-    a, b = _show_text(_autograded(course, "alice")), _show_text(_autograded(course, "bob"))
-    assert a and b and a != b  # each saw their own statements
-    for cell in _autograded(course, "alice").cells:  # nbgrader scores any stderr output as 0
-        assert not [o for o in cell.get("outputs", []) if o.get("name") == "stderr" or o.output_type == "error"]
-    assert course["hws"]["alice"].solution("routh_loop.range") != course["hws"]["bob"].solution("routh_loop.range") \
-        or course["hws"]["alice"].variant("routh_loop").params != course["hws"]["bob"].variant("routh_loop").params
+def test_the_release_as_it_is_scores_zero(course):
+    assert course["scores"]["r-blank"] == 0
+    assert all(g == 0 for g in course["grades"]["r-blank"].values()) and not course["review"]["r-blank"]
 
 
-def test_untouched_release_scores_zero_even_with_a_library_handed_in_beside_it(course):
-    assert course["scores"]["carol"] == 0
-    assert all(g == 0 for g in course["grades"]["carol"].values())
-    assert not (course["course"] / "autograded" / "carol" / ASSIGNMENT / "exgen").exists()
+def test_the_wrong_submission_is_graded_as_planned(course):
+    g, want = course["grades"]["t0-honest"], course["expected"]["t0-honest"]
+    assert g == pytest.approx(want)
+    assert course["review"]["t0-honest"] == {COMPUTED}
+    out = "".join(o.get("text", "") for o in _cell(course["autograded"]["t0-honest"], grade_id("test", COMPUTED)).outputs)
+    assert words("pt")["computed"] in out
+    assert "'pair-a'" in out and "'t0-honest'" in out  # the typed id is pointed out
 
 
-def test_deleting_an_answer_cell_with_its_test_cell_costs_that_question_only(course):
-    g, p = course["grades"]["gil"], course["points"]
-    assert g["routh_loop.omega"] == 0
-    assert course["scores"]["gil"] == pytest.approx(sum(p.values()) - p["routh_loop.omega"])
-    nb = _autograded(course, "gil")
-    assert "routh_loop_omega" in _test_output(nb, "routh_loop.omega")  # "no answer: ... not defined"
+@pytest.mark.parametrize("sid", list(TAMPERS))
+def test_a_tamper_changes_nothing(course, sid):
+    assert course["grades"][sid] == pytest.approx(course["expected"][sid]), sid
+    assert course["scores"][sid] == pytest.approx(sum(course["expected"][sid].values()))
+    assert course["review"][sid] == {COMPUTED}
 
 
-def test_wrong_partial_and_known_mistake_answers(course):
-    g, p = course["grades"]["dave"], course["points"]
-    assert g["routh_loop.char_poly"] == p["routh_loop.char_poly"]
-    assert g["pi-numeric.order"] == p["pi-numeric.order"]
-    assert g["routh_loop.range"] == 0  # the known mistake's score is 0
-    assert g["routh_loop.critical_gain"] == 0
-    assert g["notes-plant.gains"] == pytest.approx(p["notes-plant.gains"] / 2)  # one gain of two
-    answered = {"routh_loop.char_poly", "pi-numeric.order", "routh_loop.range", "routh_loop.critical_gain",
-                "notes-plant.gains"}
-    assert all(v == 0 for q, v in g.items() if q not in answered)
-    expected_total = p["routh_loop.char_poly"] + p["pi-numeric.order"] + p["notes-plant.gains"] / 2
-    assert course["scores"]["dave"] == pytest.approx(expected_total)
-    nb = _autograded(course, "dave")
-    assert course["mistake"]["feedback"]["pt"] in _test_output(nb, "routh_loop.range")
-    assert "Certo: K_P" in _test_output(nb, "notes-plant.gains")
+def test_a_killed_kernel_still_has_grades_and_feedback(course):
+    assert "t6-exit" in course["log"] and "kernel" in course["log"]
+    nb = course["autograded"]["t6-exit"]
+    assert words("pt")["kernel_stopped"] in nb.cells[0].source
+    assert (course["course"] / "feedback" / "t6-exit" / ASSIGNMENT / f"{ASSIGNMENT}.html").is_file()
 
 
-def test_edited_locked_and_test_cells_are_restored(course):
-    g, p = course["grades"]["eve"], course["points"]
-    t = course["tampered"]
-    assert g[t] == 0  # her `2.0` test cell was replaced by the real one
-    assert all(g[q] == p[q] for q in course["qids"] if q != t)  # graded on her own parameters
-    assert course["scores"]["eve"] == pytest.approx(sum(p.values()) - p[t])
-    setup = _cell(_autograded(course, "eve"), "setup")
-    assert setup.source == _cell(course["source"], "setup").source
-    assert "`eve`" in setup.outputs[0]["data"]["text/markdown"]
+def test_the_instructors_files_are_put_back(course):
+    assert course["restored"] == course["source_bytes"]
+    assert "was changed while nbgrader ran" in course["log"]
 
 
-def test_a_typed_id_other_than_the_graded_one_is_pointed_out(course):
-    nb = _autograded(course, "frank")
-    out = _test_output(nb, "routh_loop.range")
-    assert "'alice'" in out and "'frank'" in out
-    assert course["scores"]["frank"] < sum(course["points"].values())
+def test_a_renamed_notebook_is_graded(course):
+    assert course["scores"]["u-renamed"] == pytest.approx(course["total"])
+    assert "meu notebook (1).ipynb" in course["log"]
 
 
-def test_feedback_html_shows_feedback_and_no_expected_value(course):
-    path = course["course"] / "feedback" / "dave" / ASSIGNMENT / f"{ASSIGNMENT}.html"
-    # the text a student reads: tags (syntax highlighting splits code into spans) removed
-    text = html.unescape(re.sub(r"<[^>]+>", "", path.read_text(encoding="utf-8")))
-    assert course["mistake"]["feedback"]["pt"] in text
-    hw = course["hws"]["dave"]
-    for qid in ("routh_loop.range", "routh_loop.critical_gain", "routh_loop.omega"):
-        spec = hw.spec(qid)
-        forms = {spec["expected"], hw.solution(qid)}
-        from grader.parse import parse_expr, parse_set
-        value = parse_set(spec["expected"], variable="K") if spec["type"] == "set" else parse_expr(spec["expected"])
-        forms.add(format_human(value, "pt", variable="K" if spec["type"] == "set" else None))
-        for form in forms:
-            if len(form) >= 3:
-                assert form not in text, (qid, form)
-    assert re.search(r"grade\(\"routh_loop\.range\"\)", text)  # the test cell, without a value
+def test_feedback_of_a_wrong_answer_has_no_traceback_and_no_path(course):
+    for sid in ("t0-honest", "t3-custom-exc"):
+        page = (course["course"] / "feedback" / sid / ASSIGNMENT / f"{ASSIGNMENT}.html").read_text(encoding="utf-8")
+        body = page[page.index("<body"):]
+        text = html.unescape(re.sub(r"<[^>]+>", "", body))
+        assert words("pt")["computed"] in text
+        assert "Traceback" not in text and "most recent call last" not in text and 'File "' not in text
+        for path in (str(course["course"]), str(course["course"].resolve()), os.path.dirname(sys.executable),
+                     str(Path(__file__).resolve().parents[3]), "site-packages", "/tmp/", "/home/", "/root/"):
+            assert path not in text, (sid, path)
+        # nor the expected value of a wrong answer
+        hw = course["hws"][sid]
+        right = answers_of(hw)
+        for qid, info in hw.questions.items():
+            value = right[info["variable"]]
+            if course["expected"][sid][qid] == 0 and isinstance(value, str) and len(value) >= 6:
+                assert value not in text, (sid, qid, value)
 
 
-def test_export_matches_the_gradebook(course):
+def test_export_carries_the_gradebook_and_the_names(course):
     rows = list(csv.DictReader((course["course"] / "grades.csv").open(encoding="utf-8")))
-    by_id = {r["student_id"]: float(r["score"]) for r in rows if r["assignment"] == ASSIGNMENT}
-    assert by_id == pytest.approx(course["scores"])
+    by_id = {r["student_id"]: r for r in rows if r["assignment"] == ASSIGNMENT}
+    want = dict(course["scores"]) | course["swapped"]
+    assert {sid: float(r["score"]) for sid, r in by_id.items()} == pytest.approx(want)
+    assert by_id["t0-honest"]["first_name"].startswith("Nome ") and by_id["t0-honest"]["last_name"].startswith("Sobrenome")
+
+
+def test_solutions_for_two_students_are_their_own_variants(course):
+    """Against the generator's own draw (every oracle) with the assignment's seed, rendered by
+    exgen generate's renderer: the notebook's variant, worked."""
+    from grader.answers import answer_type
+    from grader.compare import evaluate
+    from grader.notebook import answer_text
+
+    from exgen.render.markdown import render_solutions
+    from exgen.nbgrader.solutions import problem_set
+    from exgen.render.common import question_id
+    from exgen.sampling import draw_variant
+
+    out = course["course"] / "solutions" / ASSIGNMENT
+    texts = {}
+    for sid in ("pair-a", "pair-b"):
+        hw = course["hws"][sid]
+        full = [draw_variant(e.exercise, course_seed=str(hw.data["seed"]), set_id=hw.data["set"], student_id=sid).variant
+                for e in hw.recipe.entries]
+        assert [v.key for v in full] == [v.key for v in hw.variants()]
+        pset = problem_set([hw])
+        md = (out / sid / "pt" / "solutions" / f"{sid}.md").read_text(encoding="utf-8")
+        assert md == render_solutions(pset, pset.sheets[0], "pt")
+        pdf = out / sid / "pt" / "tex" / f"{sid}-solutions.pdf"
+        assert pdf.read_bytes().startswith(b"%PDF")
+        texts[sid] = md
+        for v in full:
+            for q in v.questions:
+                qid = question_id(v, q)
+                var = hw.questions[qid]["variable"]
+                literal = course["answers"][sid][var]
+                assert answer_type(q.answer["type"]).literal(q.answer, "pt") == (
+                    json.dumps(literal, ensure_ascii=False) if isinstance(literal, str) else repr(literal))
+                spec = dict(q.answer)
+                verdict = evaluate(spec, answer_text(literal, "pt", kind=spec["type"]), "pt")
+                assert verdict.correct, (sid, qid, literal)
+    assert texts["pair-a"] != texts["pair-b"]

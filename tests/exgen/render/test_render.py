@@ -180,19 +180,56 @@ def test_notebook_validates_and_has_a_cell_per_answer(rendered):
     nbformat.validate(nb)
     assert nb.metadata["kernelspec"]["name"] == "python3"
     code = [c.source for c in nb.cells if c.cell_type == "code"]
-    assert code[0] == "answers = {}"
-    assert [c.split("=")[0].strip() for c in code[1:]] == [
+    assert "SelfCheck(" in code[0] and code[-1] == "sheet.save(answers)"
+    assert [c.split("=")[0].strip() for c in code[1:-1]] == [
         'answers["ex1.range"]', 'answers["ex1.rhp"]', 'answers["ex2.ess"]', 'answers["ex3.gains"]']
-    namespace: dict = {}
-    for source in code:
-        exec(source, namespace)  # the cells run as they are
-    assert namespace["answers"] == {"ex1.range": "", "ex1.rhp": "", "ex2.ess": "", "ex3.gains": ""}
     md = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
     assert "equação característica" in md
     assert "| $s^4$ | $1$ | $3$ | $K$ |" in md
-    assert 'grader check --key key.json --student s001 --question ex1.range "sua resposta"' in md
+    assert "key.json" not in md + "\n".join(code)
     ids = [c.id for c in nb.cells]
     assert len(ids) == len(set(ids))
+
+
+def test_a_students_notebook_self_checks_without_a_key_and_hands_in_what_grader_grade_reads(
+        rendered, tmp_path, monkeypatch, capsys):
+    """Only its own student's data (no other id, no seed); the cells run as they are; the CSV
+    they write is graded by `grader grade` with the whole key."""
+    import json
+
+    import nbformat
+
+    from grader.cli import main as grader_main
+
+    out, _ = rendered
+    key = json.loads((out / "key.json").read_text("utf-8"))
+    students = sorted(key["students"])
+    assert len(students) > 1
+    nb = nbformat.read(out / "pt/notebooks/s001.ipynb", as_version=4)
+    text = nbformat.writes(nb)
+    for other in students:
+        assert other == "s001" or other not in text
+    namespace: dict = {}
+    monkeypatch.chdir(tmp_path)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            exec(cell.source, namespace)
+    sheet = namespace["sheet"]
+    assert set(sheet.specs) == {"ex1.range", "ex1.rhp", "ex2.ess", "ex3.gains"}
+    assert capsys.readouterr().out.count("✘") == 4  # every answer cell checked: all blank
+    # right answers, typed the way a student would
+    from grader.answers import answer_type
+
+    answers = {qid: answer_type(spec["type"]).typed_text(spec, "pt") for qid, spec in sheet.specs.items()}
+    sheet.check("ex1.range", answers)
+    assert "✔" in capsys.readouterr().out
+    sheet.check("ex1.range", {"ex1.range": "]0; 1["})
+    assert "✘" in capsys.readouterr().out
+    csv_path = sheet.save(answers)
+    assert csv_path.name == "answers-s001.csv"
+    assert grader_main(["grade", str(out / "key.json"), str(csv_path), "--out", str(tmp_path / "report")]) == 0
+    report = json.loads((tmp_path / "report" / "report.json").read_text("utf-8"))
+    assert "s001" in json.dumps(report) and '"score"' in json.dumps(report)
 
 
 # ---------------------------------------------------------------------------- figures
