@@ -47,7 +47,7 @@ def _env(home: Path) -> dict:
 
 def _run(args, cwd, env) -> tuple[float, str]:
     t0 = time.perf_counter()
-    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True)
+    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, check=False)
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
         raise SystemExit(f"{' '.join(map(str, args))} failed:\n{proc.stderr[-2000:]}")
@@ -206,29 +206,29 @@ def main() -> int:
     ratio = ours / base
     load1 = os.getloadavg()[0]
     lines = [
-        f"{args.students} submissions per assignment, {args.rounds} alternating autograde runs each; "
-        f"{os.cpu_count()} CPUs, load average {load0:.1f} at the start, {load1:.1f} at the end",
-        f"notebook: {cells} code cells ({k['questions']} questions, {k['questions']} test cells); every "
-        f"submission scored {min(full):g}/{max_score:g}",
+        (f"{args.students} submissions per assignment, {args.rounds} alternating autograde runs each; "
+        f"{os.cpu_count()} CPUs, load average {load0:.1f} at the start, {load1:.1f} at the end"),
+        (f"notebook: {cells} code cells ({k['questions']} questions, {k['questions']} test cells); every "
+        f"submission scored {min(full):g}/{max_score:g}"),
         "",
         "| assignment | autograde s per submission (median) | runs |",
         "|---|---:|---|",
         f"| trivial cells | {base:.2f} | {', '.join(f'{t:.2f}' for t in times['trivial_hw'])} |",
         f"| exgen (default weekly set) | {ours:.2f} | {', '.join(f'{t:.2f}' for t in times['exgen_hw'])} |",
-        f"| of which: grading from the text | {statistics.median(static):.2f} | "
-        f"{', '.join(f'{t:.2f}' for t in static)} |",
+        (f"| of which: grading from the text | {statistics.median(static):.2f} | "
+        f"{', '.join(f'{t:.2f}' for t in static)} |"),
         "",
-        f"overhead ratio exgen / trivial: {ratio:.2f}x (target < 1.5x: {'met' if ratio < 1.5 else 'NOT met'}); "
-        f"{ours - base:+.2f} s per submission",
+        (f"overhead ratio exgen / trivial: {ratio:.2f}x (target < 1.5x: {'met' if ratio < 1.5 else 'NOT met'}); "
+        f"{ours - base:+.2f} s per submission"),
         "",
         "in the kernel (fresh interpreter, seconds):",
-        f"  import exgen.nbgrader.runtime {k['import']:.3f}; start (SymPy, the set and its banks) {k['start']:.3f}; "
-        f"drawing the 6 variants {k['draw']:.3f}; showing them {k['show']:.3f}",
-        f"  first check (forks the grading worker) {k['first_grade']:.3f}; each later check or grade "
+        (f"  import exgen.nbgrader.runtime {k['import']:.3f}; start (SymPy, the set and its banks) {k['start']:.3f}; "
+        f"drawing the 6 variants {k['draw']:.3f}; showing them {k['show']:.3f}"),
+        (f"  first check (forks the grading worker) {k['first_grade']:.3f}; each later check or grade "
         f"{1000 * k['rest']:.1f} ms; modules never imported: control, matplotlib, scipy "
-        f"({'true' if not k['modules'] else 'FALSE: ' + ', '.join(k['modules'])})",
-        f"interpreter start + import, best of 3: nothing {imp_none:.3f} s; exgen.nbgrader.runtime {imp_rt:.3f} s; "
-        f"sympy {imp_sympy:.3f} s; control {imp_control:.3f} s (for comparison: never imported while grading)",
+        f"({'true' if not k['modules'] else 'FALSE: ' + ', '.join(k['modules'])})"),
+        (f"interpreter start + import, best of 3: nothing {imp_none:.3f} s; exgen.nbgrader.runtime {imp_rt:.3f} s; "
+        f"sympy {imp_sympy:.3f} s; control {imp_control:.3f} s (for comparison: never imported while grading)"),
     ]
     text = "\n".join(lines)
     print(text)

@@ -15,7 +15,7 @@ from exgen.model.errors import UserError
 class _OneLineParser(argparse.ArgumentParser):
     """argparse prints a usage block on errors; we print one line and exit 2."""
 
-    def error(self, message: str):  # noqa: D401 - argparse API
+    def error(self, message: str):
         raise UserError(f"{self.prog}: {message} (see --help)")
 
     def _parse_optional(self, arg_string):

@@ -25,18 +25,33 @@ from __future__ import annotations
 import json
 import os
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from grader import messages as M
 from grader import pyvalues
 from grader.compare import Verdict, check
 from grader.pyvalues import MAX_TEXT
 
-__all__ = ["Identity", "resolve_student", "answer_text", "grade_answer", "CellGrade", "score_cell", "self_check",
-           "SelfCheck", "pack_specs",
-           "NoCredit", "CouldNotGrade", "MISSING", "IdentityError", "GRADE_NOTE_PREFIX", "MAX_TEXT"]
+__all__ = [
+    "GRADE_NOTE_PREFIX",
+    "MAX_TEXT",
+    "MISSING",
+    "CellGrade",
+    "CouldNotGrade",
+    "Identity",
+    "IdentityError",
+    "NoCredit",
+    "SelfCheck",
+    "answer_text",
+    "grade_answer",
+    "pack_specs",
+    "resolve_student",
+    "score_cell",
+    "self_check",
+]
 
 # a line every test cell prints first, so that an instructor can grep the feedback for notes
 GRADE_NOTE_PREFIX = "[grader]"
@@ -242,17 +257,17 @@ def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", noti
             print(line)
     if value is MISSING:
         print(_TEXTS.text("no-answer", lang, name=name or "?"))
-        return None
+        return
     verdict = _verdict(spec, value, lang, timeout)
     if verdict.note in ("timeout", "worker-error"):
         print(verdict.feedback)
-        return None
+        return
     if verdict.understood:
         print(verdict.understood)
     print(_TEXTS.text("check-right" if verdict.correct else "check-wrong", lang, feedback=verdict.feedback))
     if not verdict.correct and 0 < verdict.score < 1:
         print(_TEXTS.text("check-partial", lang, percent=f"{100 * verdict.score:g}"))
-    return None
+    return
 
 
 # ------------------------------------------------------------------ a student's own notebook

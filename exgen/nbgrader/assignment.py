@@ -24,10 +24,9 @@ import os
 from pathlib import Path
 from typing import Any
 
-from grader import notebook as gnb
-
 from exgen.nbgrader.interface import DATA_FILE, FORMAT, VERSION, is_assignment_data
 from exgen.nbgrader.words import words
+from grader import notebook as gnb
 
 ID_ENV_VARS = ("EXGEN_STUDENT_ID", "JUPYTERHUB_USER")
 
@@ -69,14 +68,14 @@ class Assignment:
         self.questions: dict[str, dict] = data["questions"]  # qid -> {exercise, variable, points}
 
     @classmethod
-    def load(cls, student_id: Any = "", folder: str | os.PathLike = ".", environ=None) -> "Assignment":
+    def load(cls, student_id: Any = "", folder: str | os.PathLike = ".", environ=None) -> Assignment:
         data = read_data(Path(folder))
         identity = gnb.resolve_student(student_id, assignment=data.get("assignment"), env_vars=ID_ENV_VARS,
                                        environ=environ, lang=data.get("lang", "en"))
         return cls(Path(folder), data, identity)
 
     @classmethod
-    def of_student(cls, student_id: str, folder: str | os.PathLike) -> "Assignment":
+    def of_student(cls, student_id: str, folder: str | os.PathLike) -> Assignment:
         """The variants of ``student_id`` as the data files in ``folder`` give them (no
         environment: the instructor's side)."""
         return cls(Path(folder), read_data(Path(folder)), gnb.Identity(student_id, "given"))
@@ -102,7 +101,7 @@ class Assignment:
         """8 hex digits that tell two students' variants apart (the same in the notebook and
         in `exgen nbgrader solutions`), saying nothing about them."""
         keys = "\x1f".join(f"{eid}={self.variant(eid).key}" for eid in self.entries)
-        return hashlib.sha256(f"exgen-variant\x1f{keys}".encode("utf-8")).hexdigest()[:8]
+        return hashlib.sha256(f"exgen-variant\x1f{keys}".encode()).hexdigest()[:8]
 
     def _question(self, qid: str):
         info = self.questions.get(qid)
@@ -141,8 +140,8 @@ class Assignment:
     def header_markdown(self) -> str:
         labels = words(self.lang)
         source = labels["from"].get(self.identity.source, self.identity.source)
-        lines = [f"**{labels['student']}:** `{self.student_id}` ({source}) · {labels['variant']} "
-                 f"`{self.fingerprint()}`"]
+        lines = [(f"**{labels['student']}:** `{self.student_id}` ({source}) · {labels['variant']} "
+                 f"`{self.fingerprint()}`")]
         for notice in (self.id_warning(), self.identity.notice(self.lang)):
             if notice:
                 lines += ["", f"> {notice}"]

@@ -96,12 +96,11 @@ def find_notebook(folder: Path, name: str, set_id: str) -> tuple[Path | None, bo
 
 def grade_notebook(hw, nb: dict | None, lang: str, timeout: float) -> list[QuestionGrade]:
     """Every question of one student, from the notebook's text (None: nothing handed in)."""
-    from grader import notebook as gnb
-
     from exgen.nbgrader.interface import ID_VARIABLE
     from exgen.nbgrader.notebook import grade_id
     from exgen.nbgrader.reading import BLANK, read_answers
     from exgen.nbgrader.words import words
+    from grader import notebook as gnb
 
     variables = [info["variable"] for info in hw.questions.values()]
     readings = read_answers(nb, [*variables, ID_VARIABLE]) if nb is not None else {v: BLANK for v in variables}
@@ -144,7 +143,7 @@ def _short_errors(nb, root: Path) -> None:
 
 
 def _verdict_outputs(nb, grades: dict[str, QuestionGrade], header: str) -> None:
-    import nbformat.v4 as v4
+    from nbformat import v4
 
     for cell in nb.cells:
         gid = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id")
@@ -157,7 +156,7 @@ def _rebuilt(source_nb, submitted: dict | None, note: str):
     """An autograded notebook for a submission nbgrader left without one: the instructor's
     cells, the student's answer cells (by grade id), no outputs, and a note on top."""
     import nbformat
-    import nbformat.v4 as v4
+    from nbformat import v4
 
     nb = nbformat.from_dict(json.loads(json.dumps(source_nb)))
     theirs = {}
@@ -267,7 +266,7 @@ def _autograde(args) -> int:
     # 2. nbgrader's own run: the kernels' feedback
     cmd = [sys.executable, "-m", "nbgrader", "autograde", name, *(["--force"] if args.force else []),
            *([f"--student={args.student}"] if args.student else []), *args.nbgrader_args]
-    run = subprocess.run(cmd, cwd=course)
+    run = subprocess.run(cmd, cwd=course, check=False)  # a failed submission: graded all the same
 
     changed = [p for p, content in kept_source.items() if not p.is_file() or p.read_bytes() != content]
     for p in changed:

@@ -42,14 +42,12 @@ def first_draws(recipe, seed: str, sid: str) -> dict:
 def verify(recipe, seed: str, folder: Path, ids: list[str]) -> None:
     """For each id: the kernel's variants, read from the written files (exgen.nbgrader.runtime), are the
     generator's, and every solution cell's answer grades as right."""
-    from grader.compare import evaluate
-
-    from grader.notebook import answer_text
-
     from exgen.bank import load_set
     from exgen.nbgrader.assignment import Assignment
     from exgen.nbgrader.interface import DATA_FILE
     from exgen.nbgrader.solutions import answer_value
+    from grader.compare import evaluate
+    from grader.notebook import answer_text
 
     # the kernel loads these files without the schema checks: check them here, once
     load_set(folder / json.loads((folder / DATA_FILE).read_text(encoding="utf-8"))["set_file"])
@@ -72,7 +70,7 @@ def assignment_seed(course_seed: str, assignment: str) -> str:
     """The seed the notebook draws with: derived one way from the course seed, so that the
     release (which must carry it) gives away neither the course seed nor the variants of
     `exgen generate` and Moodle made with it."""
-    digest = hashlib.sha256(f"exgen-nbgrader\x1f{course_seed}\x1f{assignment}".encode("utf-8")).hexdigest()
+    digest = hashlib.sha256(f"exgen-nbgrader\x1f{course_seed}\x1f{assignment}".encode()).hexdigest()
     return digest[:32]
 
 

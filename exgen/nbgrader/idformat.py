@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-_RUN = re.compile(r"\d+|[^\W\d_]+|.", re.S)
+_RUN = re.compile(r"\d+|[^\W\d_]+|.", re.DOTALL)
 
 
 @dataclass(frozen=True)

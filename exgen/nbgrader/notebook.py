@@ -36,12 +36,27 @@ import yaml
 
 from exgen.bank import SetRecipe
 from exgen.model.errors import UserError
-from exgen.nbgrader.interface import (DATA_FILE, ID_VARIABLE, SET_FILE, assignment_data, data_text, setup_source,
-                                      show_source, solution_source, test_source, variable_name)
-from grader.key import json_number
-from exgen.render.common import (atomic_write_bytes, atomic_write_text, pick, question_id,
-                                 question_letter)
+from exgen.nbgrader.interface import (
+    DATA_FILE,
+    ID_VARIABLE,
+    SET_FILE,
+    assignment_data,
+    data_text,
+    setup_source,
+    show_source,
+    solution_source,
+    test_source,
+    variable_name,
+)
+from exgen.render.common import (
+    atomic_write_bytes,
+    atomic_write_text,
+    pick,
+    question_id,
+    question_letter,
+)
 from grader.answers import answer_type
+from grader.key import json_number
 
 CELL_TIMEOUT = 120  # s per cell: drawing a variant and a cold SymPy cache on a loaded machine
 KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
@@ -144,7 +159,7 @@ def _example(q: QuestionCell, lang: str) -> str:
 
 def build_notebook(recipe: SetRecipe, questions: list[QuestionCell], lang: str, titles: dict):
     """The source notebook (nbformat v4)."""
-    import nbformat.v4 as v4
+    from nbformat import v4
 
     t = _TEXT[lang]
     cells = []

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any
 
 MAX_CELL = 200_000  # characters of one cell that are read (a literal answer is far shorter)
-_MAGIC = re.compile(r"^\s*[%!].*$", re.M)  # IPython magics and shell lines: not Python, never answers
+_MAGIC = re.compile(r"^\s*[%!].*$", re.MULTILINE)  # IPython magics and shell lines: not Python, never answers
 
 
 @dataclass(frozen=True)

@@ -25,11 +25,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from exgen.nbgrader.interface import DATA_FILE, ID_VARIABLE, variable_name
 from grader import notebook as gnb
 
-from exgen.nbgrader.interface import DATA_FILE, ID_VARIABLE, variable_name
-
-__all__ = ["start", "show", "check", "grade"]
+__all__ = ["check", "grade", "show", "start"]
 
 _CURRENT: dict[str, Any] = {}
 

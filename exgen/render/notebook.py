@@ -19,6 +19,7 @@ import re
 from pathlib import Path
 
 from exgen.model.errors import UserError
+from exgen.model.variant import ProblemSet, StudentSheet
 from exgen.render import plots
 from exgen.render.common import (
     atomic_write_text,
@@ -34,7 +35,6 @@ from exgen.render.common import (
 from exgen.render.markdown import sheet_header, statement_blocks
 from exgen.render.needs import Needs
 from exgen.render.richtext import inline_markdown, to_markdown
-from exgen.model.variant import ProblemSet, StudentSheet
 
 NEEDS = Needs()
 
@@ -82,7 +82,7 @@ def _setup_source(sheet: StudentSheet, lang: str) -> str:
 
 def build(pset: ProblemSet, sheet: StudentSheet, lang: str, out_dir: Path | None = None):
     """The nbformat NotebookNode of one student in one language."""
-    import nbformat.v4 as v4
+    from nbformat import v4
 
     langs = languages(pset)
     ids = _Ids()

@@ -13,16 +13,17 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from exgen.cli import main
 from exgen.nbgrader import assignment as nbassignment
 from exgen.nbgrader import interface as nbinterface
-from exgen.nbgrader.command import assignment_seed
-from exgen.cli import main
 from exgen.nbgrader.assignment import Assignment
+from exgen.nbgrader.command import assignment_seed
 from exgen.nbgrader.solutions import answer_value
-from grader.notebook import answer_text
 from exgen.render.common import question_id
 from exgen.sampling import draw_variant
 from grader.compare import evaluate
+from grader.notebook import answer_text
+
 
 def _files(folder: Path) -> dict[str, bytes]:
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
@@ -118,7 +119,7 @@ def test_grading_in_a_kernel_never_imports_python_control(course):
         "assert grade('routh_loop.range') == 2.0\n"
         "print(sorted(m for m in ('control', 'matplotlib', 'scipy.signal') if m in sys.modules))\n"
     )
-    proc = subprocess.run([sys.executable, "-c", code], cwd=folder, capture_output=True, text=True,
+    proc = subprocess.run([sys.executable, "-c", code], cwd=folder, capture_output=True, text=True, check=False,
                           env={"PATH": "/usr/bin:/bin", "HOME": str(folder), "PYTHONPATH": ":".join(sys.path)})
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == "[]"
@@ -162,7 +163,8 @@ def test_bad_input_is_one_line_and_exit_2(args, message, tmp_path):
     (tmp_path / "withfile" / "source").mkdir(parents=True)
     (tmp_path / "withfile" / "source" / "w1").write_text("x")  # the assignment's folder is a file
     argv = [a.replace("{tmp}", str(tmp_path)) for a in args]
-    proc = subprocess.run([sys.executable, "-m", "exgen.cli", "nbgrader", *argv], capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-m", "exgen.cli", "nbgrader", *argv], capture_output=True, text=True,
+                          check=False)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0] and "Traceback" not in proc.stderr
@@ -180,8 +182,8 @@ def test_runtime_without_data_file_or_id_says_what_to_do(tmp_path, course):
 
 
 def test_a_failed_verification_leaves_the_course_as_it_was(course_args, tmp_path, monkeypatch):
-    from exgen.nbgrader import command as assignment
     from exgen.model.errors import UserError
+    from exgen.nbgrader import command as assignment
 
     def fail(*args, **kwargs):
         raise UserError("question x: the solution cell's answer does not grade as right")

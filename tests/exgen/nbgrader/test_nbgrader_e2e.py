@@ -126,7 +126,7 @@ def _env(home: Path) -> dict:
 
 
 def _run(args, cwd: Path, env: dict) -> subprocess.CompletedProcess:
-    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=900)
+    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=900, check=False)
     assert proc.returncode == 0, f"{args} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
     return proc
 
@@ -337,14 +337,13 @@ def test_export_carries_the_gradebook_and_the_names(course):
 def test_solutions_for_two_students_are_their_own_variants(course):
     """Against the generator's own draw (every oracle) with the assignment's seed, rendered by
     exgen generate's renderer: the notebook's variant, worked."""
+    from exgen.nbgrader.solutions import problem_set
+    from exgen.render.common import question_id
+    from exgen.render.markdown import render_solutions
+    from exgen.sampling import draw_variant
     from grader.answers import answer_type
     from grader.compare import evaluate
     from grader.notebook import answer_text
-
-    from exgen.render.markdown import render_solutions
-    from exgen.nbgrader.solutions import problem_set
-    from exgen.render.common import question_id
-    from exgen.sampling import draw_variant
 
     out = course["course"] / "solutions" / ASSIGNMENT
     texts = {}

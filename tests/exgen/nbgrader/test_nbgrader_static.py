@@ -91,7 +91,7 @@ def test_the_kernel_runtime_returns_no_expected_answer():
     assert sorted(runtime.__all__) == ["check", "grade", "show", "start"]
     assert not hasattr(runtime, "solution") and not hasattr(runtime, "expected_text")
     with pytest.raises(ImportError):
-        exec("from exgen.nbgrader.runtime import solution", {})
+        from exgen.nbgrader.runtime import solution  # noqa: F401
 
 
 def test_students_csv_for_nbgrader_db_student_import(course):
@@ -120,7 +120,7 @@ def _release(folder, name):
     nb = json.loads((folder / f"{name}.ipynb").read_text())
     for cell in nb["cells"]:
         text = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
-        cell["source"] = re.sub(r"### BEGIN SOLUTION.*?### END SOLUTION", STUB, text, flags=re.S)
+        cell["source"] = re.sub(r"### BEGIN SOLUTION.*?### END SOLUTION", STUB, text, flags=re.DOTALL)
     return nb
 
 
@@ -149,7 +149,7 @@ def test_static_grades_blank_own_and_computed(course):
     var = a.questions["routh_loop.range"]["variable"]
     nb = _fill(release, a, answers)
     for cell in nb["cells"]:
-        cell["source"] = re.sub(rf"^{var} = .*$", f"{var} = 'K > ' + str(1)", cell["source"], flags=re.M)
+        cell["source"] = re.sub(rf"^{var} = .*$", f"{var} = 'K > ' + str(1)", cell["source"], flags=re.MULTILINE)
     graded = {q.qid: q for q in score(a, nb)}
     assert graded["routh_loop.range"].got == 0 and graded["routh_loop.range"].review
     assert words(a.lang)["computed"] in graded["routh_loop.range"].lines
