@@ -299,9 +299,9 @@ def _autograde(args) -> int:
     for sid, result in results.items():
         path = autograded / sid / name / f"{name}.ipynb"
         by_test = {q.test_id: q for q in result.questions}
-        if path.is_file():
+        try:
             nb = nbformat.read(path, as_version=4)
-        else:
+        except (OSError, ValueError, KeyError, AttributeError):  # none (a dead kernel), or not a notebook
             result.notes.append("nbgrader left no autograded notebook (its kernel died?): rebuilt from the answers")
             nb = _rebuilt(source_nb, submitted_nbs[sid], labels["kernel_stopped"])
             path.parent.mkdir(parents=True, exist_ok=True)

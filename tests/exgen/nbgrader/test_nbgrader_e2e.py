@@ -204,7 +204,7 @@ def course(tmp_path_factory):
     env = _env(home)
     roster = root / "roster.csv"
     roster.write_text("Número de identificação,Nome,Sobrenome,Endereço de email\n"
-                      + "".join(f"{sid},Nome {i},Sobrenome {i},{sid}@example.org\n" for i, sid in enumerate(STUDENTS)),
+                      + "".join(f"{sid},Nome{i},Sobrenome{i},{sid}@example.org\n" for i, sid in enumerate(STUDENTS)),
                       encoding="utf-8")
     pair_roster = root / "pair.csv"
     pair_roster.write_text("id,name\npair-a,A\npair-b,B\n", encoding="utf-8")
@@ -317,12 +317,14 @@ def test_feedback_of_a_wrong_answer_has_no_traceback_and_no_path(course):
         for path in (str(course["course"]), str(course["course"].resolve()), os.path.dirname(sys.executable),
                      str(Path(__file__).resolve().parents[3]), "site-packages", "/tmp/", "/home/", "/root/"):
             assert path not in text, (sid, path)
-        # nor the expected value of a wrong answer
+        # nor the expected value of a wrong answer (a value with digits: a choice's words are
+        # in the question itself)
         hw = course["hws"][sid]
         right = answers_of(hw)
         for qid, info in hw.questions.items():
             value = right[info["variable"]]
-            if course["expected"][sid][qid] == 0 and isinstance(value, str) and len(value) >= 6:
+            if course["expected"][sid][qid] == 0 and isinstance(value, str) and len(value) >= 5 \
+                    and any(ch.isdigit() for ch in value):
                 assert value not in text, (sid, qid, value)
 
 
@@ -331,7 +333,8 @@ def test_export_carries_the_gradebook_and_the_names(course):
     by_id = {r["student_id"]: r for r in rows if r["assignment"] == ASSIGNMENT}
     want = dict(course["scores"]) | course["swapped"]
     assert {sid: float(r["score"]) for sid, r in by_id.items()} == pytest.approx(want)
-    assert by_id["t0-honest"]["first_name"].startswith("Nome ") and by_id["t0-honest"]["last_name"].startswith("Sobrenome")
+    i = STUDENTS.index("t0-honest")
+    assert (by_id["t0-honest"]["first_name"], by_id["t0-honest"]["last_name"]) == (f"Nome{i}", f"Sobrenome{i}")
 
 
 def test_solutions_for_two_students_are_their_own_variants(course):
