@@ -154,3 +154,16 @@ def test_static_grades_blank_own_and_computed(course):
     assert graded["routh_loop.range"].got == 0 and graded["routh_loop.range"].review
     assert words(a.lang)["computed"] in graded["routh_loop.range"].lines
     assert not any(q.review for qid, q in graded.items() if qid != "routh_loop.range")
+
+
+def test_a_failing_test_cell_is_one_line_without_a_path(tmp_path, monkeypatch):
+    from exgen.nbgrader import runtime
+    from grader.notebook import NoCredit
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("JPY_SESSION_NAME", raising=False)
+    monkeypatch.setattr(runtime, "_CURRENT", {})
+    with pytest.raises(NoCredit) as failed:
+        runtime.grade("routh_loop.range")
+    lines = failed.value._render_traceback_()  # what IPython shows instead of a traceback
+    assert len(lines) == 1 and "exgen_assignment.json" in lines[0] and str(tmp_path) not in lines[0]
