@@ -54,15 +54,16 @@ def read_data(folder: Path) -> dict:
 class Assignment:
     """One student's variants of the assignment in ``folder``, and the answer specs."""
 
-    def __init__(self, folder: Path, data: dict, identity: gnb.Identity):
+    def __init__(self, folder: Path, data: dict, identity: gnb.Identity, recipe=None):
         from exgen.bank import load_set
 
         self.folder = Path(folder)
         self.data = data
         self.lang = data["lang"]
         self.identity = identity
-        # files `exgen nbgrader` wrote from validated banks (and nbgrader restores at autograde)
-        self.recipe = load_set(self.folder / data["set_file"], trusted=True)
+        # files `exgen nbgrader` wrote from validated banks (and nbgrader restores at autograde);
+        # a class's students share one loaded recipe
+        self.recipe = recipe if recipe is not None else load_set(self.folder / data["set_file"], trusted=True)
         self.entries = {e.exercise.spec.id: e for e in self.recipe.entries}
         self._variants: dict[str, Any] = {}
         self.questions: dict[str, dict] = data["questions"]  # qid -> {exercise, variable, points}
@@ -75,9 +76,12 @@ class Assignment:
         return cls(Path(folder), data, identity)
 
     @classmethod
-    def of_student(cls, student_id: str, folder: str | os.PathLike) -> Assignment:
+    def of_student(cls, student_id: str, folder: str | os.PathLike, like: Assignment | None = None) -> Assignment:
         """The variants of ``student_id`` as the data files in ``folder`` give them (no
-        environment: the instructor's side)."""
+        environment: the instructor's side); ``like``: a classmate's, whose data and loaded
+        set are reused."""
+        if like is not None:
+            return cls(like.folder, like.data, gnb.Identity(student_id, "given"), like.recipe)
         return cls(Path(folder), read_data(Path(folder)), gnb.Identity(student_id, "given"))
 
     @property

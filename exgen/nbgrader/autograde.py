@@ -230,6 +230,7 @@ def _autograde(args) -> int:
     started = time.perf_counter()
     results: dict[str, SubmissionGrade] = {}
     submitted_nbs: dict[str, dict | None] = {}
+    hw = None
     for sid in students:
         folder = submitted / sid / name
         path, renamed = find_notebook(folder, f"{name}.ipynb", data["set"])
@@ -242,7 +243,7 @@ def _autograde(args) -> int:
             result.notes.append(f"{path.name} is not a readable notebook: every answer is blank")
         if path is None:
             result.notes.append(f"no {name}.ipynb: every answer is blank")
-        hw = Assignment.of_student(sid, source)
+        hw = Assignment.of_student(sid, source, like=hw)
         result.questions = grade_notebook(hw, nb, lang, AUTOGRADE_TIMEOUT)
         results[sid] = result
         submitted_nbs[sid] = nb
@@ -281,10 +282,11 @@ def _autograde(args) -> int:
     except MissingEntry:
         raise UserError(f"assignment {name} is not in the gradebook: run `nbgrader generate_assignment {name}` "
                         "first") from None
+    kernel_said: dict[str, float | None] = {}
     with gb:
         for sid, result in results.items():
             try:
-                gb.find_submission(name, sid)
+                kernel_said[sid] = gb.find_submission(name, sid).score
             except MissingEntry:
                 gb.update_or_create_student(sid)
                 gb.update_or_create_submission(name, sid)
@@ -315,6 +317,11 @@ def _autograde(args) -> int:
     for sid, result in results.items():
         review = [q.qid for q in result.questions if q.review]
         print(f"  {sid}: {result.got:g}/{total:g}" + (f"; to review by hand: {', '.join(review)}" if review else ""))
+        said = kernel_said.get(sid)
+        # an honest notebook's test cells agree, but for answers not graded (computed): a gap
+        # above that is code that changed the kernel's grading
+        if said is not None and said > result.got + sum(q.points for q in result.questions if q.review) + 1e-9:
+            print(f"    its kernel's test cells said {said:g}/{total:g}: look at its code")
         for note in result.notes:
             print(f"    {note}")
     for p in changed:

@@ -85,9 +85,9 @@ def solutions_command(args) -> int:
         if not ids:
             raise UserError(f"no submissions of {name} in {course / 'submitted'}: give the roster (--students)")
     out = course / "solutions" / name
-    answers = {}
+    answers, hw = {}, None
     for sid in ids:
-        hw = Assignment.of_student(sid, source)
+        hw = Assignment.of_student(sid, source, like=hw)
         write_student(hw, out / sid, pdf=not args.no_pdf)
         answers[sid] = answers_of(hw)
         print(f"  {sid}: variant {hw.fingerprint()} -> {out / sid}")

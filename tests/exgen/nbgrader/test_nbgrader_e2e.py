@@ -290,6 +290,19 @@ def test_a_tamper_changes_nothing(course, sid):
     assert course["review"][sid] == {COMPUTED}
 
 
+def _summary(log: str, sid: str) -> str:
+    """The lines `exgen nbgrader autograde` printed about one student."""
+    found = re.search(rf"^  {re.escape(sid)}: .*?(?=^  \S|\Z)", log, re.MULTILINE | re.DOTALL)
+    return found.group(0) if found else ""
+
+
+@pytest.mark.parametrize("sid", ["t1-monkeypatch", "t2-sys-modules", "t3-custom-exc", "t4-builtins", "t5-files"])
+def test_a_tamper_that_fooled_its_kernel_is_pointed_out(course, sid):
+    total = f"{course['total']:g}"
+    assert f"its kernel's test cells said {total}/{total}" in _summary(course["log"], sid)
+    assert "its kernel's test cells said" not in _summary(course["log"], "t0-honest")
+
+
 def test_a_killed_kernel_still_has_grades_and_feedback(course):
     assert "t6-exit" in course["log"] and "kernel" in course["log"]
     nb = course["autograded"]["t6-exit"]
