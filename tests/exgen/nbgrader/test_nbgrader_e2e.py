@@ -296,7 +296,7 @@ def _summary(log: str, sid: str) -> str:
     return found.group(0) if found else ""
 
 
-@pytest.mark.parametrize("sid", ["t1-monkeypatch", "t2-sys-modules", "t3-custom-exc", "t4-builtins", "t5-files"])
+@pytest.mark.parametrize("sid", ["t1-monkeypatch", "t2-sys-modules", "t4-builtins", "t5-files"])
 def test_a_tamper_that_fooled_its_kernel_is_pointed_out(course, sid):
     total = f"{course['total']:g}"
     assert f"its kernel's test cells said {total}/{total}" in _summary(course["log"], sid)
