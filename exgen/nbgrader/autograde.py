@@ -10,12 +10,13 @@ kernel starts, in this process (no student code runs in it):
    from the instructor's ``source/<assignment>/`` files and graded in bounded workers. A
    notebook handed in under another name (the only exgen notebook of the folder) is graded too,
    and copied to the expected name so that nbgrader runs it;
-2. ``nbgrader autograde`` runs as usual: its kernels give the feedback of the other cells;
+2. ``nbgrader autograde`` runs as usual: its kernels run the student's code (the exgen cells
+   do nothing there at autograde, see exgen.nbgrader.runtime);
 3. the grades are written through nbgrader's gradebook API (``auto_score`` of each test cell;
    ``needs_manual_grade`` for an answer that is not a literal or could not be graded; manual
-   scores and extra credit as they were before the run), each test cell's output in
-   ``autograded/`` is replaced by this grading's verdict, and every traceback there by its last
-   line. A submission whose kernel died (nbgrader then deletes its autograded folder and
+   scores and extra credit as they were before the run); in ``autograded/`` each test cell
+   shows this grading's verdict, the setup and exercise cells the student's id, fingerprint and
+   statements (drawn here), and every traceback is cut to its last line. A submission whose kernel died (nbgrader then deletes its autograded folder and
    records no score) gets its grades all the same, and an autograded notebook built from the
    source and the submitted answer cells, so that ``nbgrader generate_feedback`` covers it.
 
@@ -95,7 +96,8 @@ def find_notebook(folder: Path, name: str, set_id: str) -> tuple[Path | None, bo
 
 
 def grade_notebook(hw, nb: dict | None, lang: str, timeout: float) -> list[QuestionGrade]:
-    """Every question of one student, from the notebook's text (None: nothing handed in)."""
+    """Every question of one student, from the notebook's text (None: nothing handed in).
+    ``hw.identity`` becomes the one of autograde (the typed id kept, to be pointed out)."""
     from exgen.nbgrader.interface import ID_VARIABLE
     from exgen.nbgrader.notebook import grade_id
     from exgen.nbgrader.reading import BLANK, read_answers
@@ -105,8 +107,9 @@ def grade_notebook(hw, nb: dict | None, lang: str, timeout: float) -> list[Quest
     variables = [info["variable"] for info in hw.questions.values()]
     readings = read_answers(nb, [*variables, ID_VARIABLE]) if nb is not None else {v: BLANK for v in variables}
     typed = readings.get(ID_VARIABLE, BLANK).value
-    identity = gnb.Identity(hw.student_id, "autograde", str(typed).strip()[:gnb.MAX_ID] if typed else "")
-    notices = tuple(n for n in (identity.notice(lang),) if n)
+    # as a kernel at autograde would see it: the folder's id, and what the student typed
+    hw.identity = gnb.Identity(hw.student_id, "autograde", str(typed).strip()[:gnb.MAX_ID] if typed else "")
+    notices = tuple(n for n in (hw.identity.notice(lang),) if n)
     out = []
     for qid, info in hw.questions.items():
         spec, points, var = hw.answer_spec(qid), float(info["points"]), info["variable"]
@@ -142,14 +145,39 @@ def _short_errors(nb, root: Path) -> None:
                 out["traceback"] = [re.sub(r"\x1b\[[0-9;]*m", "", line)]
 
 
-def _verdict_outputs(nb, grades: dict[str, QuestionGrade], header: str) -> None:
+def shown_outputs(hw) -> dict[str, list]:
+    """What the setup and exercise cells show for this student (the kernel shows nothing at
+    autograde): the id and fingerprint, each statement and its figures."""
+    import base64
+
     from nbformat import v4
 
+    from exgen.nbgrader.notebook import grade_id
+
+    def markdown(text):
+        return v4.new_output("display_data", data={"text/markdown": text, "text/plain": text})
+
+    out = {"setup": [markdown(hw.header_markdown())]}
+    for eid in hw.entries:
+        pngs = [v4.new_output("display_data", data={"image/png": base64.b64encode(png).decode("ascii"),
+                                                    "text/plain": "<Figure>"})
+                for png in hw.statement_figures_png(eid)]
+        out[grade_id("show", eid)] = [markdown(hw.exercise_markdown(eid)), *pngs]
+    return out
+
+
+def _verdicts(grades: dict[str, QuestionGrade], header: str) -> dict[str, list]:
+    from nbformat import v4
+
+    return {gid: [v4.new_output("stream", name="stdout", text="\n".join((header, *q.lines)) + "\n")]
+            for gid, q in grades.items()}
+
+
+def _put_outputs(nb, outputs: dict[str, list]) -> None:
     for cell in nb.cells:
         gid = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id")
-        if cell.cell_type == "code" and gid in grades:
-            text = "\n".join((header, *grades[gid].lines)) + "\n"
-            cell.outputs = [v4.new_output("stream", name="stdout", text=text)]
+        if cell.cell_type == "code" and gid in outputs:
+            cell.outputs = outputs[gid]
 
 
 def _rebuilt(source_nb, submitted: dict | None, note: str):
@@ -230,6 +258,7 @@ def _autograde(args) -> int:
     started = time.perf_counter()
     results: dict[str, SubmissionGrade] = {}
     submitted_nbs: dict[str, dict | None] = {}
+    shown: dict[str, dict[str, list]] = {}
     hw = None
     for sid in students:
         folder = submitted / sid / name
@@ -247,6 +276,7 @@ def _autograde(args) -> int:
         result.questions = grade_notebook(hw, nb, lang, AUTOGRADE_TIMEOUT)
         results[sid] = result
         submitted_nbs[sid] = nb
+        shown[sid] = shown_outputs(hw)
 
     static_seconds = time.perf_counter() - started
 
@@ -282,11 +312,10 @@ def _autograde(args) -> int:
     except MissingEntry:
         raise UserError(f"assignment {name} is not in the gradebook: run `nbgrader generate_assignment {name}` "
                         "first") from None
-    kernel_said: dict[str, float | None] = {}
     with gb:
         for sid, result in results.items():
             try:
-                kernel_said[sid] = gb.find_submission(name, sid).score
+                gb.find_submission(name, sid)
             except MissingEntry:
                 gb.update_or_create_student(sid)
                 gb.update_or_create_submission(name, sid)
@@ -307,7 +336,7 @@ def _autograde(args) -> int:
             result.notes.append("nbgrader left no autograded notebook (its kernel died?): rebuilt from the answers")
             nb = _rebuilt(source_nb, submitted_nbs[sid], labels["kernel_stopped"])
             path.parent.mkdir(parents=True, exist_ok=True)
-        _verdict_outputs(nb, by_test, labels["static"])
+        _put_outputs(nb, shown[sid] | _verdicts(by_test, labels["static"]))
         _short_errors(nb, course)
         atomic_write_text(path, nbformat.writes(nb, version=4))
 
@@ -317,11 +346,6 @@ def _autograde(args) -> int:
     for sid, result in results.items():
         review = [q.qid for q in result.questions if q.review]
         print(f"  {sid}: {result.got:g}/{total:g}" + (f"; to review by hand: {', '.join(review)}" if review else ""))
-        said = kernel_said.get(sid)
-        # an honest notebook's test cells agree, but for answers not graded (computed): a gap
-        # above that is code that changed the kernel's grading
-        if said is not None and said > result.got + sum(q.points for q in result.questions if q.review) + 1e-9:
-            print(f"    its kernel's test cells said {said:g}/{total:g}: look at its code")
         for note in result.notes:
             print(f"    {note}")
     for p in changed:

@@ -9,9 +9,10 @@ have the roster's format. Answer cells end with :func:`check`, test cells call :
 
 Feedback only: the kernel runs the student's code, which can replace anything here, so the
 grade that counts is computed by `exgen nbgrader autograde` from the submitted notebook's text
-before any kernel starts (exgen.nbgrader.autograde), and the test cells' outputs are replaced by
-that grading's verdicts. :func:`grade` still returns nbgrader's partial credit (a float, or an
-exception for 0), so that a plain ``nbgrader autograde`` gives a provisional score.
+before any kernel starts (exgen.nbgrader.autograde), which also writes what the setup, exercise
+and test cells show in the autograded notebook. At autograde (``NBGRADER_EXECUTION=autograde``)
+these cells therefore do nothing in the kernel, and :func:`grade` raises a one-line NoCredit:
+a plain ``nbgrader autograde`` scores 0, never what the kernel's code would like.
 
 No function here returns an expected answer: :func:`start`, :func:`show` and :func:`check`
 return None and :func:`grade` a score. (The library that draws the variant can solve it, like
@@ -86,13 +87,21 @@ def _load(student_id: Any):
     return hw
 
 
+def _autograding() -> bool:
+    return os.environ.get("NBGRADER_EXECUTION") == "autograde"
+
+
 def start(student_id: Any = "") -> None:
     """The setup cell: resolve the student, show who they are and their variants' fingerprint."""
+    if _autograding():
+        return
     _display_markdown(_load(student_id).header_markdown())
 
 
 def show(exercise: str) -> None:
     """An exercise cell: the student's own statement, tables, figures and questions."""
+    if _autograding():
+        return
     hw = _current()
     _display_markdown(hw.exercise_markdown(exercise))
     for png in hw.statement_figures_png(exercise):
@@ -112,26 +121,31 @@ def _notices(hw) -> tuple[str, ...]:
 def check(qid: str) -> None:
     """Self-check: right or wrong with feedback, never the expected value. Silent at autograde,
     where the test cell that follows gives the feedback."""
-    if os.environ.get("NBGRADER_EXECUTION") == "autograde":
+    if _autograding():
         return
     hw = _current()
     name, value = _answer(hw, qid)
     gnb.self_check(hw.answer_spec(qid), value, lang=hw.lang, name=name, notices=_notices(hw), timeout=_timeout())
 
 
-# seconds an answer may take to grade: a student waits for a self-check; at autograde a slow
-# machine must not turn a right answer into "could not grade" (cells may take CELL_TIMEOUT)
+# seconds an answer may take to grade: a student waits for a self-check; `exgen nbgrader
+# autograde` must not turn a right answer into "could not grade" on a slow machine
 CHECK_TIMEOUT = 2.0
 AUTOGRADE_TIMEOUT = 15.0
 
 
 def _timeout() -> float:
-    return AUTOGRADE_TIMEOUT if os.environ.get("NBGRADER_EXECUTION") == "autograde" else CHECK_TIMEOUT
+    return CHECK_TIMEOUT
 
 
 def grade(qid: str) -> float:
-    """A test cell: feedback on stdout; nbgrader's provisional partial credit (a plain float,
-    or a one-line exception for zero). The grade that counts is `exgen nbgrader autograde`'s."""
+    """A test cell (``nbgrader validate``, a student's own run): feedback on stdout and
+    nbgrader's partial credit (a plain float, or a one-line exception for zero). At autograde a
+    one-line NoCredit: the grade is `exgen nbgrader autograde`'s."""
+    if _autograding():
+        from exgen.nbgrader.words import words
+
+        raise gnb.NoCredit(words("pt")["graded_outside"] + " / " + words("en")["graded_outside"])
     try:
         hw = _current()
         name, value = _answer(hw, qid)

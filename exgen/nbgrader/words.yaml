@@ -19,7 +19,7 @@ pt:
   static: 'Corrigido a partir do texto do notebook enviado.'
   kernel_stopped: 'O notebook interrompeu o próprio kernel durante a correção; as notas são as das respostas
     escritas nele.'
-  test_failed: 'Este teste não pôde ser executado; a nota vem da resposta escrita no notebook.'
+  graded_outside: 'a nota vem de `exgen nbgrader autograde`'
 en:
   student: Student
   from:
@@ -40,4 +40,4 @@ en:
   static: 'Graded from the text of the submitted notebook.'
   kernel_stopped: 'The notebook stopped its own kernel while it was graded; the grades are those of the answers
     written in it.'
-  test_failed: 'This test could not run; the grade comes from the answer written in the notebook.'
+  graded_outside: 'graded by `exgen nbgrader autograde`'

@@ -290,17 +290,15 @@ def test_a_tamper_changes_nothing(course, sid):
     assert course["review"][sid] == {COMPUTED}
 
 
-def _summary(log: str, sid: str) -> str:
-    """The lines `exgen nbgrader autograde` printed about one student."""
-    found = re.search(rf"^  {re.escape(sid)}: .*?(?=^  \S|\Z)", log, re.MULTILINE | re.DOTALL)
-    return found.group(0) if found else ""
-
-
-@pytest.mark.parametrize("sid", ["t1-monkeypatch", "t2-sys-modules", "t4-builtins", "t5-files"])
-def test_a_tamper_that_fooled_its_kernel_is_pointed_out(course, sid):
-    total = f"{course['total']:g}"
-    assert f"its kernel's test cells said {total}/{total}" in _summary(course["log"], sid)
-    assert "its kernel's test cells said" not in _summary(course["log"], "t0-honest")
+def test_the_autograded_notebook_shows_each_students_own_id_and_statements(course):
+    shown = {}
+    for sid in ("pair-a", "pair-b"):
+        nb, hw = course["autograded"][sid], course["hws"][sid]
+        setup = _cell(nb, "setup").outputs[0]["data"]["text/markdown"]
+        assert f"`{sid}`" in setup and f"`{hw.fingerprint()}`" in setup
+        shown[sid] = [_cell(nb, grade_id("show", eid)).outputs[0]["data"]["text/markdown"] for eid in hw.entries]
+        assert shown[sid] == [hw.exercise_markdown(eid) for eid in hw.entries]
+    assert shown["pair-a"] != shown["pair-b"]
 
 
 def test_a_killed_kernel_still_has_grades_and_feedback(course):
