@@ -10,8 +10,8 @@ The trivial assignment is the generated notebook with every cell's code replaced
 cheapest code of the same role (the id cell and setup cell `x = 0`, each statement cell
 `pass`, each answer cell a solution region assigning 1, each test cell `assert` + the points
 as a float): same number of cells, same grade ids and points, same nbgrader pipeline, so the
-difference is what our cells and our grading step cost (imports, drawing the variants, grading
-from the text before nbgrader runs, writing the grades). Each exgen submission is the release
+difference is what our cells and our grading step cost (the wrapper's imports, grading from
+the text before nbgrader runs, the statements, writing the grades). Each exgen submission is the release
 with that student's right literals (`exgen nbgrader solutions`' answers.json). Rounds alternate
 the two assignments so that a change in the machine's load hits both. The kernel-side
 breakdown (imports, drawing, first and later grading) is measured in a fresh interpreter in
@@ -221,7 +221,7 @@ def main() -> int:
         (f"overhead ratio exgen / trivial: {ratio:.2f}x (target < 1.5x: {'met' if ratio < 1.5 else 'NOT met'}); "
         f"{ours - base:+.2f} s per submission"),
         "",
-        "in the kernel (fresh interpreter, seconds):",
+        "in a student's kernel, self-checking (fresh interpreter, seconds; at autograde these cells do nothing):",
         (f"  import exgen.nbgrader.runtime {k['import']:.3f}; start (SymPy, the set and its banks) {k['start']:.3f}; "
         f"drawing the 6 variants {k['draw']:.3f}; showing them {k['show']:.3f}"),
         (f"  first check (forks the grading worker) {k['first_grade']:.3f}; each later check or grade "
@@ -250,9 +250,11 @@ solutions`), the trivial notebook as it is. Alternating rounds run `exgen nbgrad
 (the grading from the notebooks' text, nbgrader autograde, the grades written to the gradebook
 and the verdicts into the autograded notebooks) and plain `nbgrader autograde` on the trivial
 one; the wall time is divided by the number of submissions (start-up is shared by the
-submissions of a run). The ratio is our overhead: the grading step before nbgrader runs,
-importing SymPy and the banks in each kernel, drawing the student's variants, and the kernel's
-feedback. The kernel-side line breaks that cost down in a fresh interpreter.
+submissions of a run). The ratio is our overhead: the wrapper's start (nbgrader's gradebook
+API, SymPy, the banks), the grading from the text, drawing each student's statements and
+writing the grades and the autograded notebooks (the exgen cells do nothing in an autograde
+kernel). The kernel-side lines are what a student's own run costs (self-checks), in a fresh
+interpreter.
 
 Target (issues 5 and 14): overhead ratio under 1.5x, the grading from the text included.
 """
