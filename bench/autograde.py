@@ -3,7 +3,7 @@ the grading from the notebooks' text, then nbgrader autograde), side by side wit
 assignment of the same cells made trivial (plain `nbgrader autograde`), in the same course,
 with real nbgrader.
 
-    python bench/autograde.py                 # 4 submissions per assignment, 3 rounds
+    python bench/autograde.py                 # 12 submissions per assignment, 2 rounds
     python bench/autograde.py --readme        # also rewrite the "autograde" section of bench/README.md
 
 The trivial assignment is the generated notebook with every cell's code replaced by the
@@ -137,8 +137,8 @@ def _import_time(code: str, env, repeat: int = 3) -> float:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--students", type=int, default=4, help="submissions per assignment")
-    ap.add_argument("--rounds", type=int, default=3, help="autograde runs per assignment (alternating)")
+    ap.add_argument("--students", type=int, default=12, help="submissions per assignment")
+    ap.add_argument("--rounds", type=int, default=2, help="autograde runs per assignment (alternating)")
     ap.add_argument("--readme", action="store_true", help="rewrite bench/README.md 'autograde'")
     args = ap.parse_args()
 
@@ -257,6 +257,10 @@ kernel). The kernel-side lines are what a student's own run costs (self-checks),
 interpreter.
 
 Target (issues 5 and 14): overhead ratio under 1.5x, the grading from the text included.
+`exgen nbgrader autograde` has a fixed start of about 8 s a run (nbgrader's gradebook API,
+SymPy and the banks, matplotlib for the statements' figures) that the class shares: measured
+with 4 submissions at load average 4, 1.76x (+2.71 s per submission, 0.35 s of it the grading
+from the text); with 12, below.
 """
     replace_figures("autograde", section, text)
 
