@@ -25,17 +25,33 @@ from __future__ import annotations
 import json
 import os
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from grader import messages as M
 from grader import pyvalues
 from grader.compare import Verdict, check
 from grader.pyvalues import MAX_TEXT
 
-__all__ = ["Identity", "resolve_student", "answer_text", "score_cell", "self_check",
-           "NoCredit", "CouldNotGrade", "MISSING", "IdentityError", "GRADE_NOTE_PREFIX", "MAX_TEXT"]
+__all__ = [
+    "GRADE_NOTE_PREFIX",
+    "MAX_TEXT",
+    "MISSING",
+    "CellGrade",
+    "CouldNotGrade",
+    "Identity",
+    "IdentityError",
+    "NoCredit",
+    "SelfCheck",
+    "answer_text",
+    "grade_answer",
+    "pack_specs",
+    "resolve_student",
+    "score_cell",
+    "self_check",
+]
 
 # a line every test cell prints first, so that an instructor can grep the feedback for notes
 GRADE_NOTE_PREFIX = "[grader]"
@@ -45,15 +61,23 @@ MAX_ID = 200  # characters of a typed student id that are kept (it is echoed in 
 _TEXTS = M.catalogue("notebook")
 
 
-class NoCredit(AssertionError):
+class _ShortError:
+    """An exception a notebook shows as one line: IPython renders ``_render_traceback_``
+    instead of a traceback (which would show the server's file paths in nbgrader's feedback)."""
+
+    def _render_traceback_(self) -> list[str]:
+        return [str(self)]
+
+
+class NoCredit(_ShortError, AssertionError):
     """Raised by a test cell that gives no points (nbgrader scores an exception as 0)."""
 
 
-class CouldNotGrade(RuntimeError):
+class CouldNotGrade(_ShortError, RuntimeError):
     """Raised by a test cell whose answer could not be graded in time (not a wrong answer)."""
 
 
-class IdentityError(RuntimeError):
+class IdentityError(_ShortError, RuntimeError):
     """The student cannot be identified (nothing typed, or an autograde folder out of shape)."""
 
 
@@ -174,34 +198,52 @@ def _points_text(x: float, lang: str) -> str:
     return text.replace(".", ",") if M.norm_lang(lang) == "pt" else text
 
 
+@dataclass(frozen=True)
+class CellGrade:
+    """One answer graded for an nbgrader test cell: the points got, whether an instructor must
+    look at it (it could not be graded), and the lines the cell shows."""
+
+    got: float
+    review: bool
+    lines: tuple[str, ...]
+
+
+def grade_answer(spec: dict, value: Any, *, points: float, lang: str = "en", name: str = "",
+                 notices: tuple[str, ...] = (), timeout: float = 2.0) -> CellGrade:
+    """Grade one answer worth ``points``: the notices (e.g. an id mismatch), what was
+    understood, the feedback and the points, as lines; ``MISSING`` is "no answer" (0)."""
+    lang = M.norm_lang(lang)
+    points = float(points)
+    lines = [line for line in notices if line]
+    if value is MISSING:
+        return CellGrade(0.0, False, (*lines, _TEXTS.text("no-answer", lang, name=name or "?")))
+    verdict = _verdict(spec, value, lang, timeout)
+    if verdict.note in ("timeout", "worker-error"):
+        return CellGrade(0.0, True, (*lines, f"{GRADE_NOTE_PREFIX} could-not-grade ({verdict.note})",
+                                     _TEXTS.text("could-not-grade", lang)))
+    if verdict.understood:
+        lines.append(verdict.understood)
+    lines.append(verdict.feedback)
+    got = min(points, max(0.0, round(points * float(verdict.score), 4)))
+    lines.append(_TEXTS.text("points", lang, got=_points_text(got, lang), total=_points_text(points, lang)))
+    return CellGrade(float(got), False, tuple(lines))
+
+
 def score_cell(spec: dict, value: Any, *, points: float, lang: str = "en", name: str = "",
                notices: tuple[str, ...] = (), timeout: float = 2.0) -> float:
     """Grade one answer in an nbgrader test cell worth ``points``.
 
-    Prints the notices (e.g. an id mismatch), what was understood and the feedback on stdout.
-    Returns ``float(points * score)`` when the score is positive (nbgrader's partial credit:
-    a plain float, never above ``points``); raises NoCredit for zero and CouldNotGrade when
-    the answer could not be graded in time."""
-    lang = M.norm_lang(lang)
-    points = float(points)
-    for line in notices:
-        if line:
-            print(line)
-    if value is MISSING:
-        print(_TEXTS.text("no-answer", lang, name=name or "?"))
-        raise NoCredit(_TEXTS.text("no-credit", lang))
-    verdict = _verdict(spec, value, lang, timeout)
-    if verdict.note in ("timeout", "worker-error"):
-        print(f"{GRADE_NOTE_PREFIX} could-not-grade ({verdict.note})")
-        raise CouldNotGrade(_TEXTS.text("could-not-grade", lang))
-    if verdict.understood:
-        print(verdict.understood)
-    print(verdict.feedback)
-    got = min(points, max(0.0, round(points * float(verdict.score), 4)))
-    print(_TEXTS.text("points", lang, got=_points_text(got, lang), total=_points_text(points, lang)))
-    if got <= 0:
-        raise NoCredit(_TEXTS.text("no-credit", lang))
-    return float(got)
+    Prints :func:`grade_answer`'s lines on stdout. Returns ``float(points * score)`` when the
+    score is positive (nbgrader's partial credit: a plain float, never above ``points``);
+    raises NoCredit for zero and CouldNotGrade when the answer could not be graded in time."""
+    result = grade_answer(spec, value, points=points, lang=lang, name=name, notices=notices, timeout=timeout)
+    for line in result.lines:
+        print(line)
+    if result.review:
+        raise CouldNotGrade(_TEXTS.text("could-not-grade", M.norm_lang(lang)))
+    if result.got <= 0:
+        raise NoCredit(_TEXTS.text("no-credit", M.norm_lang(lang)))
+    return result.got
 
 
 def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", notices: tuple[str, ...] = (),
@@ -215,14 +257,69 @@ def self_check(spec: dict, value: Any, *, lang: str = "en", name: str = "", noti
             print(line)
     if value is MISSING:
         print(_TEXTS.text("no-answer", lang, name=name or "?"))
-        return None
+        return
     verdict = _verdict(spec, value, lang, timeout)
     if verdict.note in ("timeout", "worker-error"):
         print(verdict.feedback)
-        return None
+        return
     if verdict.understood:
         print(verdict.understood)
     print(_TEXTS.text("check-right" if verdict.correct else "check-wrong", lang, feedback=verdict.feedback))
     if not verdict.correct and 0 < verdict.score < 1:
         print(_TEXTS.text("check-partial", lang, percent=f"{100 * verdict.score:g}"))
-    return None
+    return
+
+
+# ------------------------------------------------------------------ a student's own notebook
+
+
+def pack_specs(specs: dict[str, dict]) -> str:
+    """A student's own answer specs (question id -> spec) as the text a self-checking notebook
+    carries: compact JSON, zlib, base64 (short, and not read at a glance; not a secret: they
+    are that student's own)."""
+    import base64
+    import zlib
+
+    raw = json.dumps(specs, sort_keys=True, ensure_ascii=False, separators=(",", ":")).encode("utf-8")
+    return base64.b64encode(zlib.compress(raw, 9)).decode("ascii")
+
+
+class SelfCheck:
+    """The self-checks of a notebook made for one student (``exgen generate --format ipynb``)
+    and the file of answers it hands in::
+
+        sheet = SelfCheck("s001", "pt", "<packed specs>")
+        sheet.check("routh_loop.range", answers)   # right/wrong and feedback, never the value
+        sheet.save(answers)                        # answers-s001.csv, read by `grader grade`
+    """
+
+    def __init__(self, student: str, lang: str, packed: str):
+        import base64
+        import zlib
+
+        self.student = str(student)
+        self.lang = M.norm_lang(lang)
+        self.specs: dict[str, dict] = json.loads(zlib.decompress(base64.b64decode(packed)).decode("utf-8"))
+
+    def check(self, qid: str, answers: Mapping[str, Any]) -> None:
+        value = answers.get(qid, MISSING) if isinstance(answers, Mapping) else MISSING
+        self_check(self.specs[qid], value, lang=self.lang, name=f'answers["{qid}"]')
+
+    def save(self, answers: Mapping[str, Any], path: str | os.PathLike | None = None) -> Path:
+        """Write the answers as the long CSV `grader grade KEY CSV` reads (student, question,
+        answer), one row per question of this notebook, in its order."""
+        import csv
+        import io
+
+        from grader.files import atomic_write
+
+        out = io.StringIO()
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["student", "question", "answer"])
+        for qid, spec in self.specs.items():
+            value = answers.get(qid, MISSING) if isinstance(answers, Mapping) else MISSING
+            writer.writerow([self.student, qid, answer_text(value, self.lang, kind=spec.get("type"))])
+        target = Path(path) if path is not None else Path(f"answers-{self.student}.csv")
+        atomic_write(target, out.getvalue().encode("utf-8"))
+        print(_TEXTS.text("saved", self.lang, path=target.name))
+        return target
