@@ -15,7 +15,7 @@ from grader import evaluate
 from grader import notebook as gnb
 from grader.answers import TYPES
 from grader.cli import main
-from moodle_check import CLOZE_FIELD, check_cloze_text, check_moodle_xml
+from moodle_check import CLOZE_FIELD, check_moodle_xml
 
 SPEC = {"id": "crossing.point", "type": "pair", "expected": "(55/4, sqrt(5))", "points": 2}
 
