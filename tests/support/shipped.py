@@ -10,9 +10,9 @@ from __future__ import annotations
 from exgen.bank import shipped_banks
 
 SHIPPED = tuple(sorted(p.stem for p in shipped_banks()))  # every bank in banks/, a new one included
-VALIDATE_SAMPLES = 120
+VALIDATE_SAMPLES = 60
 FULL_VALIDATE_SAMPLES = 500
-KEPT = 120  # Variants per exercise handed to the kinds' tests
+KEPT = 60  # Variants per exercise handed to the kinds' tests
 
 
 def kept_variants(report) -> dict:

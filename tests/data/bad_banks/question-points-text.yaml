@@ -1,4 +1,4 @@
-# expect: question-points-text.yaml:12:13: exercises[0].questions.root: expected points (a number) or a mapping {points: ..., prompt: ...}, got 'many'
+# expect: question-points-text.yaml:12:13: exercises[0].questions.root: expected points (a number) or a mapping {points: ..., prompt: ..., same_for_all: ...}, got 'many'
 bank: bad
 exercises:
   - id: ex1
