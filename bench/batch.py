@@ -49,15 +49,11 @@ def make_key(students: int, seed: int, jobs: int, cache: Path) -> Path:
 
 
 def answer_text(spec: dict, lang: str) -> str:
-    """The key's expected value as a student types it (grader syntax; a decimal comma in
-    Portuguese tables is avoided by the syntax's own rule)."""
-    expected = spec.get("expected")
-    if isinstance(expected, dict):
-        return ", ".join(f"{k} = {v}" for k, v in expected.items())
-    if isinstance(expected, list):
-        return "; ".join(", ".join(str(x) for x in row) if isinstance(row, list) else str(row)
-                         for row in expected)
-    return str(expected)
+    """The key's expected value as a student types it (the answer type's own typed text, which
+    the grader of the baseline commit has too)."""
+    from grader.answers import answer_type
+
+    return answer_type(spec["type"]).typed_text(spec, lang)
 
 
 def draw_answer(rng: random.Random, spec: dict, lang: str) -> str:
