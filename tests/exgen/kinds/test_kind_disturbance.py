@@ -30,7 +30,7 @@ def test_bank_has_the_four_notes_examples(drawn):
     for ex in b.exercises:
         if ex.id.startswith("example-"):
             assert ex.spec.filters.get("stable_nominal") is True
-            assert len(drawn[ex.id]) == SEEDS and len({v.key for v in drawn[ex.id]}) > 100
+            assert len(drawn[ex.id]) == SEEDS and len({v.key for v in drawn[ex.id]}) > SEEDS * 3 // 4
 
 
 @pytest.mark.parametrize("exercise", ["example-1-p", "example-2-pi", "example-3-pd", "example-4-pid",
