@@ -44,7 +44,11 @@ def make_key(students: int, seed: int, jobs: int, cache: Path) -> Path:
         subprocess.run([sys.executable, "-m", "exgen", "generate", "--count", str(students),
                         "--seed", str(seed), "--format", "json", "--jobs", str(jobs),
                         "--out", tmp], check=True, env=env, capture_output=True)
-        os.replace(Path(tmp) / "key.json", key)
+        data = json.loads((Path(tmp) / "key.json").read_text(encoding="utf-8"))
+        if not data.get("variants"):  # students only: the same key in format 1, which the
+            data["version"] = 1       # baseline commits of side_by_side.py read too
+        key.write_text(json.dumps(data, ensure_ascii=False, indent=1, sort_keys=True) + "\n",
+                       encoding="utf-8")
     return key
 
 
