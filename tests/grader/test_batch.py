@@ -926,8 +926,8 @@ def test_a_run_is_synced_once_and_renamed_into_place(tmp_path, monkeypatch):
 
 def test_a_spec_and_answer_many_students_share_are_graded_once():
     """Grading is deterministic: the batch grades each distinct (spec, answer) pair once and
-    gives every task its pair's verdict (2,000 students of the weekly set: 56,387 answers,
-    15,764 pairs)."""
+    gives every task its pair's verdict (2,000 students of the weekly set: 56,390 answers,
+    25,587 pairs)."""
     from grader.batch.run import unique_tasks
 
     spec = {"type": "integer", "expected": "2"}
