@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import cmath
 import math
+from dataclasses import dataclass
 from fractions import Fraction
+from typing import Callable
 
 from grader.parse.context import Context
 from grader.parse.errors import error
@@ -190,80 +192,79 @@ def _polynomial(node, names: set | None) -> bool:
     return False
 
 
-def _float_value(node) -> float | None:
-    """The value of a symbol-free node of our own (already bounded) tree in floating point, or
-    None when it is not a finite real; an overflow gives inf. Only used to bound sizes."""
-    try:
-        kind = node[0]
-        if kind == "n":
-            return float(node[1])
-        if kind == "c":
-            return _CONST_F.get(node[1])
-        if kind in ("neg", "pm"):
-            x = _float_value(node[1])
-            return None if x is None else -x
-        if kind in ("+", "*"):
-            acc = 0.0 if kind == "+" else 1.0
-            for term in node[1]:
-                x = _float_value(term)
-                if x is None:
-                    return None
-                acc = acc + x if kind == "+" else acc * x
-            return acc
-        if kind == "/":
-            a, b = _float_value(node[1]), _float_value(node[2])
-            return None if a is None or not b else a / b
-        if kind == "^":
-            a, b = _float_value(node[1]), _float_value(node[2])
-            if a is None or b is None or (a < 0 and b != int(b)) or (a == 0 and b < 0):
-                return None
-            return math.pow(a, b)
-        if kind == "f" and node[1] in _FUNC_F and len(node[2]) == 1:
-            x = _float_value(node[2][0])
-            return None if x is None else float(_FUNC_F[node[1]](x))
-    except OverflowError:
-        return math.inf
-    except (ValueError, ZeroDivisionError, TypeError):
+@dataclass(frozen=True)
+class _Arithmetic:
+    """How ``_value`` computes: in floating point (a finite real) or in complex numbers."""
+
+    number: Callable        # Fraction -> value
+    constant: Callable      # name -> value, or None
+    power: Callable         # (a, b) -> a^b, or None where it is not computed
+    functions: dict         # name -> function of one value
+    overflow: object        # what an overflow gives
+
+
+def _real_power(a, b):
+    if (a < 0 and b != int(b)) or (a == 0 and b < 0):
         return None
-    return None
+    return math.pow(a, b)
+
+
+def _complex_power(a, b):
+    if (a == 0 and b.real <= 0) or abs(b) > 1e6:
+        return None
+    return a ** b
 
 
 _CFUNC = {"sqrt": cmath.sqrt, "exp": cmath.exp, "log": cmath.log, "ln": cmath.log,
           "sin": cmath.sin, "cos": cmath.cos, "tan": cmath.tan, "atan": cmath.atan, "abs": abs,
           "Abs": abs}
+_REAL = _Arithmetic(float, _CONST_F.get, _real_power, _FUNC_F, math.inf)
+_COMPLEX = _Arithmetic(complex, lambda name: 1j if name == "I" else _CONST_F.get(name),
+                       _complex_power, _CFUNC, None)
 
 
-def _complex_value(node) -> complex | None:
-    """As ``_float_value``, in complex arithmetic (``j`` allowed); None when it cannot be
-    computed. Only used to bound sizes."""
+def _value(node, ar: _Arithmetic):
+    """The value of a symbol-free node of our own (already bounded) tree in the arithmetic
+    ``ar``, or None when it cannot be computed there. Only used to bound sizes."""
     try:
         kind = node[0]
         if kind == "n":
-            return complex(node[1])
+            return ar.number(node[1])
         if kind == "c":
-            return 1j if node[1] == "I" else _CONST_F.get(node[1])
+            return ar.constant(node[1])
         if kind in ("neg", "pm"):
-            x = _complex_value(node[1])
+            x = _value(node[1], ar)
             return None if x is None else -x
         if kind in ("+", "*"):
-            acc = 0j if kind == "+" else 1 + 0j
+            acc = ar.number(0 if kind == "+" else 1)
             for term in node[1]:
-                x = _complex_value(term)
+                x = _value(term, ar)
                 if x is None:
                     return None
                 acc = acc + x if kind == "+" else acc * x
             return acc
         if kind == "/":
-            a, b = _complex_value(node[1]), _complex_value(node[2])
+            a, b = _value(node[1], ar), _value(node[2], ar)
             return None if a is None or not b else a / b
         if kind == "^":
-            a, b = _complex_value(node[1]), _complex_value(node[2])
-            if a is None or b is None or (a == 0 and b.real <= 0) or abs(b) > 1e6:
-                return None
-            return a ** b
-        if kind == "f" and node[1] in _CFUNC and len(node[2]) == 1:
-            x = _complex_value(node[2][0])
-            return None if x is None else complex(_CFUNC[node[1]](x))
-    except (OverflowError, ValueError, ZeroDivisionError, TypeError):
+            a, b = _value(node[1], ar), _value(node[2], ar)
+            return None if a is None or b is None else ar.power(a, b)
+        if kind == "f" and node[1] in ar.functions and len(node[2]) == 1:
+            x = _value(node[2][0], ar)
+            return None if x is None else ar.number(ar.functions[node[1]](x))
+    except OverflowError:
+        return ar.overflow
+    except (ValueError, ZeroDivisionError, TypeError):
         return None
     return None
+
+
+def _float_value(node) -> float | None:
+    """The value of a symbol-free node in floating point, or None when it is not a finite
+    real; an overflow gives inf."""
+    return _value(node, _REAL)
+
+
+def _complex_value(node) -> complex | None:
+    """As ``_float_value``, in complex arithmetic (``j`` allowed); an overflow gives None."""
+    return _value(node, _COMPLEX)
