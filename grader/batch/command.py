@@ -187,6 +187,14 @@ def _same_bytes(path: Path, data: bytes) -> bool:
         return False
 
 
+def _in_folder(path: Path, made: set) -> Path:
+    """``path``, its folder made first unless ``made`` (the folders made so far) has it."""
+    if path.parent not in made:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        made.add(path.parent)
+    return path
+
+
 def _write(out: Path, files: dict[str, bytes]) -> None:
     """The run's files, each whole or not at all: those that changed are written into a new
     folder inside ``out`` without an fsync each, synced once, then renamed into place (the
@@ -208,23 +216,16 @@ def _write(out: Path, files: dict[str, bytes]) -> None:
         changed = [name for name in order if not _same_bytes(out / name, files[name])]
         if changed:
             stage = Path(tempfile.mkdtemp(dir=out, prefix=STAGING_PREFIX))
-            folders = set()
+            staged: set = set()
             for name in changed:
-                target = stage / name
-                if target.parent not in folders:
-                    target.parent.mkdir(parents=True, exist_ok=True)
-                    folders.add(target.parent)
+                target = _in_folder(stage / name, staged)
                 with open(target, "wb") as fh:
                     fh.write(files[name])
                 os.chmod(target, 0o644)
             os.sync()   # once for the whole run, before any file is renamed into place
-            made = set()
+            made: set = set()
             for name in changed:
-                dest = out / name
-                if dest.parent not in made:
-                    dest.parent.mkdir(parents=True, exist_ok=True)
-                    made.add(dest.parent)
-                os.replace(stage / name, dest)
+                os.replace(stage / name, _in_folder(out / name, made))
         real_out = out.resolve()
         for name in sorted(set(earlier) - set(files)):
             parts = Path(name).parts
