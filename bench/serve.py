@@ -14,19 +14,25 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import importlib.util
 import json
 import os
 import re
+import shutil
 import signal
 import socket
+import ssl
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+# the tree whose exgen this script imports: this checkout, or the older commit that
+# bench/side_by_side.py puts first on PYTHONPATH (the server and `generate` run from it too)
+ROOT = Path(importlib.util.find_spec("exgen").origin).resolve().parents[1]
 LOOPBACK = "127.0.0.1"
+DB_FILES = "serve.sqlite3*"  # exgen.serve.storage.DB_NAME and its WAL files
 
 
 def generate_out(out: Path, students: int, banks=("banks/ess.yaml", "banks/routh.yaml")) -> Path:
@@ -39,7 +45,8 @@ def generate_out(out: Path, students: int, banks=("banks/ess.yaml", "banks/routh
 
 
 def _env() -> dict:
-    return dict(os.environ, PYTHONPATH=str(ROOT))
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(ROOT)] + [p for p in [os.environ.get("PYTHONPATH")] if p]))
 
 
 def free_port() -> int:
@@ -139,10 +146,13 @@ async def load(port: int, out: Path, students: int, concurrency: int, checks: in
     secret = json.loads((out / "access.json").read_text(encoding="utf-8"))["secret"]
     ids = sorted(key["students"])[:students]
     gate = asyncio.Semaphore(concurrency)
+    # one TLS context for every client: httpx loads the CA bundle for each new client (30 ms
+    # of CPU that blocks the client's event loop), even one that only speaks plain HTTP
+    tls = ssl.create_default_context()
 
     async def one(i: int, sid: str):
         async with gate, httpx.AsyncClient(base_url=f"http://{LOOPBACK}:{port}",
-                                           timeout=30.0) as client:
+                                           timeout=30.0, verify=tls) as client:
             await student_run(client, sid, access_code(secret, sid),
                               answers_for(key, sid, checks), ("pt", "en")[i % 2], record)
 
@@ -157,6 +167,20 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
+def server_cpu(proc) -> float:
+    """CPU seconds used so far by the server's process group (the server, its grading and
+    sheet workers), read from /proc."""
+    total = 0.0
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == proc.pid:  # the process group: the server started a session
+            total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    return total
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--students", type=int, default=200)
@@ -164,26 +188,34 @@ def main(argv=None) -> int:
     parser.add_argument("--checks", type=int, default=10)
     parser.add_argument("--processes", type=int, default=1, help="exgen serve --processes")
     parser.add_argument("--workers", type=int, default=2, help="exgen serve --workers")
-    parser.add_argument("--out", help="an OUT folder to reuse (default: generated in a temp dir)")
+    parser.add_argument("--out", help="an OUT folder that `exgen generate` wrote, copied for the "
+                        "run (default: one generated in a temporary folder)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="exgen-bench-serve-") as tmp:
-        out = Path(args.out) if args.out else generate_out(Path(tmp) / "out", args.students)
+        out = Path(tmp) / "out"
+        if args.out:  # a copy: each run starts from an empty database
+            shutil.copytree(args.out, out, ignore=shutil.ignore_patterns(DB_FILES))
+        else:
+            generate_out(out, args.students)
         port = free_port()
         proc = start_server(out, port, extra=("--processes", str(args.processes),
                                               "--workers", str(args.workers)))
         load_before = os.getloadavg()[0]
         record: list = []
+        client_before, server_before = time.process_time(), server_cpu(proc)
         try:
             wall = asyncio.run(load(port, out, args.students, args.concurrency, args.checks,
                                     record))
+            client, served = time.process_time() - client_before, server_cpu(proc) - server_before
         finally:
             stop_server(proc)
         times = [row[0] for row in record]
         print(f"{len(times)} checks by {args.students} students, {args.concurrency} at a time, "
               f"{args.processes} server process(es) x {args.workers} grading workers: "
               f"p50 {percentile(times, 0.5) * 1000:.0f} ms, p99 {percentile(times, 0.99) * 1000:.0f} ms, "
-              f"{len(times) / wall:.0f} checks/s ({wall:.1f} s); {os.cpu_count()} CPUs, load "
-              f"average {load_before:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
+              f"{len(times) / wall:.0f} checks/s ({wall:.1f} s); CPU: server {served:.1f} s, "
+              f"client {client:.1f} s; {os.cpu_count()} CPUs, load average {load_before:.1f} "
+              f"at the start, {os.getloadavg()[0]:.1f} at the end")
     return 0
 
 

@@ -32,6 +32,12 @@ FIGURES = {
         ("grader grade wall s", r"^grader grade: ([\d.]+) s wall", "time"),
         ("grader grade CPU s", r"^grader grade: [\d.]+ s wall, ([\d.]+) s CPU", "time"),
     ],
+    "serve.py": [
+        ("p50 ms of a check", r" p50 (\d+) ms,", "time"),
+        ("p99 ms of a check", r" p99 (\d+) ms,", "time"),
+        ("checks/s", r" (\d+) checks/s", "rate"),
+        ("server CPU s", r"CPU: server ([\d.]+) s", "time"),
+    ],
     "grade.py": [
         ("answers/s over the corpus", r"^grader: ([\d.]+) answers/s over the corpus", "rate"),
         ("p50 ms, all symbolic", r"^\| \*\*all symbolic\*\* \| \d+ \| ([\d.]+) \|", "time"),
