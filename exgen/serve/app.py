@@ -5,6 +5,7 @@ traceback, never another student's data)."""
 from __future__ import annotations
 
 import contextlib
+import gc
 import logging
 from pathlib import Path
 
@@ -72,6 +73,11 @@ def build_app(course: Course, token: str, *, workers: int = 2, rate_limit: bool 
 
     @contextlib.asynccontextmanager
     async def lifespan(_app):
+        # what the server loaded (the key, SymPy, the warmed-up grader) lives as long as it
+        # does: frozen, it is out of the collector's walks, whose full ones paused every reply
+        # for 60-70 ms under load (bench/README.md, serve)
+        gc.collect()
+        gc.freeze()
         yield
         srv.sheets.close()
         srv.grading.close()

@@ -3,13 +3,16 @@ settings. WAL mode with ``synchronous=FULL``: a commit is on disk when it return
 attempt is committed before its verdict is sent, so a crash loses nothing a student was told.
 Keep OUT on a local disk (SQLite's locking is not safe on a network share).
 
-One connection per thread; every write is one short ``BEGIN IMMEDIATE`` transaction, so
-several server processes on the same file serialize their writes (``busy_timeout``).
+One connection per thread; every write is one short ``BEGIN IMMEDIATE`` transaction taken
+under a WriterLock (``serve.sqlite3-writer``), so that the threads and the server processes
+on the file queue for it; ``busy_timeout`` stays for any other program that writes the file.
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
+import os
 import secrets
 import sqlite3
 import threading
@@ -101,10 +104,37 @@ class Settings:
 SESSION_TTL = 12 * 3600.0
 
 
+class WriterLock:
+    """One writer at a time: among this process's threads a lock, among the server processes
+    on the file ``flock`` on a lock file beside it. A waiting writer wakes as soon as the other
+    one commits; SQLite's busy handler would poll with sleeps of up to 100 ms, and a queue of
+    writers turned those into the page's slowest replies (bench/README.md, serve). The kernel
+    drops the lock of a process that dies holding it."""
+
+    def __init__(self, path: Path):
+        self._threads = threading.Lock()
+        self._fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
+
+    def acquire(self) -> None:
+        self._threads.acquire()
+        try:
+            fcntl.flock(self._fd, fcntl.LOCK_EX)
+        except BaseException:
+            self._threads.release()
+            raise
+
+    def release(self) -> None:
+        try:
+            fcntl.flock(self._fd, fcntl.LOCK_UN)
+        finally:
+            self._threads.release()
+
+
 class Storage:
     def __init__(self, out: Path):
         self.path = Path(out) / DB_NAME
         self._local = threading.local()
+        self._writer = WriterLock(self.path.with_name(DB_NAME + "-writer"))
         self._db().executescript(SCHEMA)
 
     def _db(self) -> sqlite3.Connection:
@@ -118,18 +148,26 @@ class Storage:
         return db
 
     class _Transaction:
-        def __init__(self, db):
-            self.db = db
+        def __init__(self, db, lock):
+            self.db, self.lock = db, lock
 
         def __enter__(self):
-            self.db.execute("BEGIN IMMEDIATE")
+            self.lock.acquire()
+            try:
+                self.db.execute("BEGIN IMMEDIATE")
+            except BaseException:
+                self.lock.release()
+                raise
             return self.db
 
         def __exit__(self, kind, _value, _tb):
-            self.db.execute("COMMIT" if kind is None else "ROLLBACK")
+            try:
+                self.db.execute("COMMIT" if kind is None else "ROLLBACK")
+            finally:
+                self.lock.release()
 
     def _write(self):
-        return self._Transaction(self._db())
+        return self._Transaction(self._db(), self._writer)
 
     # -- sessions -----------------------------------------------------------------------------
 
