@@ -223,6 +223,38 @@ def _without_origin_roots(coeffs) -> list[Fraction]:
     return fr
 
 
+def _remainder(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
+    """a mod b (coefficients highest power first, b's leading one nonzero), leading zeros
+    stripped."""
+    a = list(a)
+    while len(a) >= len(b):
+        q = a[0] / b[0]
+        for i, c in enumerate(b):
+            a[i] -= q * c
+        a = a[1:]
+    return strip_leading_zeros(a)
+
+
+def _quotient(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
+    """a / b for b dividing a exactly (coefficients highest power first)."""
+    a, out = list(a), []
+    while len(a) >= len(b):
+        q = a[0] / b[0]
+        out.append(q)
+        for i, c in enumerate(b):
+            a[i] -= q * c
+        a = a[1:]
+    return out
+
+
+def _square_free(fr: list[Fraction]) -> list[Fraction]:
+    """p / gcd(p, p'): the polynomial with p's roots, each once (exact, Euclid over Fraction)."""
+    a, b = fr, strip_leading_zeros(_derivative(fr))
+    while b:
+        a, b = b, _remainder(a, b)
+    return _quotient(fr, a) if len(a) > 1 else fr
+
+
 def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:
     """Whether the polynomial with exact rational `coeffs` (highest power first) has two nonzero
     roots z and -z (a pair ±jω on the axis, ±σ on the real axis or a quadruple ±σ ± jω): what a
@@ -239,8 +271,13 @@ def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:
     rough = np.roots([float(c / scale) for c in fr])
     if not any(abs(z + y) <= 1e-3 * max(1.0, abs(z)) for i, z in enumerate(rough) for y in rough[i + 1:]):
         return False
+    # each root once: z pairs with -z in p exactly when it does in p's square-free part, whose
+    # roots are simple, where polyroots converges fast (a repeated pair (s^2 + 4)^2 took it 2.7 s)
+    core = _square_free(fr)
+    if len(core) < 3:
+        return False
     with mp.workdps(dps):
-        roots = mp_roots([mp.mpf(c.numerator) / c.denominator for c in fr], dps)
+        roots = mp_roots([mp.mpf(c.numerator) / c.denominator for c in core], dps)
         tol = mp.mpf(10) ** -12
         return any(abs(z + y) <= tol * max(1, abs(z)) for i, z in enumerate(roots) for y in roots[i + 1:])
 
