@@ -128,8 +128,9 @@
     title: 'G(s) = 5(s + 3)/(s (s + 2)(s + 6)), unity feedback: velocity error constant K_v? (give 3 significant
       figures)'
   answer: Kv = 5/4 = 1.3
-  accept: false
-  why: 'two readings: 5/4 and 1.3 differ'
+  accept: true
+  why: 'the exact value 5/4 followed by its 2-figure rounding 1.3 (1.25 rounds half up to 1.3): one value,
+    not two readings; the exact form is given'
 - id: C-numbers-011
   lang: pt
   medium: paper
