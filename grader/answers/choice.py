@@ -129,10 +129,13 @@ class Choice(AnswerType):
                 toks = _tokens(form)
                 if toks:
                     table.setdefault(" ".join(toks), set()).add(oid)
-                    if form != oid:  # an id is named alone or first ("(b) …"), never inside
+                    # an id is named alone or first ("(b) …"), never inside; a label is
+                    # found inside a sentence, also one that is its option's id ("unstable")
+                    is_label = form != oid or form in labels
+                    if is_label:
                         forms.setdefault(oid, []).append(_content(toks))
                     # "caso especial II (linha de zeros)": its parts are forms too
-                    for part in re.split(r"[()]", form) if form != oid else ():
+                    for part in re.split(r"[()]", form) if is_label else ():
                         pt = _content(_tokens(part))
                         if pt and pt not in forms[oid]:
                             forms[oid].append(pt)
@@ -165,6 +168,9 @@ class Choice(AnswerType):
         if not content:
             return set()
         forms = p.opts["forms"]
+        whole = {oid for oid, fs in forms.items() if content in fs}
+        if len(whole) == 1:  # "the system is stable": the label "stable", not "marginally stable"
+            return whole
         inside = {oid for oid, fs in forms.items()
                   if any(content <= f for f in fs)}
         if inside:

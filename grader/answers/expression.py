@@ -27,6 +27,7 @@ __all__ = ["Expression", "Expr"]
 class Expr:
     expr: object
     lhs: str | None = None
+    written: object = None  # tf: the student's form, unevaluated (its common factors)
 
 
 class Expression(AnswerType):

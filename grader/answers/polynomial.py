@@ -2,7 +2,9 @@
 
 Compared by its coefficients (exactly, else within the tolerance); ``up_to_constant: true``
 accepts any nonzero constant multiple. The wrong degree is ``wrong-degree``, a non-polynomial
-``not-polynomial``.
+``not-polynomial``. ``expanded: true`` (the prompt asks for it "in powers of s") makes an equal
+polynomial left as a product, ``s(s+2)(s+3) + K(s+9)``, ``not-expanded`` (partial ``form``,
+0.5): each term must be a coefficient free of the variable times a power of it.
 """
 
 from __future__ import annotations
@@ -29,16 +31,38 @@ def _poly(expr, var):
     return sp.Poly(expr, var)
 
 
+def _in_powers(expr, var) -> bool:
+    """Whether ``expr`` is written as a sum of coefficients (free of ``var``) times powers of
+    ``var``: ``s^3 + 5s^2 + (K + 6)s + 9K`` is, ``s(s + 2)(s + 3) + K(s + 9)`` is not."""
+    for term in sp.Add.make_args(expr):
+        _coeff, power = term.as_independent(var, as_Add=False)
+        if power == 1 or power == var:
+            continue
+        if not (power.is_Pow and power.base == var and power.exp.is_Integer
+                and power.exp > 0):
+            return False
+    return True
+
+
 class Polynomial(Expression):
     name = "polynomial"
-    schema = Schema(keys={"up_to_constant": boolean},
-                    partial={"approximate": 0.0, "constant": 0.0})
-    notes = ("wrong-degree", "not-polynomial", "constant-factor", "wrong-sign", "not-exact")
+    schema = Schema(keys={"up_to_constant": boolean, "expanded": boolean},
+                    partial={"approximate": 0.0, "constant": 0.0, "form": 0.5})
+    notes = ("wrong-degree", "not-polynomial", "constant-factor", "wrong-sign", "not-exact",
+             "not-expanded")
     default_variable = "s"
     complex_variable = True
 
     def setup(self, p):
         p.opts["up_to_constant"] = bool(p.spec.get("up_to_constant", False))
+        p.opts["expanded"] = bool(p.spec.get("expanded", False))
+
+    def judge(self, value, target, p):
+        outcome = self._judge(value, target, p)
+        if outcome.correct and p.opts["expanded"] and \
+                not _in_powers(value.expr, sp.Symbol(p.variable)):
+            return wrong("not-expanded", "not-expanded", p.weight("form"), var=p.variable)
+        return outcome
 
     def expected_value(self, raw, p):
         value = super().expected_value(raw, p)
@@ -52,7 +76,7 @@ class Polynomial(Expression):
             raise SpecValue("the zero polynomial")
         return Expr(expr)
 
-    def judge(self, value, target, p):
+    def _judge(self, value, target, p):
         var = sp.Symbol(p.variable)
         expr = value.expr
         if not expr.is_polynomial(var):

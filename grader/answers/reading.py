@@ -62,22 +62,32 @@ def allow_names_from_values(p: Prepared, values) -> None:
         p.names = frozenset(symbols_of(values) | ({p.variable} if p.variable else set()))
 
 
-_LHS = re.compile(r"\s*([^\W\d]\w*)\s*(?:\(\s*([^\W\d]\w*)\s*\))?\s*=(?![=<>])")
+# a name, maybe of a function of one argument (K, G(s)); a left side is one, or several
+# multiplied or divided (Y(s)/R(s), G(s)H(s), E/R)
+# (a name is never split in two: possessive, and names side by side need a space between
+# them or a ")" before the next, else backtracking over a long word is exponential)
+_NAME = r"[^\W\d]\w*+(?:\s*\(\s*[^\W\d]\w*+\s*\))?"
+_LHS = re.compile(r"\s*(" + _NAME + r"(?:(?:\s*[/*·]\s*|\s+|(?<=\)))" + _NAME + r")*)"
+                  r"\s*=(?![=<>])")
 
 
 def split_lhs(text: str) -> tuple[str | None, str]:
-    """``"G(s) = 1/(s+1)"`` -> ``("G(s)", "1/(s+1)")``; ``"K = 7.5"`` -> ``("K", "7.5")``.
+    """``"G(s) = 1/(s+1)"`` -> ``("G(s)", "1/(s+1)")``; ``"K = 7.5"`` -> ``("K", "7.5")``;
+    ``"Y(s)/R(s) = 10/(s^2+3s+10)"`` and ``"F(s) = H(s) = ..."`` alike.
 
-    Only a single leading ``name =`` or ``name(arg) =`` is taken off (the rest must contain no
-    other ``=``); the rest is read by grader.parse as usual."""
-    match = _LHS.match(text[:200])
-    if not match:
+    Only left sides made of names are taken off (the rest must contain no other ``=``); the
+    rest is read by grader.parse as usual."""
+    sides, rest = [], text
+    while True:
+        match = _LHS.match(rest[:200])
+        if not match:
+            break
+        side = re.sub(r"\s+", " ", match.group(1)).strip()
+        sides.append(re.sub(r"\s*([()/*·])\s*", r"\1", side))
+        rest = rest[match.end():]
+    if not sides or "=" in rest:
         return None, text
-    rest = text[match.end():]
-    if "=" in rest:
-        return None, text
-    lhs = match.group(1) + (f"({match.group(2)})" if match.group(2) else "")
-    return lhs, rest
+    return " = ".join(sides), rest
 
 
 def words(text: str) -> str:

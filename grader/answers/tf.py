@@ -14,10 +14,11 @@ import sympy as sp
 from sympy.polys.fields import sfield
 from sympy.polys.rings import sring
 
+from grader import parse as P
 from grader.answers import asking
 from grader.answers.base import Outcome, wrong
-from grader.answers.expression import Expression
-from grader.answers.reading import exact_number
+from grader.answers.expression import Expr, Expression
+from grader.answers.reading import exact_number, split_lhs
 from grader.answers.functions import Compared, compare_functions, ratio_outcome, vectors_close
 from grader.answers.numeric import NotFinite, value_at
 from grader.spec import Schema, one_of
@@ -25,12 +26,23 @@ from grader.spec import Schema, one_of
 __all__ = ["TF"]
 
 
+def _sum_of_fractions(expr, var) -> bool:
+    """Whether ``expr`` adds terms with ``var`` in a denominator (``1/s + 1/s^2``)."""
+    return any(isinstance(node, sp.Add) and any(sp.denom(t).has(var) for t in node.args)
+               for node in sp.preorder_traversal(expr))
+
+
 def _common_factor(expr, var):
-    """The common factor (in ``var``) of the numerator and denominator of ``expr`` as written
-    (over the least common denominator, as ``together`` writes it): (degree in var, factor) or
-    (0, None). ``as_numer_denom`` first, which is faster and has every common factor
-    ``together`` has (and maybe more): when it finds none, there is none."""
-    for split in (lambda e: e.as_numer_denom(), lambda e: sp.fraction(sp.together(e))):
+    """The common factor (in ``var``) of the numerator and denominator of ``expr`` as written:
+    (degree in var, factor) or (0, None). ``as_numer_denom`` keeps a fraction as written; of a
+    sum of fractions it multiplies the denominators, so a factor it finds there is checked
+    over the least common denominator, as ``together`` writes it (which is not used on a
+    single fraction: it takes out the content and cancels what the student wrote,
+    (3s + 6)/(s^2 + 2s) becoming 3/s)."""
+    splits = [lambda e: e.as_numer_denom()]
+    if _sum_of_fractions(expr, var):
+        splits.append(lambda e: sp.fraction(sp.together(e)))
+    for split in splits:
         num, den = split(expr)
         if not (num.is_polynomial(var) and den.is_polynomial(var)) or not den.has(var):
             return 0, None
@@ -114,6 +126,17 @@ class TF(Expression):
     def setup(self, p):
         p.opts["cancellation"] = p.spec.get("cancellation", "allow")
 
+    def read(self, text, p, lang):
+        value = super().read(text, p, lang)
+        if "/" not in text:
+            return value
+        _lhs, rest = split_lhs(text)
+        # SymPy merges equal factors as it builds: (s+1)/((s+1)(s+2)) is 1/(s+2) at once; the
+        # form as written still shows the pair the student left in
+        written = P.parse_expr(rest, names=p.names, aliases=p.aliases, lang=lang,
+                               as_written=True)
+        return Expr(value.expr, value.lhs, written)
+
     def judge(self, value, target, p):
         var = sp.Symbol(p.variable)
         cmp = compare_functions(value.expr, target.expr, p, self._complex_syms(p))
@@ -125,7 +148,8 @@ class TF(Expression):
                 cmp = Compared(True, False)
             else:
                 return ratio_outcome(cmp, p)
-        deg_v, factor_v = _common_factor(value.expr, var)
+        deg_v, factor_v = _common_factor(value.expr if value.written is None else value.written,
+                                         var)
         deg_t, _factor_t = _common_factor(target.expr, var)
         forbid = p.opts["cancellation"] == "forbid"
         if deg_v > deg_t:

@@ -26,6 +26,8 @@ _SPELLINGS = {
     "rad/second": "rad/s",
     "hz": "Hz", "rpm": "rpm", "min": "min", "h": "h", "rad": "rad", "deg": "deg", "°": "deg",
     "grau": "deg", "graus": "deg", "degrees": "deg", "a": "A", "v": "V", "%": "%",
+    "s^-1": "1/s", "s⁻¹": "1/s", "s-1": "1/s", "1/s": "1/s", "1/seg": "1/s", "1/sec": "1/s",
+    "s^-2": "1/s^2", "s⁻²": "1/s^2", "1/s^2": "1/s^2", "1/s²": "1/s^2",
     "rad/s^2": "rad/s^2", "rad/s²": "rad/s^2", "m": "m", "m/s": "m/s", "n": "N", "w": "W",
     "ohm": "ohm", "ω": "ohm", "kg": "kg", "g": "g", "db": "dB",
 }
@@ -33,8 +35,8 @@ _PREFIX = {"m": Fraction(1, 1000), "µ": Fraction(1, 10 ** 6), "μ": Fraction(1,
            "u": Fraction(1, 10 ** 6), "k": Fraction(1000), "n": Fraction(1, 10 ** 9)}
 
 # a unit at the end: letters (with / · * ^ and a power) or %, after a digit, ')' or a space
-_TAIL = re.compile(r"(?:(?<=[\d)\s.,])|(?<=\d))\s*(%|[A-Za-zµμ°Ω][A-Za-zµμ°Ω]*"
-                   r"(?:\s*[/·*.]\s*[A-Za-z]+)?(?:\s*\^?\s*-?\d|²|³)?)\s*\.?\s*\Z")
+_TAIL = re.compile(r"(?:(?<=[\d)\s.,])|(?<=\d))\s*(%|(?:(?<=\s)1\s*/\s*)?[A-Za-zµμ°Ω][A-Za-zµμ°Ω]*"
+                   r"(?:\s*[/·*.]\s*[A-Za-z]+)?(?:\s*\^?\s*-?\d|²|³|⁻[¹²])?)\s*\.?\s*\Z")
 
 
 def canonical(word: str) -> str | None:

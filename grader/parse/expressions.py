@@ -28,12 +28,19 @@ class Relation:
 
 def parse_expr(text: str, *, names: Iterable[str] | None = None,
                aliases: Mapping[str, str] | None = None, lang: str = "en",
-               limits: Limits | None = None, imaginary: bool = True) -> sympy.Expr:
-    """One expression -> an exact SymPy expression (``"7.5"`` -> ``Rational(15, 2)``)."""
+               limits: Limits | None = None, imaginary: bool = True,
+               as_written: bool = False) -> sympy.Expr:
+    """One expression -> an exact SymPy expression (``"7.5"`` -> ``Rational(15, 2)``).
+    ``as_written``: built with SymPy's automatic evaluation off, so that the form stays the
+    student's (``(s+1)/((s+1)(s+2))`` keeps its factor (s+1) twice), for a caller that looks
+    at the form, not the value."""
     ctx = Context(names, aliases, lang, limits, imaginary)
     p = Grammar(read(text, ctx, EXPRESSION), ctx)
     node = p.sum_()
     p.expect_end()
+    if as_written:
+        with sympy.evaluate(False):
+            return values(node, ctx, p.pm)[0]
     return values(node, ctx, p.pm)[0]
 
 

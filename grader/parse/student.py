@@ -234,6 +234,7 @@ _ALL_PHRASES = re.compile(
     r"(?:\s+(?:o|os|real|reais|valor|valores|value|values|de|of))*\s+([A-Za-z_][A-Za-z0-9_]*)"
     r"(?:\s+(?:real|reais|reals?))?\s*(.*)\Z")
 _REMARK = re.compile(r"^(.*\S)\s+\(([^()]*)\)\s*\Z", re.S)
+_FULL_STOP = re.compile(r"(?<=[^\W_]|[)\]}%∞²³])\.\s*\Z")
 
 
 def _plain(text: str) -> str:
@@ -321,6 +322,9 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
     # numpy spellings
     t = re.sub(r"\b(?:np|numpy|math|cmath|sympy|sp)\.(?=[A-Za-z])", "", t)
     t = t.replace("≃", "≈").replace("≅", "≈").replace("~=", "≈").replace("->", "→")
+    # the full stop of a sentence (``K > 6.``, ``10/(s^2+3s+10).``): nothing follows it, so it
+    # is no decimal point; ``7.`` is 7 either way
+    t = _FULL_STOP.sub("", t)
     if kind in ("choice", "yesno", "table", "pair"):
         return t, remarks
     # a remark in parentheses after the value
@@ -531,6 +535,8 @@ def _set_words(t: str, plain: str, lang: str, variable: str | None) -> str:
     """Sets in words: ``todo K`` / ``all K`` (every real), ``K positivo``, ``K entre 0 e 20``,
     ``K maior que 7,5``, ``para todo K > 0``."""
     var = variable or "K"
+    if _no_value(plain, var):
+        return "∅"
     m = _ALL_PHRASES.match(plain)
     if m and m.group(1).lower() == var.lower():
         rest = m.group(2).strip()
@@ -565,4 +571,28 @@ def _set_words(t: str, plain: str, lang: str, variable: str | None) -> str:
                lambda mm: f"{mm.group(2)} < {mm.group(1)} < {mm.group(3)}", t, flags=re.S)
     # "K > 0 e < 20": the variable again after e/and
     t = re.sub(r"(\b(?:e|and|ou|or)\s+)(?=(?:<=|>=|<|>)\s*)", r"\1" + var + " ", t)
+    # a bound given twice, "0 < K < 15/2 = 7,5": one value when the two agree
+    if "=" in t or "≈" in t:
+        # and "K > K_cr = 7,5": a bound's name before its value
+        t = re.sub(r"(?<![\w])(?!" + re.escape(var) + r"(?![\w]))[^\W\d]\w*\s*(?:=|≈)\s*(?="
+                   + _NUMBER + r")", "", t)
+        t = _BOUND_CHAIN.sub(lambda mm: _agree([mm.group(1), mm.group(2)], lang), t)
     return t
+
+
+_NO_VALUE = re.compile(
+    r"(?:nenhum|nenhuma|none|no|nao (?:ha|existe|tem)|there (?:is|are) no|conjunto vazio"
+    r"|empty set)(?:\s+(?:valor|valores|value|values)(?:\s+(?:de|of))?)?(?:\s+(\S+))?"
+    r"(?:\s[^\d<>=≤≥]*)?\Z")
+
+
+def _no_value(plain: str, var: str) -> bool:
+    """``no K``, ``nenhum valor de K``, ``não existe K``, ``none``: the empty set (words only;
+    the variable, when named, is the question's)."""
+    m = _NO_VALUE.match(plain)
+    return bool(m) and (m.group(1) is None or m.group(1).strip(".,;:") == var.lower())
+
+
+# two numbers joined by "=" or "≈" (no name, no comparison between them)
+_NUMBER = r"[0-9(√][0-9.,/*()√ ^]*?[0-9)]|[0-9]"
+_BOUND_CHAIN = re.compile(r"(" + _NUMBER + r")\s*(?:=|≈)\s*(" + _NUMBER + r")(?=\s*(?:[<>≤≥)\]]|\Z))")

@@ -9,6 +9,9 @@ not-polynomial:
 wrong-degree:
   en: 'Not correct: the degree is wrong.'
   pt: 'Incorreto: o grau está errado.'
+not-expanded:
+  en: 'The polynomial is right, but write it in powers of {var}: expand the products.'
+  pt: 'O polinômio está certo, mas escreva-o em potências de {var}: desenvolva os produtos.'
 # how the answer is asked in a Moodle Cloze question
 moodle-hint:
   en: '(each coefficient, from the highest power of {var} down, a decimal number with {digits} significant figures)'

@@ -154,6 +154,34 @@ def test_tf_cancellation_policy():
     assert "s - 1" in va.feedback or "s − 1" in va.feedback
 
 
+@pytest.mark.parametrize("expected,answer,note", [
+    ("1/(s + 2)", "(s+1)/((s+1)(s+2))", "cancelled-pole-zero"),  # SymPy merges it as it builds
+    ("(3*s + 6)/(s**2 + 2*s)", "3/s", "missing-pole-zero"),     # together() took the content
+    ("(3*s + 6)/(s**2 + 2*s)", "3(s+2)/(s(s+2))", "correct"),
+    ("(s + 1)/s**2", "1/s + 1/s^2", "correct"),                  # no factor over the lcd
+    ("(s + 1)/s**2", "(s^2 + s)/s^3", "cancelled-pole-zero"),
+])
+def test_tf_cancellation_sees_the_form_as_written(expected, answer, note):
+    verdict = evaluate({"type": "tf", "expected": expected, "cancellation": "forbid"}, answer)
+    assert verdict.note == note and verdict.correct == (note == "correct")
+
+
+@pytest.mark.parametrize("answer,score,note", [
+    ("s^3 + 5s^2 + (K+6)s + 9K", 1.0, "correct"),
+    ("s^3+5s^2+6s+Ks+9K", 1.0, "correct"),
+    ("2s^3 + 10s^2 + (2K+12)s + 18K", 1.0, "correct"),  # up_to_constant
+    ("s(s+2)(s+3) + K(s+9)", 0.5, "not-expanded"),
+    ("s^2(s+5) + (K+6)s + 9K", 0.5, "not-expanded"),
+    ("s^3 + 5s^2 + (6 - K)s - 9K", 0.0, "wrong"),
+])
+def test_a_polynomial_asked_in_powers_of_s(answer, score, note):
+    spec = {"type": "polynomial", "expected": "K*s + 9*K + s**3 + 5*s**2 + 6*s",
+            "names": ["s", "K"], "up_to_constant": True, "expanded": True}
+    verdict = evaluate(spec, answer)
+    assert (verdict.score, verdict.note) == (score, note)
+    assert evaluate(dict(spec, expanded=False), "s(s+2)(s+3) + K(s+9)").correct
+
+
 def test_numeric_points_are_deterministic():
     from grader.answers import prepare
 

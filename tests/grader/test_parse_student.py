@@ -26,6 +26,12 @@ TF = {"type": "tf", "expected": "10/(s^2+2*s+10)", "variable": "s"}
 EXPR = {"type": "expression", "expected": "exp(-t)-exp(-2*t)", "names": ["t"]}
 POLY = {"type": "polynomial", "expected": "s^3+5*s^2+(K-6)*s+K", "variable": "s", "names": ["K"]}
 PD = {"type": "assignments", "expected": {"K_P": "16", "K_D": "3"}}
+NOK = {"type": "set", "expected": "EmptySet", "variable": "K"}
+VERDICT = {"type": "choice", "expected": "unstable", "options": [
+    {"id": "stable", "label": {"en": "stable", "pt": "estável"}},
+    {"id": "marginal", "label": {"en": "marginally stable", "pt": "marginalmente estável"}},
+    {"id": "unstable", "label": {"en": "unstable", "pt": "instável"}}]}
+KV = {"type": "number", "expected": "5/4"}
 
 ACCEPTED = [
     # 2. LaTeX
@@ -83,6 +89,17 @@ ACCEPTED = [
     (ABOVE, "K deve ser maior que 7,5", "pt"), (ABOVE, "K must be greater than 7.5", "en"),
     (KCR, "aproximadamente 7,5", "pt"), (KCR, "approx. 7.5", "en"), (KCR, "K vale 7,5", "pt"),
     (KCR, "K* is 7.5", "en"), (POLY, "0 = s^3 + 5s^2 + (K-6)s + K", "pt"),
+    # 6. found by corpus C: a sentence's full stop, empty-set words, a bound given twice or
+    # after a name, left sides of a transfer function, a label that is also an id, s⁻¹
+    (KCR, "7,5.", "pt"), (ABOVE, "K > 7.5.", "en"), (TF, "10/(s^2+2s+10).", "en"),
+    (PD, "K_P = 16; K_D = 3.", "pt"),
+    (NOK, "no K", "en"), (NOK, "nenhum valor de K", "pt"), (NOK, "não existe K", "pt"),
+    (NOK, "none", "en"), (NOK, "there is no K", "en"),
+    (ABOVE, "K > K_cr = 7,5", "pt"), (ABOVE, "K > 15/2 = 7.5", "en"),
+    (TF, "Y(s)/R(s) = 10/(s^2+2s+10)", "en"), (TF, "C(s)/R(s) = 10/(s^2+2s+10)", "pt"),
+    (TF, "T(s) = Y(s)/R(s) = 10/(s^2+2s+10)", "en"), (TF, "G(s)H(s) = 10/(s^2+2s+10)", "en"),
+    (VERDICT, "it's unstable.", "en"), (VERDICT, "the system is unstable", "en"),
+    (KV, "1.25 s⁻¹", "en"), (KV, "1,25 s^-1", "pt"),
 ]
 
 
@@ -99,6 +116,9 @@ REFUSED = [
     (PD, "K_P = 4^2 = 17; K_D = 3", "pt"), (TWO, "2 ou 3", "pt"), (TWO, "2 or 3", "en"),
     (TWO, "não sei, 2?", "pt"), (ABOVE, "instável para K > 7,5", "pt"),
     (ABOVE, "unstable for K > 7.5", "en"), (KCR, "15/2 = 7.6", "en"),
+    (NOK, "no K > 0", "en"), (NOK, "K > 0", "en"), (ABOVE, "K > K_cr", "pt"),
+    (ABOVE, "K > 15/2 = 7.6", "en"), (VERDICT, "the system is stable", "en"),
+    (VERDICT, "stable or unstable", "en"), (KV, "1.25/s", "en"),
 ]
 
 
