@@ -592,7 +592,7 @@ class Routh(Kind):
             eq_kgh = "1 + K\\,G(s)H(s)" if sol.h is not None else "1 + K\\,G(s)"
             wrong = sympy.expand(poly - 2 * K * sol.kterm)  # den - K num: 1 - K G H
             spec = {"type": "polynomial", "expected": fmt(poly), "variable": "s", "names": ["s", "K"],
-                    "aliases": {"k": "K"}, "up_to_constant": True,
+                    "aliases": {"k": "K"}, "up_to_constant": True, "expanded": True,  # "in powers of s"
                     "mistakes": [mistake("positive-feedback", fmt(wrong), t("ask.char_poly.mistakes.positive-feedback"))]}
             add("char_poly", spec, t.same(f"${latex_poly(poly)}$"), t("ask.char_poly.prompt", equation=eq_kgh))
         if ctx.asked("range"):
