@@ -827,8 +827,8 @@ items:
     medium: moodle
     spec: {"type": "list", "expected": "-5/2, -3", "points": 1, "title": "O polinômio característico de malha fechada é 2s^2 + 11s + 15. Quais são os polos de malha fechada? (uma lista)", "id": "D-roots.half"}
     answer: '-2,5, -3'
-    accept: false
-    why: 'two readings: -2.5 and -3, or -2, 5, -3'
+    accept: true
+    why: 'on a pt sheet a comma between digits is the decimal comma and a comma followed by a space separates items: one reading, -2.5 and -3 (the quadratic has two roots)'
   - id: D-roots-119
     lang: en
     medium: moodle

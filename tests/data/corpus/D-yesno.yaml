@@ -141,8 +141,8 @@ items:
     medium: paper
     spec: {"type": "yesno", "expected": "yes", "points": 1, "title": "Com realimentação unitária negativa e G(s) = 14/(s(s + 2)(s + 4)): a malha fechada é estável?", "id": "D-yesno.stable-yes"}
     answer: 'Sim, é estável, mas só se K < 48'
-    accept: false
-    why: 'conditional answer for a loop whose gain is fixed: a hedge'
+    accept: true
+    why: 'yes without condition for this loop; the remark (a gain in place of 14 must stay below 48) is a correct justification, and 14 < 48'
   - id: D-yesno-021
     lang: en
     medium: moodle
