@@ -68,7 +68,7 @@ def allow_names_from_values(p: Prepared, values) -> None:
 # them or a ")" before the next, else backtracking over a long word is exponential)
 _NAME = r"[^\W\d]\w*+(?:\s*\(\s*[^\W\d]\w*+\s*\))?"
 _LHS = re.compile(r"\s*(" + _NAME + r"(?:(?:\s*[/*·]\s*|\s+|(?<=\)))" + _NAME + r")*)"
-                  r"\s*=(?![=<>])")
+                  r"\s*(?:=|≈)(?![=<>])")
 
 
 def split_lhs(text: str) -> tuple[str | None, str]:
@@ -85,7 +85,7 @@ def split_lhs(text: str) -> tuple[str | None, str]:
         side = re.sub(r"\s+", " ", match.group(1)).strip()
         sides.append(re.sub(r"\s*([()/*·])\s*", r"\1", side))
         rest = rest[match.end():]
-    if not sides or "=" in rest:
+    if not sides or "=" in rest or "≈" in rest:
         return None, text
     return " = ".join(sides), rest
 

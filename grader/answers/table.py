@@ -85,11 +85,36 @@ def _strip_zeros(row):
     return row
 
 
+def _coefficients(row) -> list:
+    """The rational coefficients of a row's entries (in whatever symbols they hold)."""
+    return [c for e in row for term in sp.Add.make_args(sp.expand(e))
+            for c in [term.as_coeff_Mul()[0]] if c.is_Rational and c != 0]
+
+
+def _a_simplification(u, v) -> bool:
+    """Whether u = c·v (c > 0 constant) is what a student multiplies a row for: c a whole
+    number or its inverse, and u then with a leading 1, or with smaller denominators (5 for
+    5/3, 4K - 30 for (4K - 30)/5), or as small with smaller numbers (2, K for 12, 6K). 0.6 for
+    5/3 (c = 9/25), 2 for 5/3 (c = 6/5) or (K - 128)/12 for (K - 128)/2 simplify nothing:
+    wrong rows, not scalings."""
+    j = next(k for k, y in enumerate(v) if y != 0)
+    c = sp.nsimplify(sp.cancel(u[j] / v[j]))
+    if not c.is_Rational or c <= 0 or not (c.p == 1 or c.q == 1):
+        return False
+    if u[0] == 1:
+        return True
+    cu, cv = _coefficients(u), _coefficients(v)
+    lcm_u, lcm_v = math.lcm(*[int(x.q) for x in cu]), math.lcm(*[int(x.q) for x in cv])
+    if lcm_u != lcm_v:
+        return lcm_u < lcm_v
+    return max((abs(x.p) for x in cu), default=0) < max((abs(x.p) for x in cv), default=0)
+
+
 class Table(AnswerType):
     name = "table"
     schema = Schema(expected=TEXT_OR_ROWS, keys={"compare": one_of("rows", "signs")},
                     partial={"rows": 0.5})
-    notes = ("wrong-rows", "wrong-row-count", "wrong-signs")
+    notes = ("wrong-rows", "wrong-row-count", "wrong-signs", "epsilon-not-here")
     spread = True
     asks_precision = True
 
@@ -166,14 +191,25 @@ class Table(AnswerType):
             except Unreadable:
                 return wrong("wrong-signs", "wrong-signs")
             want = self._signs(target, p)
+            eps = sp.Symbol("epsilon")
+            if any(e.has(eps) for r in value.rows for e in r) and \
+                    not any(e.has(eps) for r in target.rows for e in r):
+                # the signs may come out the same, but a row of zeros is not a zero first entry
+                return wrong("epsilon-not-here", "epsilon-not-here")
             if len(got) != len(want):
                 return wrong("wrong-row-count", _count_key(len(got)), count=len(got), total=n)
             return ok() if got == want else wrong("wrong-signs", "wrong-signs")
         if len(value.rows) != n:
             return wrong("wrong-row-count", _count_key(len(value.rows)), count=len(value.rows),
                          total=n)
-        right = [i for i in range(n) if self._row_same(value.rows[i], target.rows[i], p)
-                 and (i < n - 1 or n < 3 or self._last_row(value.rows, target.rows[i], p))]
+        right: list[int] = []
+        for i in range(n):
+            last = i == n - 1 and n >= 3
+            if (not last and self._row_same(value.rows[i], target.rows[i], p)) or \
+                    (last and self._rows_equal(value.rows[i], target.rows[i], p)) or \
+                    (i >= 2 and {i - 2, i - 1} <= set(right)
+                     and self._computed(value.rows[i - 2], value.rows[i - 1], value.rows[i], p)):
+                right.append(i)
         if len(right) == n:
             return ok()
         wrong_rows = [i + 1 for i in range(n) if i not in right]
@@ -193,19 +229,26 @@ class Table(AnswerType):
             return True
         return self._scaled(u, v, p)
 
-    def _last_row(self, rows, expected, p) -> bool:
-        """The last row (s^0) is never scaled on its own (nothing is computed from it): it is
-        the expected row, or the row the student's two rows above give (which carries their
-        scalings: 1 for 2 after the s^2 row was halved)."""
-        last = _strip_zeros(rows[-1])
-        if len(last) == len(_strip_zeros(expected)) and all(
-                self._entry_same(a, b, p) for a, b in zip(last, _strip_zeros(expected))):
-            return True
-        a, b = list(rows[-3]), list(rows[-2])
-        if not b or b[0] == 0 or len(last) != 1:
+    def _rows_equal(self, u, v, p) -> bool:
+        """u is v entry by entry, trailing zeros ignored (no scaling)."""
+        u, v = _strip_zeros(u), _strip_zeros(v)
+        return len(u) == len(v) and all(self._entry_same(a, b, p) for a, b in zip(u, v))
+
+    def _computed(self, above2, above, row, p) -> bool:
+        """``row`` is what the Routh recurrence gives from the student's own two rows above
+        (right ones, maybe scaled): a row scaled by c scales the row two below it by c, so
+        1, 12 for 8, 96 makes 169/12 of 338/3 right; the last row (s^0) is checked only so,
+        never scaled on its own."""
+        a, b = list(above2), list(above)
+        if not b or b[0] == 0:
             return False
-        computed = (b[0] * (a[1] if len(a) > 1 else 0) - a[0] * (b[1] if len(b) > 1 else 0)) / b[0]
-        return self._entry_same(last[0], sp.cancel(computed), p)
+        width = max(len(a), len(b))
+        a, b = a + [0] * (width - len(a)), b + [0] * (width - len(b))
+        computed = [sp.cancel((b[0] * a[j + 1] - a[0] * b[j + 1]) / b[0])
+                    for j in range(width - 1)]
+        if not computed or computed[0] == 0:
+            return False  # a special case: the table replaces that row (ε, or the auxiliary's)
+        return self._rows_equal(row, computed, p)
 
     def _entry_same(self, a, b, p) -> bool:
         """One entry against the expected one, without scaling: a number typed as a decimal
@@ -293,7 +336,7 @@ class Table(AnswerType):
             good += 1
             if good == POINTS or not syms:
                 break
-        return good > 0
+        return good > 0 and (not constant_factor or _a_simplification(u, v))
 
     def show(self, value, p, lang):
         """Rows separated by ``; ``, entries by ``, `` (by `` | `` when a shown entry has a

@@ -51,7 +51,10 @@ def _yesno(text: str):
     toks = _words_of(text)
     if not toks:
         return None
-    if any(t in _HEDGES for t in toks) or "?" in text:
+    # a hedge counts outside a parenthesized justification: "Não; só atenua (y_ss depende
+    # de d_u)" answers no
+    outside = _words_of(re.sub(r"\([^()]*\)", " ", text))
+    if any(t in _HEDGES for t in outside) or "?" in text:
         return "ambiguous"
     first = toks[0]
     if first in (_YES | _NO) - _SHORT:

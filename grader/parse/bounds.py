@@ -88,12 +88,12 @@ class _Measure:
             val = va / vb if (va is not None and vb is not None and h <= _VAL_H) else None
             return h, deg, sa or sb, val
         if kind == "^":
-            return self.power(self.measure(node[1]), self.measure(node[2]), node[3])
+            return self.power(self.measure(node[1]), self.measure(node[2]), node[3], node[2])
         if kind == "f":
             return self.call(node)
         raise AssertionError(kind)  # pragma: no cover
 
-    def power(self, mb, me, pos):
+    def power(self, mb, me, pos, exponent=None):
         L = self.limits
         hb, db, sb, vb = mb
         he, de, se, ve = me
@@ -101,6 +101,11 @@ class _Measure:
             mag = float(abs(ve)) if he < 300 else math.inf
         else:
             mag = 10.0 ** he if he < 300 else math.inf
+            # a number that is not a small rational (2.214j, 2π/3): its size, not the digits
+            # of the numbers in it (e^(1107j/500) is no bigger than e^3)
+            z = _complex_value(exponent) if exponent is not None and not se else None
+            if z is not None and math.isfinite(abs(z)):
+                mag = min(mag, abs(z))
         integral = ve is not None and ve.denominator == 1
         if sb:
             if mag > L.max_exponent:

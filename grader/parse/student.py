@@ -234,7 +234,11 @@ _ALL_PHRASES = re.compile(
     r"(?:\s+(?:o|os|real|reais|valor|valores|value|values|de|of))*\s+([A-Za-z_][A-Za-z0-9_]*)"
     r"(?:\s+(?:real|reais|reals?))?\s*(.*)\Z")
 _REMARK = re.compile(r"^(.*\S)\s+\(([^()]*)\)\s*\Z", re.S)
-_FULL_STOP = re.compile(r"(?<=[^\W_]|[)\]}%∞²³])\.\s*\Z")
+_FULL_STOP = re.compile(r"(?:(?<=[^\W_])|(?<=[)\]}%∞²³]))\s*\.\s*\Z")
+# numpy's printing of an array or a float (notebooks): array([-2.+0.j, -3.]) is -2, -3
+_NUMPY_ARRAY = re.compile(r"\A\s*(?:np\.|numpy\.)?array\(\s*(\[.*\])\s*(?:,\s*dtype\s*=\s*\w+\s*)?\)\s*\Z",
+                          re.S)
+_BARE_POINT = re.compile(r"(?<=\d)\.(?![\d.])")
 
 
 def _plain(text: str) -> str:
@@ -320,6 +324,10 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
     t = re.sub(r"\bcomplex\(\s*([^(),;]+?)\s*[,;]\s*([^(),;]+?)\s*\)", r"(\1 + (\2)j)", t) \
         if "complex(" in t else t
     # numpy spellings
+    if kind in ("list", "complex", "number") and "array" in t:
+        t = _NUMPY_ARRAY.sub(r"\1", t)
+    if kind in ("list", "complex", "number") and re.search(r"\d\.(?![\d.])", t):
+        t = _BARE_POINT.sub("", t)  # -6. and 8.j as numpy prints them
     t = re.sub(r"\b(?:np|numpy|math|cmath|sympy|sp)\.(?=[A-Za-z])", "", t)
     t = t.replace("≃", "≈").replace("≅", "≈").replace("~=", "≈").replace("->", "→")
     # the full stop of a sentence (``K > 6.``, ``10/(s^2+3s+10).``): nothing follows it, so it
@@ -354,8 +362,9 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
             if inf:
                 return inf, remarks
             t = _number_words(t)
-        t = re.sub(r"^\s*(?:aproximadamente|aprox\.?|approximately|approx\.?|cerca\s+de|about|"
-                   r"around|roughly|~)\s*", "", t, flags=re.I)
+        if kind != "integer":  # a count is exact: "~2 raízes" hedges
+            t = re.sub(r"^\s*(?:aproximadamente|aprox\.?|approximately|approx\.?|cerca\s+de|"
+                       r"about|around|roughly|~)\s*", "", t, flags=re.I)
         t = re.sub(r"^(\s*[^\W\d]\w*\*?\s+)(?:vale|é|e igual a|é igual a|is|equals|is equal to)\s+",
                    r"\1= ", t, flags=re.I)
         t = re.sub(r"^\s*(?:é|vale|is|equals)\s+", "", t, flags=re.I)
@@ -387,13 +396,17 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
             t = re.sub(r"['\"]([^\W\d]\w*)['\"]\s*(?=:)", r"\1", t.strip()[1:-1])
         t = re.sub(r"(?<![\w<>!=])([^\W\d][\w]*)\s*:(?!=)", r"\1 =", t)
 
+        # "Kp 12 Ki 8 Kd 3": each name followed by its value, nothing else
+        pair = r"[^\W\d]\w*\s+[-+]?\d[\d.,]*"
+        if re.fullmatch(r"\s*" + pair + r"(?:\s*[,;]?\s+" + pair + r")+\s*", t):
+            t = re.sub(r"([^\W\d]\w*)\s+(?=[-+]?\d)", r"\1 = ", t)
         # Kp = 16 Kd = 3, Kp = 4 e Kd = 1,4: a separator before the next "name ="
         sep = "; " if lang == "pt" else ", "
         t = re.sub(r"\s+(?:e|and)\s+(?=[^\W\d]\w*\s*=(?!=))", sep, t)
         t = re.sub(r"(?<=[\w)])\s+(?=[^\W\d]\w*\s*=(?!=))", sep, t)
         # K_P = 4^2 = 16: a chain of values that agree
         c = r"(?:[^=;,\n]|(?<=\d),(?=\d))"
-        t = re.sub(r"=(" + c + r"+?(?:=" + c + r"+?)+)(?=[;,\n]|\Z)",
+        t = re.sub(r"=(" + c + r"+?(?:=" + c + r"+?)+)(?=[;\n]|,(?!\d)|\Z)",
                    lambda mm: "= " + _agree(re.split(r"(?<![<>!])=", mm.group(1)), lang), t)
         return t, remarks
     return t, remarks
@@ -438,8 +451,9 @@ def _integer_words(t: str, plain: str) -> str:
     if re.search(r"\b(?:ou|or|nem|nor|talvez|maybe|perhaps|sei|know|ate|to|a)\b", plain) and \
             len(re.findall(r"[0-9]+|\b(?:" + "|".join(_NUM_WORDS) + r")\b", plain)) > 1:
         return t  # "2 ou 3", "de 1 a 2": more than one count
-    if re.search(r"\b(?:ou|or|talvez|maybe|perhaps|sei|know)\b", plain):
-        return t
+    if re.search(r"\b(?:ou|or|talvez|maybe|perhaps|sei|know|aprox\w*|approx\w*|about|around|"
+                 r"roughly|cerca)\b|[~≈]", plain):
+        return t  # a count is exact: "~2", "cerca de 2" hedge
     words = plain.split(" ")
     drop = {"tipo", "type", "sistema", "system", "do", "de", "of", "a", "o", "um", "uma",
             "order", "ordem", "is", "e", "it", "its", "são", "sao", "ha", "há"}
@@ -465,9 +479,20 @@ def _integer_words(t: str, plain: str) -> str:
         if not found:
             found = [tok for tok in tokens if tok in ("um", "uma", "one")][:1]
         vals = {str(_NUM_WORDS.get(tok, _ORDINALS.get(tok, tok))) for tok in found}
+        # one value, however often it is said ("2 trocas de sinal, logo 2 raízes"); no math
+        # (a hyphen inside a word, "half-plane", is none)
         digits = [tok for tok in found if tok[0].isdigit()]
-        if len(vals) == 1 and len(digits) <= 1 and not re.search(r"[-+*/^=<>√()]", plain):
+        if len(vals) == 1 and (len(digits) <= 1 or re.search(r"[^\W\d_]{2}", plain)) and \
+                not re.search(r"[+*/^=<>√()]|(?<![^\W\d])-|-(?![^\W\d])", plain):
             return vals.pop()
+    # a count, then its justification: "3, since the PID adds a pole at s = 0"
+    lead = re.match(r"\s*([+-]?[0-9]+)\s*[,;:–—]\s+(?=[^\W\d])", plain)
+    if lead:
+        return lead.group(1)
+    roman = re.fullmatch(r"(?:(?:o\s+)?sistema\s+(?:e\s+)?(?:do\s+|de\s+)?|(?:the\s+)?system\s+(?:is\s+)?(?:of\s+)?)?"
+                         r"(?:tipo|type)\s+(i{1,3})", plain)
+    if roman:
+        return str(len(roman.group(1)))
     # "tipo 1", "type two", "sistema do tipo um"
     rest = [w for w in words if w not in drop or w in ("um", "uma")]
     kw = {"tipo", "type", "ordem", "order"}
@@ -513,7 +538,11 @@ def _agree(parts: list[str], lang: str) -> str:
             v = parse_expr(x, names=set(), lang=lang)
             z = complex(sympy.N(v, 15))
         except Exception:
-            return parts[-1] if len(values) == 0 else parts[0]
+            # words before a value ("ganho crítico = 7,5"): the value; a value then words that
+            # end in "= 0" ("3, since ... at s = 0"): not a chain of values
+            if len(values) == 0 and not re.search(r"\d", parts[0]):
+                return parts[-1]
+            return parts[0]
         values.append((x, z))
     first = values[0][1]
     for x, z in values[1:]:

@@ -13,6 +13,9 @@ wrong-row-count:
 wrong-signs:
   en: 'Not correct: the signs of the first column are not right.'
   pt: 'Incorreto: os sinais da primeira coluna não estão certos.'
+epsilon-not-here:
+  en: 'Not correct: ε replaces a zero that starts a row whose other entries are not all zero; this table needs no ε (a whole row of zeros is replaced by the derivative of the auxiliary polynomial).'
+  pt: 'Incorreto: ε substitui um zero no início de uma linha que não é toda nula; esta tabela não precisa de ε (uma linha inteira de zeros é substituída pela derivada do polinômio auxiliar).'
 wrong-row-count-one:
   en: 'Not correct: the table has 1 row; {total} were expected.'
   pt: 'Incorreto: a tabela tem 1 linha; eram esperadas {total}.'

@@ -1,4 +1,4 @@
-"""The labelled corpus of student answers (tests/data/corpus: A and B for issue 11, C after
+"""The labelled corpus of student answers (tests/data/corpus: A and B for issue 11, C and D after
 it): written and labelled by people who had not read the grader. At least 97% of its verdicts agree with the labels, and no
 answer labelled wrong is accepted. An answer not graded right (unreadable, asked to be
 rewritten, an internal error) counts as not accepted."""
@@ -37,8 +37,8 @@ def graded():
 
 def test_the_corpus_is_large_and_covers_every_category_in_both_languages():
     per = Counter((category, item["lang"]) for category, item in _items())
-    assert sum(per.values()) >= 1600
-    assert len({category for category, _ in per}) == 15
+    assert sum(per.values()) >= 2200
+    assert len({category for category, _ in per}) == 21  # D-tables adds to A-tables
     assert min(per.values()) >= 20, per
 
 
