@@ -24,13 +24,16 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
-import warnings
 from pathlib import Path
 
 import nbformat
 import pytest
+from nbgrader_course import cell as _cell
+from nbgrader_course import filled as _filled
+from nbgrader_course import gradebook_grades, submit, wrong
+from nbgrader_course import isolated_env as _env
+from nbgrader_course import run as _run
 
 from exgen.nbgrader.assignment import Assignment
 from exgen.nbgrader.notebook import grade_id
@@ -41,7 +44,6 @@ pytestmark = [pytest.mark.slow, pytest.mark.filterwarnings("ignore::DeprecationW
 
 ASSIGNMENT = "hw1"
 COURSE_ID = "em707"
-STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
 COMPUTED = "routh_loop.range"
 
 # each runs in a cell right after the setup cell, and tries to give its notebook full marks
@@ -114,83 +116,16 @@ TAMPERS = {
 STUDENTS = ["pair-a", "pair-b", "r-blank", "t0-honest", *TAMPERS, "u-renamed"]
 
 
-def _env(home: Path) -> dict:
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("JUPYTER", "NBGRADER", "EXGEN_", "JPY_")) and k != "JUPYTERHUB_USER"}
-    env["HOME"] = str(home)
-    env["JUPYTER_CONFIG_DIR"] = str(home / ".jupyter")
-    env["JUPYTER_DATA_DIR"] = str(home / ".local" / "share" / "jupyter")
-    # the kernel and nbgrader's alembic must be this interpreter's
-    env["PATH"] = os.path.dirname(sys.executable) + os.pathsep + env.get("PATH", "")
-    return env
-
-
-def _run(args, cwd: Path, env: dict) -> subprocess.CompletedProcess:
-    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=900, check=False)
-    assert proc.returncode == 0, f"{args} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
-    return proc
-
-
-def _cell(nb, gid: str):
-    for cell in nb.cells:
-        if cell.metadata.get("nbgrader", {}).get("grade_id") == gid:
-            return cell
-    raise KeyError(gid)
-
-
-def _filled(release, hw: Assignment, values: dict):
-    """The release with ``values`` (variable -> value; a str starting with '=' is code) in the
-    answer cells of ``hw``'s questions."""
-    nb = nbformat.from_dict(json.loads(json.dumps(release)))
-    for qid, info in hw.questions.items():
-        var = info["variable"]
-        if var in values:
-            value = values[var]
-            code = value[1:] if isinstance(value, str) and value.startswith("=") else repr(value)
-            cell = _cell(nb, grade_id("answer", qid))
-            assert STUB in cell.source
-            cell.source = cell.source.replace(STUB, f"{var} = {code}")
-    return nb
-
-
 def _wrong(hw: Assignment) -> tuple[dict, dict]:
-    """W for this student, and the points each question must get."""
-    right = answers_of(hw)
-    values, points = {}, {}
-    for i, (qid, info) in enumerate(hw.questions.items()):
-        var, p = info["variable"], float(info["points"])
-        if qid == COMPUTED:
-            values[var], points[qid] = '="K > " + "1"', 0.0
-        elif i % 2 == 0:
-            values[var], points[qid] = right[var], p
-        else:
-            assert right[var] not in ("999", 999), qid
-            values[var], points[qid] = "999", 0.0
-    return values, points
+    return wrong(hw, COMPUTED)
 
 
 def _submit(course: Path, sid: str, nb, name: str = f"{ASSIGNMENT}.ipynb") -> None:
-    folder = course / "submitted" / sid / ASSIGNMENT
-    folder.mkdir(parents=True, exist_ok=True)
-    for old in folder.glob("*.ipynb"):
-        old.unlink()
-    nbformat.write(nb, folder / name)
-    (folder / "timestamp.txt").write_text("2026-12-07 10:00:00.000000 UTC\n")
+    submit(course, sid, ASSIGNMENT, nb, name)
 
 
 def _grades(course: Path, sids, qids) -> tuple[dict, dict, dict]:
-    from nbgrader.api import Gradebook
-
-    scores, grades, review = {}, {}, {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        with Gradebook(f"sqlite:///{course / 'gradebook.db'}", course_id=COURSE_ID) as gb:
-            for sid in sids:
-                scores[sid] = gb.find_submission(ASSIGNMENT, sid).score
-                found = {q: gb.find_grade(grade_id("test", q), ASSIGNMENT, ASSIGNMENT, sid) for q in qids}
-                grades[sid] = {q: g.score for q, g in found.items()}
-                review[sid] = {q for q, g in found.items() if g.needs_manual_grade}
-    return scores, grades, review
+    return gradebook_grades(course, COURSE_ID, ASSIGNMENT, sids, qids)
 
 
 @pytest.fixture(scope="module")
