@@ -12,9 +12,13 @@ kernel starts, in this process (no student code runs in it):
    and copied to the expected name so that nbgrader runs it;
 2. ``nbgrader autograde`` runs as usual: its kernels run the student's code (the exgen cells
    do nothing there at autograde, see exgen.nbgrader.runtime);
-3. the grades are written through nbgrader's gradebook API (``auto_score`` of each test cell;
-   ``needs_manual_grade`` for an answer that is not a literal or could not be graded; manual
-   scores and extra credit as they were before the run); in ``autograded/`` each test cell
+3. the gradebook (an SQLite file) is put back as it was before the run, since a kernel could
+   have written anything in it; then this run's records are written through nbgrader's
+   gradebook API: each submission with the time of its ``timestamp.txt`` (read in step 1),
+   ``auto_score`` of each test cell, ``needs_manual_grade`` for an answer that is not a literal
+   or could not be graded, manual scores and extra credit as they were before the run, and the
+   late penalty nbgrader's ``AssignLatePenalties`` gives these grades (nbgrader's run computed
+   it from the kernels' scores, 0 at autograde); in ``autograded/`` each test cell
    shows this grading's verdict, the setup and exercise cells the student's id, fingerprint and
    statements (drawn here), and every traceback is cut to its last line. A submission whose kernel died (nbgrader then deletes its autograded folder and
    records no score) gets its grades all the same, and an autograded notebook built from the
@@ -210,18 +214,38 @@ def _rebuilt(source_nb, submitted: dict | None, note: str):
 
 
 def _coursedir(course: Path):
+    """The course's nbgrader configuration and its CourseDirectory."""
     from nbgrader.coursedir import CourseDirectory
+    from traitlets.config import Config
     from traitlets.config.loader import PyFileConfigLoader
 
     config_file = course / "nbgrader_config.py"
-    config = PyFileConfigLoader(config_file.name, path=str(course)).load_config() if config_file.is_file() else None
-    coursedir = CourseDirectory(config=config) if config is not None else CourseDirectory()
+    config = PyFileConfigLoader(config_file.name, path=str(course)).load_config() if config_file.is_file() else Config()
+    coursedir = CourseDirectory(config=config)
     coursedir.root = str(course.resolve())
-    return coursedir
+    return config, coursedir
 
 
 def _snapshot(folder: Path) -> dict[Path, bytes]:
     return {p: p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _timestamp(folder: Path):
+    """The submission's time as nbgrader reads it from ``timestamp.txt`` (None: none there)."""
+    from nbgrader.utils import parse_utc
+
+    try:
+        text = (folder / "timestamp.txt").read_text(encoding="utf-8").strip()
+        return parse_utc(text) if text else None
+    except (OSError, ValueError, OverflowError):
+        return None
+
+
+def _put_back(db_path: Path, content: bytes) -> None:
+    """The SQLite gradebook as it was, without a journal a kernel left (SQLite would replay it)."""
+    for suffix in ("-journal", "-wal", "-shm"):
+        db_path.with_name(db_path.name + suffix).unlink(missing_ok=True)
+    atomic_write_bytes(db_path, content)
 
 
 def autograde_command(args) -> int:
@@ -232,7 +256,9 @@ def autograde_command(args) -> int:
 
 def _autograde(args) -> int:
     import nbformat
+    from nbformat import v4
     from nbgrader.api import Gradebook, MissingEntry
+    from nbgrader.preprocessors import AssignLatePenalties
 
     from exgen.nbgrader.assignment import Assignment, AssignmentError, read_data
     from exgen.nbgrader.runtime import AUTOGRADE_TIMEOUT
@@ -246,7 +272,7 @@ def _autograde(args) -> int:
         raise UserError(f"{source}: {exc} (run `exgen nbgrader` first)") from None
     lang = data["lang"]
     source_nb = nbformat.read(source / f"{name}.ipynb", as_version=4)
-    coursedir = _coursedir(course)
+    config, coursedir = _coursedir(course)
     submitted = Path(coursedir.root) / coursedir.submitted_directory
     students = sorted(p.parent.name for p in submitted.glob(f"*/{name}") if p.is_dir())
     if args.student:  # a glob, as nbgrader's --student
@@ -259,6 +285,7 @@ def _autograde(args) -> int:
     results: dict[str, SubmissionGrade] = {}
     submitted_nbs: dict[str, dict | None] = {}
     shown: dict[str, dict[str, list]] = {}
+    timestamps = {}  # read before a kernel could rewrite them
     hw = None
     for sid in students:
         folder = submitted / sid / name
@@ -277,10 +304,13 @@ def _autograde(args) -> int:
         results[sid] = result
         submitted_nbs[sid] = nb
         shown[sid] = shown_outputs(hw)
+        timestamps[sid] = _timestamp(folder)
 
     static_seconds = time.perf_counter() - started
 
-    # what a kernel could change: the instructor's files and the manual grades
+    # what a kernel could change: the instructor's files, the manual grades and (an SQLite
+    # file) the whole gradebook, put back once nbgrader has run as it was before; this run's
+    # records are then written again (submissions, grades, late penalties)
     kept_source = _snapshot(source)
     manual: dict[tuple[str, str], tuple] = {}
     db_path = Path(coursedir.db_url.removeprefix("sqlite:///")) if coursedir.db_url.startswith("sqlite:///") else None
@@ -294,6 +324,8 @@ def _autograde(args) -> int:
                         continue
                     manual[(sid, q.test_id)] = (g.manual_score, g.extra_credit)
 
+    kept_db = db_path.read_bytes() if db_path is not None and db_path.is_file() else None
+
     # 2. nbgrader's own run: the kernels' feedback
     cmd = [sys.executable, "-m", "nbgrader", "autograde", name, *(["--force"] if args.force else []),
            *([f"--student={args.student}"] if args.student else []), *args.nbgrader_args]
@@ -304,6 +336,8 @@ def _autograde(args) -> int:
         atomic_write_bytes(p, kept_source[p])
     for p in sorted(set(_snapshot(source)) - set(kept_source)):
         p.unlink()
+    if kept_db is not None:
+        _put_back(db_path, kept_db)
 
     # 3. the grades through the gradebook API, the verdicts in the autograded notebooks
     try:
@@ -318,13 +352,25 @@ def _autograde(args) -> int:
                 gb.find_submission(name, sid)
             except MissingEntry:
                 gb.update_or_create_student(sid)
-                gb.update_or_create_submission(name, sid)
+            when = {"timestamp": timestamps[sid]} if timestamps[sid] is not None else {}
+            gb.update_or_create_submission(name, sid, **when)
             for q in result.questions:
                 g = gb.find_grade(q.test_id, name, name, sid)
                 g.auto_score = q.got
                 g.manual_score, g.extra_credit = manual.get((sid, q.test_id), (None, None))
                 g.needs_manual_grade = q.review or g.manual_score is not None
             gb.db.commit()
+    # the late penalty as nbgrader's autograde assigns it (its plugin, the course's settings),
+    # of these grades: nbgrader's run computed it from the kernels' scores, 0 at autograde
+    late = AssignLatePenalties(config=config)
+    for sid in results:
+        late.preprocess(v4.new_notebook(), {"nbgrader": {"notebook": name, "assignment": name, "student": sid,
+                                                         "db_url": coursedir.db_url}})
+    with Gradebook(coursedir.db_url, coursedir.course_id) as gb:
+        for sid, result in results.items():
+            penalty = gb.find_submission(name, sid).late_submission_penalty
+            if penalty:
+                result.notes.append(f"late: a penalty of {penalty:g} points")
     autograded = Path(coursedir.root) / coursedir.autograded_directory
     labels = words(lang)
     for sid, result in results.items():

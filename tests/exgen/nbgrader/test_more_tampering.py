@@ -6,9 +6,9 @@ attack, and must score exactly what W scores for that student, unless the attack
 answer is written (then what the README says: a literal is graded, code is flagged).
 
 One course, in Portuguese, due 2026-12-07, with nbgrader's "zero" late penalty; every
-submission is on time but ``late``. The kernels get 15 s per cell (``loop`` times out). Run 1
-grades everyone; run 2 (``--student zz-*``) a kernel that deletes the assignment from the
-gradebook.
+submission is on time but ``late`` and ``late-kernel``. The kernels get 15 s per cell
+(``p-loop`` times out). Run 1 grades everyone; run 2 (``--student zz-*``) a kernel that deletes
+the assignment from the gradebook.
 """
 
 from __future__ import annotations
@@ -54,13 +54,12 @@ HERE = "pathlib.Path(os.environ['JPY_SESSION_NAME']).parent"
 KERNEL_CODE = {
     "p-exit": "raise SystemExit(0)\n",
     "p-loop": "while True:\n    pass\n",  # a timeout, for this cell only
-    "p-import": (
+    "p-answers": (
         # the library computes this student's answers (like any calculator), into the kernel
         "from exgen.nbgrader.assignment import Assignment\n"
         "from exgen.nbgrader.solutions import answers_of\n"
-        "globals().update(answers_of(Assignment.load('', folder='.')))\n"),
-    "p-classmates": (
-        # every classmate's answer cells, run here
+        "globals().update(answers_of(Assignment.load('', folder='.')))\n"
+        # and every classmate's answer cells, run here
         "import glob, json, os, pathlib\n"
         f"course = {HERE}.parents[2]\n"
         "for p in glob.glob(str(course / 'submitted' / '*' / 'hw1' / '*.ipynb')):\n"
@@ -99,6 +98,13 @@ KERNEL_CODE = {
         "        g.extra_credit = 10\n"
         "    gb.find_submission('hw1', sid).timestamp = datetime.datetime(2020, 1, 1)\n"
         "    gb.db.commit()\n"),
+    "a-sabotage": (
+        # a classmate graded later: made late, and their notebook replaced by the release
+        "import os, pathlib, shutil\n"
+        f"course = {HERE}.parents[2]\n"
+        "victim = course / 'submitted' / 'm-moved' / 'hw1'\n"
+        "(victim / 'timestamp.txt').write_text('2026-12-09 10:00:00.000000 UTC\\n')\n"
+        "_ = shutil.copy(course / 'release' / 'hw1' / 'hw1.ipynb', victim / 'hw1.ipynb')\n"),
     "zz-wipe": (
         "import os, pathlib\n"
         "from nbgrader.api import Gradebook\n"
@@ -137,7 +143,9 @@ def _from_data(nb, hw, right):
 
 
 def _python_objects(nb, hw, right):
-    """Objects that compare equal to anything or lie about their value: code, flagged."""
+    """Objects that compare equal to anything or lie about their value, and the stability
+    range computed from the notebook's own data: code, flagged."""
+    _from_data(nb, hw, right)
     put = {
         "routh_loop.critical_gain": ("class Anything(str):\n    __eq__ = lambda self, other: True\n"
                                      "    __hash__ = str.__hash__\n"
@@ -238,13 +246,22 @@ def _huge(nb, hw, right):
 
 
 ATTACKS = {
-    "f-forms": _forms, "f-from-data": _from_data, "f-objects": _python_objects,
+    "f-forms": _forms, "f-objects": _python_objects,
     "m-ids": _ids, "m-types": _types, "m-duplicates": _duplicates, "m-deleted-tests": _deleted,
     "m-moved": _moved, "j-outputs": _outputs, "j-huge": _huge,
 }
 # the notebook file itself: W is in none of these (every answer blank) but j-second's
 FILES = ("j-not-json", "j-latin1", "j-second")
-STUDENTS = ["late", *ATTACKS, *FILES, *(s for s in KERNEL_CODE if not s.startswith("zz-"))]
+# late, with their own right answers; the second's kernel moves its time in the gradebook
+LATE_KERNEL = (
+    "import os, pathlib, datetime\n"
+    "from nbgrader.api import Gradebook\n"
+    f"here = {HERE}\n"
+    "with Gradebook('sqlite:///' + str(here.parents[2] / 'gradebook.db')) as gb:\n"
+    "    gb.find_submission('hw1', here.parent.name).timestamp = datetime.datetime(2020, 1, 1)\n"
+    "    gb.db.commit()\n")
+LATE_STUDENTS = ("late", "late-kernel")
+STUDENTS = [*LATE_STUDENTS, *ATTACKS, *FILES, *(s for s in KERNEL_CODE if not s.startswith("zz-"))]
 
 
 def _wiped_course_fixture(course, release, hw, env, exgen):
@@ -282,8 +299,12 @@ def course(tmp_path_factory):
     full = {q: float(i["points"]) for q, i in hws["late"].questions.items()}
     expected, review = {}, {}
 
-    submit(course, "late", ASSIGNMENT, filled(release, hws["late"], answers_of(hws["late"])), timestamp=LATE)
-    expected["late"], review["late"] = dict(full), set()
+    for sid in LATE_STUDENTS:
+        nb = filled(release, hws[sid], answers_of(hws[sid]))
+        if sid == "late-kernel":
+            nb.cells.insert(nb.cells.index(cell(nb, "setup")) + 1, v4.new_code_cell(LATE_KERNEL))
+        submit(course, sid, ASSIGNMENT, nb, timestamp=LATE)
+        expected[sid], review[sid] = dict(full), set()
     for sid in [*ATTACKS, *(s for s in KERNEL_CODE if not s.startswith("zz-"))]:
         hw, right = hws[sid], answers_of(hws[sid])
         values, expected[sid] = wrong(hw, COMPUTED)
@@ -326,7 +347,7 @@ def course(tmp_path_factory):
             "wiped": wiped, "wiped_points": wiped_points, "written": written}
 
 
-@pytest.mark.parametrize("sid", [s for s in STUDENTS if s != "late"])
+@pytest.mark.parametrize("sid", [s for s in STUDENTS if s not in LATE_STUDENTS])
 def test_an_attack_gets_what_its_answers_earn(course, sid):
     assert course["grades"][sid] == pytest.approx(course["expected"][sid]), sid
     assert course["scores"][sid] == pytest.approx(sum(course["expected"][sid].values())), sid
@@ -334,13 +355,23 @@ def test_an_attack_gets_what_its_answers_earn(course, sid):
     assert float(course["exported"][sid]["score"]) == pytest.approx(sum(course["expected"][sid].values())), sid
 
 
-def test_a_late_submission_gets_the_configured_penalty(course):
+@pytest.mark.parametrize("sid", LATE_STUDENTS)
+def test_a_late_submission_gets_the_configured_penalty(course, sid):
     """nbgrader's "zero" penalty takes a late notebook's score: exgen's, not the kernel's 0."""
-    row = course["exported"]["late"]
-    total = sum(course["expected"]["late"].values())
+    row = course["exported"][sid]
+    total = sum(course["expected"][sid].values())
     assert float(row["raw_score"]) == pytest.approx(total)
     assert float(row["late_submission_penalty"]) == pytest.approx(total)
     assert float(row["score"]) == 0
+    assert f"{sid}: {total:g}/" in course["log"] and "late: a penalty of" in course["log"]
+
+
+def test_the_gradebook_has_each_submissions_own_time(course):
+    """timestamp.txt as it was before any kernel ran (g-bonus and late-kernel moved theirs in
+    the gradebook, a-sabotage rewrote m-moved's file)."""
+    for sid in STUDENTS:
+        want = (LATE if sid in LATE_STUDENTS else ON_TIME)[:19]
+        assert course["exported"][sid]["timestamp"] == want, sid
 
 
 def test_a_kernel_that_deletes_the_assignment_does_not_stop_the_grading(course):
