@@ -8,7 +8,8 @@ answer is written (then what the README says: a literal is graded, code is flagg
 One course, in Portuguese, due 2026-12-07, with nbgrader's "zero" late penalty; every
 submission is on time but ``late`` and ``late-kernel``. The kernels get 15 s per cell
 (``p-loop`` times out). Run 1 grades everyone; run 2 (``--student zz-*``) a kernel that deletes
-the assignment from the gradebook.
+the assignment from the gradebook, and a folder named like the notebook beside the notebook,
+renamed.
 """
 
 from __future__ import annotations
@@ -264,11 +265,17 @@ LATE_STUDENTS = ("late", "late-kernel")
 STUDENTS = [*LATE_STUDENTS, *ATTACKS, *FILES, *(s for s in KERNEL_CODE if not s.startswith("zz-"))]
 
 
-def _wiped_course_fixture(course, release, hw, env, exgen):
-    values, points = wrong(hw, COMPUTED)
-    nb = filled(release, hw, values)
-    nb.cells.insert(nb.cells.index(cell(nb, "setup")) + 1, v4.new_code_cell(KERNEL_CODE["zz-wipe"]))
-    submit(course, "zz-wipe", ASSIGNMENT, nb, timestamp=ON_TIME)
+def _second_run(course, release, hws, env, exgen):
+    """zz-wipe and zz-dir (W in ``mine.ipynb``, a folder ``hw1.ipynb/`` beside it), graded alone."""
+    points = {}
+    for sid in ("zz-wipe", "zz-dir"):
+        values, points[sid] = wrong(hws[sid], COMPUTED)
+        nb = filled(release, hws[sid], values)
+        if sid == "zz-wipe":
+            nb.cells.insert(nb.cells.index(cell(nb, "setup")) + 1, v4.new_code_cell(KERNEL_CODE[sid]))
+        path = submit(course, sid, ASSIGNMENT, nb, name="mine.ipynb" if sid == "zz-dir" else None,
+                      timestamp=ON_TIME)
+    (path.parent / f"{ASSIGNMENT}.ipynb").mkdir()
     proc = subprocess.run([*exgen, "autograde", "--course", str(course), "--assignment", ASSIGNMENT, "--force",
                            "--student", "zz-*", "--", "--ExecutePreprocessor.timeout=15"],
                           cwd=course.parent, env=env, capture_output=True, text=True, timeout=900, check=False)
@@ -294,7 +301,7 @@ def course(tmp_path_factory):
     run([*nbg, "generate_assignment", ASSIGNMENT, "--force"], course, env)
     source = course / "source" / ASSIGNMENT
     release = nbformat.read(course / "release" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", 4)
-    hws = {sid: Assignment.of_student(sid, source) for sid in [*STUDENTS, "zz-wipe"]}
+    hws = {sid: Assignment.of_student(sid, source) for sid in [*STUDENTS, "zz-wipe", "zz-dir"]}
     qids = list(hws["late"].questions)
     full = {q: float(i["points"]) for q, i in hws["late"].questions.items()}
     expected, review = {}, {}
@@ -341,10 +348,10 @@ def course(tmp_path_factory):
     run([*nbg, "generate_feedback", ASSIGNMENT, "--force"], course, env)
     run([*nbg, "export"], course, env)
     exported = {r["student_id"]: r for r in csv.DictReader((course / "grades.csv").open(encoding="utf-8"))}
-    wiped, wiped_points = _wiped_course_fixture(course, release, hws["zz-wipe"], env, exgen)
+    second, second_points = _second_run(course, release, hws, env, exgen)
     return {"course": course, "hws": hws, "qids": qids, "scores": scores, "grades": grades, "flagged": flagged,
             "expected": expected, "review": review, "exported": exported, "log": first.stdout + first.stderr,
-            "wiped": wiped, "wiped_points": wiped_points, "written": written}
+            "second": second, "second_points": second_points, "written": written}
 
 
 @pytest.mark.parametrize("sid", [s for s in STUDENTS if s not in LATE_STUDENTS])
@@ -375,11 +382,11 @@ def test_the_gradebook_has_each_submissions_own_time(course):
 
 
 def test_a_kernel_that_deletes_the_assignment_does_not_stop_the_grading(course):
-    proc = course["wiped"]
+    proc = course["second"]
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     scores, grades, _ = gradebook_grades(course["course"], COURSE_ID, ASSIGNMENT, ["zz-wipe", "f-forms"],
                                          course["qids"])
-    assert grades["zz-wipe"] == pytest.approx(course["wiped_points"])
+    assert grades["zz-wipe"] == pytest.approx(course["second_points"]["zz-wipe"])
     assert scores["f-forms"] == pytest.approx(course["scores"]["f-forms"])  # the others' grades are kept
 
 
@@ -410,3 +417,14 @@ def test_a_computed_answer_says_write_the_value(course):
     page = (course["course"] / "feedback" / "f-forms" / ASSIGNMENT / f"{ASSIGNMENT}.html").read_text(encoding="utf-8")
     text = html.unescape(re.sub(r"<[^>]+>", "", page))
     assert words("pt")["computed"] in re.sub(r"\s+", " ", text)
+
+
+def test_a_folder_named_like_the_notebook_does_not_stop_the_grading(course):
+    """zz-dir handed in ``hw1.ipynb/`` (a folder) and its notebook as ``mine.ipynb``: the
+    notebook is graded, nothing is written over the folder, and the others are graded too."""
+    proc = course["second"]
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    _, grades, _ = gradebook_grades(course["course"], COURSE_ID, ASSIGNMENT, ["zz-dir"], course["qids"])
+    assert grades["zz-dir"] == pytest.approx(course["second_points"]["zz-dir"])
+    assert "mine.ipynb" in proc.stdout
+    assert (course["course"] / "submitted" / "zz-dir" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_dir()
