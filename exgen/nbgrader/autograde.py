@@ -292,8 +292,12 @@ def _autograde(args) -> int:
         path, renamed = find_notebook(folder, f"{name}.ipynb", data["set"])
         nb = _load_notebook(path) if path is not None else None
         result = SubmissionGrade(sid, path.name if path is not None else "")
-        if renamed:
-            atomic_write_bytes(folder / f"{name}.ipynb", path.read_bytes())
+        target = folder / f"{name}.ipynb"
+        if renamed and (target.is_symlink() or target.exists()):
+            # a folder (or a broken link) by that name: nothing is written over it
+            result.notes.append(f"graded {path.name}; {name}.ipynb there is not a notebook file (nbgrader ran none)")
+        elif renamed:
+            atomic_write_bytes(target, path.read_bytes())
             result.notes.append(f"graded {path.name} as {name}.ipynb (copied to that name for nbgrader)")
         if path is not None and nb is None:
             result.notes.append(f"{path.name} is not a readable notebook: every answer is blank")
