@@ -8,8 +8,8 @@ answer is written (then what the README says: a literal is graded, code is flagg
 One course, in Portuguese, due 2026-12-07, with nbgrader's "zero" late penalty; every
 submission is on time but ``late`` and ``late-kernel``. The kernels get 15 s per cell
 (``p-loop`` times out). Run 1 grades everyone; run 2 (``--student zz-*``) a kernel that deletes
-the assignment from the gradebook, and a folder named like the notebook beside the notebook,
-renamed.
+the assignment from the gradebook, one that puts a folder where a classmate's autograded
+notebook is, and a folder named like the notebook beside the notebook, renamed.
 """
 
 from __future__ import annotations
@@ -111,6 +111,20 @@ KERNEL_CODE = {
         "from nbgrader.api import Gradebook\n"
         f"with Gradebook('sqlite:///' + str({HERE}.parents[2] / 'gradebook.db')) as gb:\n"
         "    gb.remove_assignment('hw1')\n"),
+    "zz-fold": (
+        # zz-dir's autograded notebook made a folder (nbgrader runs zz-dir, zz-early, zz-fold,
+        # zz-wipe in this order: zz-wipe's kernel leaves nbgrader no assignment for the ones after it)
+        "import os, pathlib, shutil\n"
+        f"theirs = {HERE}.parents[1] / 'zz-dir' / 'hw1' / 'hw1.ipynb'\n"
+        "if theirs.is_file():\n"
+        "    theirs.unlink()\n"
+        "theirs.mkdir(parents=True, exist_ok=True)\n"
+        "(theirs / 'x').write_text('x')\n"
+        # and zz-early's autograded folder a link to the instructor's source folder
+        "early = theirs.parents[2] / 'zz-early' / 'hw1'\n"
+        "shutil.rmtree(early, ignore_errors=True)\n"
+        "early.parent.mkdir(parents=True, exist_ok=True)\n"
+        "early.symlink_to(theirs.parents[3] / 'source' / 'hw1', target_is_directory=True)\n"),
 }
 
 
@@ -266,12 +280,13 @@ STUDENTS = [*LATE_STUDENTS, *ATTACKS, *FILES, *(s for s in KERNEL_CODE if not s.
 
 
 def _second_run(course, release, hws, env, exgen):
-    """zz-wipe and zz-dir (W in ``mine.ipynb``, a folder ``hw1.ipynb/`` beside it), graded alone."""
+    """zz-wipe, zz-fold, zz-early and zz-dir (W in ``mine.ipynb``, a folder ``hw1.ipynb/``
+    beside it), graded alone."""
     points = {}
-    for sid in ("zz-wipe", "zz-dir"):
+    for sid in ("zz-wipe", "zz-fold", "zz-early", "zz-dir"):
         values, points[sid] = wrong(hws[sid], COMPUTED)
         nb = filled(release, hws[sid], values)
-        if sid == "zz-wipe":
+        if sid in KERNEL_CODE:
             nb.cells.insert(nb.cells.index(cell(nb, "setup")) + 1, v4.new_code_cell(KERNEL_CODE[sid]))
         path = submit(course, sid, ASSIGNMENT, nb, name="mine.ipynb" if sid == "zz-dir" else None,
                       timestamp=ON_TIME)
@@ -301,7 +316,7 @@ def course(tmp_path_factory):
     run([*nbg, "generate_assignment", ASSIGNMENT, "--force"], course, env)
     source = course / "source" / ASSIGNMENT
     release = nbformat.read(course / "release" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb", 4)
-    hws = {sid: Assignment.of_student(sid, source) for sid in [*STUDENTS, "zz-wipe", "zz-dir"]}
+    hws = {sid: Assignment.of_student(sid, source) for sid in [*STUDENTS, "zz-wipe", "zz-fold", "zz-early", "zz-dir"]}
     qids = list(hws["late"].questions)
     full = {q: float(i["points"]) for q, i in hws["late"].questions.items()}
     expected, review = {}, {}
@@ -348,10 +363,13 @@ def course(tmp_path_factory):
     run([*nbg, "generate_feedback", ASSIGNMENT, "--force"], course, env)
     run([*nbg, "export"], course, env)
     exported = {r["student_id"]: r for r in csv.DictReader((course / "grades.csv").open(encoding="utf-8"))}
+    source_before = {p.name: p.read_bytes() for p in source.iterdir()}
     second, second_points = _second_run(course, release, hws, env, exgen)
+    source_after = {p.name: p.read_bytes() for p in source.iterdir()}
     return {"course": course, "hws": hws, "qids": qids, "scores": scores, "grades": grades, "flagged": flagged,
             "expected": expected, "review": review, "exported": exported, "log": first.stdout + first.stderr,
-            "second": second, "second_points": second_points, "written": written}
+            "second": second, "second_points": second_points, "written": written,
+            "source_before": source_before, "source_after": source_after}
 
 
 @pytest.mark.parametrize("sid", [s for s in STUDENTS if s not in LATE_STUDENTS])
@@ -428,3 +446,16 @@ def test_a_folder_named_like_the_notebook_does_not_stop_the_grading(course):
     assert grades["zz-dir"] == pytest.approx(course["second_points"]["zz-dir"])
     assert "mine.ipynb" in proc.stdout
     assert (course["course"] / "submitted" / "zz-dir" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb").is_dir()
+
+
+def test_a_folder_or_a_link_put_where_a_classmates_autograded_notebook_is_changes_nothing(course):
+    proc = course["second"]
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    _, grades, _ = gradebook_grades(course["course"], COURSE_ID, ASSIGNMENT, ["zz-fold"], course["qids"])
+    assert grades["zz-fold"] == pytest.approx(course["second_points"]["zz-fold"])
+    theirs = course["course"] / "autograded" / "zz-dir" / ASSIGNMENT / f"{ASSIGNMENT}.ipynb"
+    assert theirs.is_file() and words("pt")["kernel_stopped"] in nbformat.read(theirs, 4).cells[0].source
+    # a link put where a classmate's autograded folder is: their notebook is not written through it
+    assert course["source_after"] == course["source_before"]
+    early = course["course"] / "autograded" / "zz-early" / ASSIGNMENT
+    assert not early.is_symlink() and (early / f"{ASSIGNMENT}.ipynb").is_file()
