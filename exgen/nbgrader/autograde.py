@@ -34,6 +34,7 @@ from __future__ import annotations
 import fnmatch
 import json
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -230,6 +231,18 @@ def _snapshot(folder: Path) -> dict[Path, bytes]:
     return {p: p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
+def _own_path(root: Path, path: Path) -> None:
+    """``path`` (a file under the folder ``root``) free to be read and written as itself: a link
+    a kernel put at it or at a folder from ``root`` down (writing through it would reach any
+    file, the instructor's included) is removed, and so is a folder put at it."""
+    parts = path.relative_to(root).parts
+    for p in (root.joinpath(*parts[:i]) for i in range(len(parts) + 1)):
+        if p.is_symlink():
+            p.unlink()
+        elif p == path and p.is_dir():
+            shutil.rmtree(p)
+
+
 def _timestamp(folder: Path):
     """The submission's time as nbgrader reads it from ``timestamp.txt`` (None: none there)."""
     from nbgrader.utils import parse_utc
@@ -379,6 +392,7 @@ def _autograde(args) -> int:
     labels = words(lang)
     for sid, result in results.items():
         path = autograded / sid / name / f"{name}.ipynb"
+        _own_path(autograded, path)
         by_test = {q.test_id: q for q in result.questions}
         try:
             nb = nbformat.read(path, as_version=4)
