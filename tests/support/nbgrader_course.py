@@ -1,7 +1,7 @@
 """Helpers of the end-to-end tests with real nbgrader (tests/exgen/nbgrader): an isolated
 environment, submissions made from the release, and the scores read from the gradebook.
 
-    env = isolated_env(home)                        # no user config, this interpreter's tools
+    root, course, env = course_folder(tmp_path_factory, "t", "em707")   # an isolated home
     run([...], cwd, env)                            # a command that must succeed
     nb = filled(release, hw, {"order": 2})          # answers in the answer cells ("=code" is code)
     submit(course, "s001", "hw1", nb)               # submitted/s001/hw1/hw1.ipynb + timestamp
@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import warnings
 from pathlib import Path
 
 import nbformat
+import pytest
 
 from exgen.nbgrader.notebook import grade_id
 from exgen.nbgrader.solutions import answers_of
@@ -35,6 +37,17 @@ def isolated_env(home: Path) -> dict:
     # the kernel and nbgrader's alembic must be this interpreter's
     env["PATH"] = os.path.dirname(sys.executable) + os.pathsep + env.get("PATH", "")
     return env
+
+
+def course_folder(tmp_path_factory, name: str, course_id: str) -> tuple[Path, Path, dict]:
+    """A temporary folder, the course folder in it (not made) and an environment whose home is
+    there; fails when nbgrader's alembic (which creating a gradebook runs) is missing."""
+    if shutil.which("alembic", path=os.path.dirname(sys.executable)) is None and shutil.which("alembic") is None:
+        pytest.fail("nbgrader's alembic executable is missing: install the test extras (pip install -e '.[test]')")
+    root = tmp_path_factory.mktemp(name)
+    home = root / "home"
+    home.mkdir()
+    return root, root / course_id, isolated_env(home)
 
 
 def run(args, cwd: Path, env: dict) -> subprocess.CompletedProcess:

@@ -19,7 +19,6 @@ import html
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 from fractions import Fraction
@@ -29,9 +28,9 @@ import pytest
 from nbformat import v4
 from nbgrader_course import (
     cell,
+    course_folder,
     filled,
     gradebook_grades,
-    isolated_env,
     run,
     submit,
     wrong,
@@ -299,13 +298,7 @@ def _second_run(course, release, hws, env, exgen):
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
-    if shutil.which("alembic", path=os.path.dirname(sys.executable)) is None and shutil.which("alembic") is None:
-        pytest.fail("nbgrader's alembic executable is missing: install the test extras (pip install -e '.[test]')")
-    root = tmp_path_factory.mktemp("tamper")
-    home = root / "home"
-    home.mkdir()
-    course = root / COURSE_ID
-    env = isolated_env(home)
+    root, course, env = course_folder(tmp_path_factory, "tamper", COURSE_ID)
     exgen = [sys.executable, "-m", "exgen.cli", "nbgrader"]
     nbg = [sys.executable, "-m", "nbgrader"]
     run([*exgen, "--course", str(course), "--assignment", ASSIGNMENT, "--seed", "em708-2026", "--lang", "pt",

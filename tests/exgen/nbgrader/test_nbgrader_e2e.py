@@ -23,16 +23,14 @@ import html
 import json
 import os
 import re
-import shutil
 import sys
 from pathlib import Path
 
 import nbformat
 import pytest
 from nbgrader_course import cell as _cell
+from nbgrader_course import course_folder, gradebook_grades, submit, wrong
 from nbgrader_course import filled as _filled
-from nbgrader_course import gradebook_grades, submit, wrong
-from nbgrader_course import isolated_env as _env
 from nbgrader_course import run as _run
 
 from exgen.nbgrader.assignment import Assignment
@@ -130,13 +128,7 @@ def _grades(course: Path, sids, qids) -> tuple[dict, dict, dict]:
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
-    if shutil.which("alembic", path=os.path.dirname(sys.executable)) is None and shutil.which("alembic") is None:
-        pytest.fail("nbgrader's alembic executable is missing: install the test extras (pip install -e '.[test]')")
-    root = tmp_path_factory.mktemp("nbgrader")
-    home = root / "home"
-    home.mkdir()
-    course = root / COURSE_ID
-    env = _env(home)
+    root, course, env = course_folder(tmp_path_factory, "nbgrader", COURSE_ID)
     roster = root / "roster.csv"
     roster.write_text("Número de identificação,Nome,Sobrenome,Endereço de email\n"
                       + "".join(f"{sid},Nome{i},Sobrenome{i},{sid}@example.org\n" for i, sid in enumerate(STUDENTS)),
