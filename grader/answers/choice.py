@@ -86,6 +86,7 @@ def _tokens(text: str) -> list[str]:
     text = text.replace("é", "\x01")
     text = "".join(c for c in unicodedata.normalize("NFD", text) if not unicodedata.combining(c))
     text = text.replace("\x01", "é").replace("_", "").replace("'", "")
+    text = re.sub(r";(?=\s*\S)", " / ", text)  # "dy; du_dy" names two options, as "dy/du_dy"
     toks = re.findall(r"[a-z0-9é]+|/", text)
     out: list[str] = []
     for t in toks:

@@ -32,6 +32,8 @@ VERDICT = {"type": "choice", "expected": "unstable", "options": [
     {"id": "marginal", "label": {"en": "marginally stable", "pt": "marginalmente estável"}},
     {"id": "unstable", "label": {"en": "unstable", "pt": "instável"}}]}
 KV = {"type": "number", "expected": "5/4"}
+NOT_REJECTED = {"type": "yesno", "expected": False}
+POLAR = {"type": "complex", "expected": "-3 + 4j"}
 
 ACCEPTED = [
     # 2. LaTeX
@@ -100,6 +102,15 @@ ACCEPTED = [
     (TF, "T(s) = Y(s)/R(s) = 10/(s^2+2s+10)", "en"), (TF, "G(s)H(s) = 10/(s^2+2s+10)", "en"),
     (VERDICT, "it's unstable.", "en"), (VERDICT, "the system is unstable", "en"),
     (KV, "1.25 s⁻¹", "en"), (KV, "1,25 s^-1", "pt"),
+    # 7. found by corpus D: numpy's printing, a count then its reason, Tipo I, hedges in a
+    # parenthesized reason, gains without "=", a chain with a decimal comma, e^(2.214j)
+    (THREE, "array([-1.+0.j, -2.+0.j, -3.+0.j])", "en"), (THREE, "[-1., -2., -3.]", "en"),
+    (THREE, "array([-3., -2., -1.])", "pt"), (ONE, "Tipo I", "pt"), (ONE, "type I", "en"),
+    (TWO, "2, since there are two sign changes", "en"), (TWO, "2 trocas de sinal, logo 2 raízes", "pt"),
+    (ONE, "one root in the right half-plane", "en"),
+    (NOT_REJECTED, "Não; só atenua (y_ss depende de d_u)", "pt"),
+    (PD, "K_P 16 K_D 3", "en"), (PD, "K_P = 32/2 = 16; K_D = 3,0", "pt"),
+    (POLAR, r"5e^{j2.214}", "en"),
 ]
 
 
@@ -119,6 +130,8 @@ REFUSED = [
     (NOK, "no K > 0", "en"), (NOK, "K > 0", "en"), (ABOVE, "K > K_cr", "pt"),
     (ABOVE, "K > 15/2 = 7.6", "en"), (VERDICT, "the system is stable", "en"),
     (VERDICT, "stable or unstable", "en"), (KV, "1.25/s", "en"),
+    (VERDICT, "stable; unstable", "en"), (VERDICT, "unstable; marginal", "en"),
+    (TWO, "~2", "en"), (TWO, "cerca de 2", "pt"), (TWO, "2 2", "en"),
 ]
 
 
