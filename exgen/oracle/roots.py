@@ -223,36 +223,25 @@ def _without_origin_roots(coeffs) -> list[Fraction]:
     return fr
 
 
-def _remainder(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
-    """a mod b (coefficients highest power first, b's leading one nonzero), leading zeros
-    stripped."""
-    a = list(a)
+def _divide(a: list[Fraction], b: list[Fraction]) -> tuple[list[Fraction], list[Fraction]]:
+    """(quotient, remainder) of a by b (coefficients highest power first, b's leading one
+    nonzero), the remainder's leading zeros stripped."""
+    a, quotient = list(a), []
     while len(a) >= len(b):
         q = a[0] / b[0]
+        quotient.append(q)
         for i, c in enumerate(b):
             a[i] -= q * c
         a = a[1:]
-    return strip_leading_zeros(a)
-
-
-def _quotient(a: list[Fraction], b: list[Fraction]) -> list[Fraction]:
-    """a / b for b dividing a exactly (coefficients highest power first)."""
-    a, out = list(a), []
-    while len(a) >= len(b):
-        q = a[0] / b[0]
-        out.append(q)
-        for i, c in enumerate(b):
-            a[i] -= q * c
-        a = a[1:]
-    return out
+    return quotient, strip_leading_zeros(a)
 
 
 def _square_free(fr: list[Fraction]) -> list[Fraction]:
     """p / gcd(p, p'): the polynomial with p's roots, each once (exact, Euclid over Fraction)."""
     a, b = fr, strip_leading_zeros(_derivative(fr))
     while b:
-        a, b = b, _remainder(a, b)
-    return _quotient(fr, a) if len(a) > 1 else fr
+        a, b = b, _divide(a, b)[1]
+    return _divide(fr, a)[0] if len(a) > 1 else fr
 
 
 def symmetric_roots_numeric(coeffs, *, dps: int = 60) -> bool:

@@ -220,14 +220,10 @@ class Table(AnswerType):
         """u is v entry by entry (a decimal rounded to the precision asked, see ``_entry_same``),
         or u equals c*v exactly for a positive c that is a scaling, not a rounding (c may depend
         on epsilon where the expected row does)."""
+        if self._rows_equal(u, v, p):
+            return True
         u, v = _strip_zeros(u), _strip_zeros(v)
-        if len(u) != len(v):
-            return False
-        if all(a == b for a, b in zip(u, v)):
-            return True
-        if all(self._entry_same(a, b, p) for a, b in zip(u, v)):
-            return True
-        return self._scaled(u, v, p)
+        return len(u) == len(v) and self._scaled(u, v, p)
 
     def _rows_equal(self, u, v, p) -> bool:
         """u is v entry by entry, trailing zeros ignored (no scaling)."""

@@ -101,11 +101,15 @@ class _Measure:
             mag = float(abs(ve)) if he < 300 else math.inf
         else:
             mag = 10.0 ** he if he < 300 else math.inf
-            # a number that is not a small rational (2.214j, 2π/3): its size, not the digits
-            # of the numbers in it (e^(1107j/500) is no bigger than e^3)
-            z = _complex_value(exponent) if exponent is not None and not se else None
-            if z is not None and math.isfinite(abs(z)):
-                mag = min(mag, abs(z))
+            if exponent is not None and not se:
+                # the height of an exponent that is not a small rational bounds its numerator
+                # and denominator, not its size (13*pi/407, 2.214j are small): its magnitude,
+                # from a float walk of our own tree, or a complex one (e^(j*2.0344))
+                x = _float_value(exponent)
+                if x is None:
+                    x = _complex_value(exponent)
+                if x is not None and math.isfinite(abs(x)):
+                    mag = min(mag, abs(x))
         integral = ve is not None and ve.denominator == 1
         if sb:
             if mag > L.max_exponent:
@@ -142,15 +146,7 @@ class _Measure:
         if name == "sqrt":
             return self.power((h, d, s, v), (0.301, 0.0, False, Fraction(1, 2)), pos)
         if name == "exp":
-            if not s and v is None:
-                # the height of the argument bounds its numerator and denominator, not its size
-                # (13*pi/407 is small): use its magnitude, from a float walk of our own tree
-                x = _float_value(args[0])
-                if x is None:  # exp(j*2.0344): the size of a complex argument
-                    x = _complex_value(args[0])
-                if x is not None and math.isfinite(abs(x)):
-                    h = math.log10(abs(x)) if abs(x) > 1.0 else 0.0
-            return self.power((1.0, 0.0, False, None), (h, d, s, v), pos)
+            return self.power((1.0, 0.0, False, None), (h, d, s, v), pos, args[0])
         if name == "log":
             return h + 1.0, (1.0 if s else 0.0), s, None
         return h, (max(d, 1.0) if s else 0.0), s, None  # sin cos tan atan abs

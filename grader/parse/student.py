@@ -326,7 +326,7 @@ def _prepare(text: str, lang: str, kind: str, variable: str | None
     # numpy spellings
     if kind in ("list", "complex", "number") and "array" in t:
         t = _NUMPY_ARRAY.sub(r"\1", t)
-    if kind in ("list", "complex", "number") and re.search(r"\d\.(?![\d.])", t):
+    if kind in ("list", "complex", "number"):
         t = _BARE_POINT.sub("", t)  # -6. and 8.j as numpy prints them
     t = re.sub(r"\b(?:np|numpy|math|cmath|sympy|sp)\.(?=[A-Za-z])", "", t)
     t = t.replace("≃", "≈").replace("≅", "≈").replace("~=", "≈").replace("->", "→")
