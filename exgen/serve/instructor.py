@@ -27,7 +27,7 @@ from grader.batch.command import grade_file
 
 __all__ = ["ROUTES", "grades_csv", "question_stats"]
 
-OUTCOMES = ("right", "partial", "wrong", "could-not-grade")
+OUTCOMES = ("right", "partial", "wrong", "unreadable", "could-not-grade")
 TOP_NOTES = 5
 
 

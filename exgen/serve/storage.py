@@ -20,7 +20,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["DB_NAME", "Attempt", "Session", "Settings", "Storage"]
+__all__ = ["DB_NAME", "NOT_GRADED", "UNCOUNTED", "UNREADABLE", "Attempt", "Session", "Settings", "Storage"]
 
 DB_NAME = "serve.sqlite3"
 
@@ -102,6 +102,11 @@ class Settings:
 
 
 SESSION_TTL = 12 * 3600.0
+
+#: the grader's notes of an attempt that was not graded: unreadable, or could not be graded
+UNREADABLE = ("unparsable", "ambiguous")
+NOT_GRADED = ("timeout", "worker-error", "internal-error")
+UNCOUNTED = UNREADABLE + NOT_GRADED
 
 
 class WriterLock:
@@ -214,9 +219,13 @@ class Storage:
                            verdict["feedback"], verdict["understood"], now)
 
     def count(self, student: str, question: str) -> int:
-        """How many attempts the student made at the question."""
-        (used,) = self._db().execute("SELECT COUNT(*) FROM attempts WHERE student = ? AND "
-                                     "question = ?", (student, question)).fetchone()
+        """How many of the student's attempts at the question use up one of its cap: an answer
+        the grader could not read (it asks for another form) or could not grade (a timeout)
+        is stored, and shown, but not counted."""
+        marks = ", ".join("?" * len(UNCOUNTED))
+        (used,) = self._db().execute(
+            f"SELECT COUNT(*) FROM attempts WHERE student = ? AND question = ? AND note NOT IN "
+            f"({marks})", (student, question, *UNCOUNTED)).fetchone()
         return used
 
     def attempts(self, student: str | None = None) -> list[Attempt]:

@@ -24,7 +24,7 @@ from exgen.serve.security import (
     check_csrf,
     cookie_options,
 )
-from exgen.serve.storage import Attempt
+from exgen.serve.storage import NOT_GRADED, UNCOUNTED, UNREADABLE, Attempt
 
 __all__ = ["ROUTES", "student_url"]
 
@@ -119,9 +119,12 @@ def _attempts_by_question(attempts: list[Attempt]) -> dict[str, list[Attempt]]:
 
 
 def outcome(score: float, correct: bool, note: str) -> str:
-    """right, partial, wrong, or could-not-grade (a timeout is never wrong)."""
-    if note in ("timeout", "worker-error", "internal-error"):
+    """right, partial, wrong, unreadable (another form is asked for) or could-not-grade (a
+    timeout is never wrong); the last two use up no attempt."""
+    if note in NOT_GRADED:
         return "could-not-grade"
+    if note in UNREADABLE:
+        return "unreadable"
     if correct:
         return "right"
     return "partial" if score > 0 else "wrong"
@@ -173,7 +176,8 @@ def _grade(request: Request, student: str, question: str, answer: str, lang: str
     if attempt is None:
         raise Refused(403, "no-attempts-left", cap=cap)
     result = outcome(verdict["score"], verdict["correct"], verdict["note"])
-    count = (texts.text("attempts-used", lang, used=used + 1, cap=cap) if cap else str(used + 1))
+    used += verdict["note"] not in UNCOUNTED
+    count = texts.text("attempts-used", lang, used=used, cap=cap) if cap else str(used)
     return dict(verdict, outcome=result, label=texts.text(f"outcome-{result}", lang),
                 attempt=attempt.id, attempts=f"{texts.text('attempts', lang)} · {count}")
 

@@ -40,6 +40,7 @@ outcome-right: {en: right, pt: certa}
 outcome-partial: {en: partial, pt: parcial}
 outcome-wrong: {en: wrong, pt: errada}
 outcome-could-not-grade: {en: could not grade, pt: não corrigida}
+outcome-unreadable: {en: not read (no attempt used), pt: não lida (não conta como tentativa)}
 instructor: {en: Instructor, pt: Professor(a)}
 token: {en: Token, pt: Token}
 per-question: {en: Per question, pt: Por questão}

@@ -181,6 +181,23 @@ def test_caps_deadline_and_solutions_after_it(course, out):
         assert student.get("/s/s001/solutions").status_code == 403
 
 
+def test_an_answer_the_grader_cannot_read_uses_up_no_attempt(course):
+    with TestClient(build_app(course, TOKEN, workers=1)) as teacher, \
+            TestClient(teacher.app) as student:
+        instructor_login(teacher)
+        qid = min(course.key.entry("s001").answers)
+        save_settings(teacher, max_attempts="1")
+        login(student, course)
+        token = api_token(student)
+        unread = [check(student, qid, "((s+", token).json() for _ in range(3)]
+        assert [(v["outcome"], v["attempts"]) for v in unread] == \
+            [("unreadable", "Attempts · 0 of 1 attempts used")] * 3
+        assert check(student, qid, "1", token).status_code == 200
+        assert check(student, qid, "1", token).status_code == 403  # the one attempt is used
+        stats = teacher.get("/instructor").text
+        assert "não lida (não conta como tentativa) 3" in stats
+
+
 def test_rate_limits_on_checks_and_logins(course):
     with TestClient(build_app(course, TOKEN, workers=1)) as client:
         tries = [login(client, course, code="AAAAA-AAAAA").status_code for _ in range(30)]
